@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.25)
+project(rotkit VERSION 0.1.0 DESCRIPTION "3D rotations from the command line" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ROTKIT_BUILD_TESTS "Build the test suite" ON)
+option(ROTKIT_WERROR "Treat warnings as errors" OFF)
+option(ROTKIT_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_compile_options(-Wall -Wextra)
+if(ROTKIT_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(ROTKIT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_subdirectory(src)
+
+if(ROTKIT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+include(GNUInstallDirs)
+install(TARGETS rotkit RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

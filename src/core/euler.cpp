@@ -1,0 +1,162 @@
+#include "euler.hpp"
+
+#include <cctype>
+#include <cmath>
+#include <numbers>
+
+#include "quaternion.hpp"
+
+namespace rotkit {
+
+namespace {
+
+int axis_index(char c) {
+  switch (c) {
+    case 'x':
+    case 'X':
+      return 0;
+    case 'y':
+    case 'Y':
+      return 1;
+    case 'z':
+    case 'Z':
+      return 2;
+    default:
+      return -1;
+  }
+}
+
+Quat elementary(int axis, double angle) {
+  const double s = std::sin(0.5 * angle), c = std::cos(0.5 * angle);
+  Quat q(c, 0, 0, 0);
+  q.vec()[axis] = s;
+  return q;
+}
+
+double wrap_pi(double a) {
+  constexpr double pi = std::numbers::pi;
+  if (a < -pi) return a + 2 * pi;
+  if (a > pi) return a - 2 * pi;
+  return a;
+}
+
+}  // namespace
+
+std::string EulerSequence::name() const {
+  std::string s(3, ' ');
+  for (int i = 0; i < 3; ++i)
+    s[i] = static_cast<char>((intrinsic ? 'X' : 'x') + axes[i]);
+  return s;
+}
+
+std::optional<EulerSequence> parse_euler_sequence(std::string_view text) {
+  bool intrinsic;
+  if (text.size() == 4 && (text[0] == 's' || text[0] == 'r')) {
+    intrinsic = text[0] == 'r';
+    for (int i = 1; i < 4; ++i)
+      if (!std::islower(static_cast<unsigned char>(text[i]))) return std::nullopt;
+    text.remove_prefix(1);
+  } else if (text.size() == 3) {
+    const bool upper = std::isupper(static_cast<unsigned char>(text[0]));
+    for (char c : text)
+      if (static_cast<bool>(std::isupper(static_cast<unsigned char>(c))) != upper)
+        return std::nullopt;
+    intrinsic = upper;
+  } else {
+    return std::nullopt;
+  }
+  EulerSequence seq;
+  seq.intrinsic = intrinsic;
+  for (int i = 0; i < 3; ++i) {
+    seq.axes[i] = axis_index(text[i]);
+    if (seq.axes[i] < 0) return std::nullopt;
+  }
+  if (seq.axes[0] == seq.axes[1] || seq.axes[1] == seq.axes[2]) return std::nullopt;
+  return seq;
+}
+
+const std::array<EulerSequence, 24>& all_euler_sequences() {
+  static const std::array<EulerSequence, 24> all = [] {
+    std::array<EulerSequence, 24> a{};
+    const char* names[12] = {"XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX",
+                             "XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ"};
+    for (int i = 0; i < 12; ++i) {
+      a[i] = *parse_euler_sequence(names[i]);
+      a[12 + i] = a[i];
+      a[12 + i].intrinsic = false;
+    }
+    return a;
+  }();
+  return all;
+}
+
+Quat quat_from_euler(const EulerSequence& seq, const Vec3& angles_rad) {
+  const Quat q1 = elementary(seq.axes[0], angles_rad[0]);
+  const Quat q2 = elementary(seq.axes[1], angles_rad[1]);
+  const Quat q3 = elementary(seq.axes[2], angles_rad[2]);
+  // Intrinsic: rotate about the moving axes, first axis first: R = R1 R2 R3.
+  // Extrinsic: rotate about the fixed axes, first axis first: R = R3 R2 R1.
+  return seq.intrinsic ? q1 * q2 * q3 : q3 * q2 * q1;
+}
+
+EulerAngles euler_from_quat(const EulerSequence& seq, const Quat& q_in) {
+  constexpr double pi = std::numbers::pi;
+  const Quat q = canonical(q_in);
+  // The method is stated for extrinsic sequences; an intrinsic one is the reversed extrinsic one.
+  int i = seq.axes[0], j = seq.axes[1], k = seq.axes[2];
+  if (seq.intrinsic) std::swap(i, k);
+  const bool proper = i == k;
+  if (proper) k = 3 - i - j;
+  const int sign = (i - j) * (j - k) * (k - i) / 2;  // +1 for an even permutation, -1 odd
+
+  const double w = q.w();
+  const auto& v = q.vec();
+  double a, b, c, d;
+  if (proper) {
+    a = w;
+    b = v[i];
+    c = v[j];
+    d = v[k] * sign;
+  } else {
+    a = w - v[j];
+    b = v[i] + v[k] * sign;
+    c = v[j] + w;
+    d = v[k] * sign - v[i];
+  }
+  const double ab = std::hypot(a, b), cd = std::hypot(c, d);
+  const double n = std::hypot(ab, cd);
+  double theta1, theta3;
+  double theta2 = 2.0 * std::atan2(cd, ab);
+  const bool lock_zero = cd <= 2e-15 * n;  // middle angle 0 (proper) / -pi/2 (Tait-Bryan)
+  const bool lock_pi = ab <= 2e-15 * n;    // middle angle pi (proper) / +pi/2 (Tait-Bryan)
+  const double half_sum = std::atan2(b, a);
+  const double half_diff = std::atan2(-d, c);
+  EulerAngles out;
+  if (!lock_zero && !lock_pi) {
+    theta1 = half_sum + half_diff;
+    theta3 = half_sum - half_diff;
+  } else if (!seq.intrinsic) {
+    theta3 = 0.0;
+    theta1 = lock_zero ? 2.0 * half_sum : 2.0 * half_diff;
+    out.gimbal_lock = true;
+  } else {
+    // Intrinsic: the third angle of the reversed sequence is the first here; zero it so that
+    // after the reversal below the reported third angle is zero.
+    theta1 = 0.0;
+    theta3 = lock_zero ? 2.0 * half_sum : -2.0 * half_diff;
+    out.gimbal_lock = true;
+  }
+  if (lock_zero) theta2 = 0.0;
+  if (lock_pi) theta2 = pi;
+  theta1 = wrap_pi(theta1);
+  theta3 = wrap_pi(theta3);
+  if (!proper) {
+    theta3 *= sign;
+    theta2 -= 0.5 * pi;
+  }
+  if (seq.intrinsic) std::swap(theta1, theta3);
+  out.angles_rad = Vec3(theta1, theta2, theta3);
+  return out;
+}
+
+}  // namespace rotkit

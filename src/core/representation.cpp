@@ -1,0 +1,484 @@
+#include "representation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "matrix.hpp"
+#include "mrp.hpp"
+#include "quaternion.hpp"
+#include "rotvec.hpp"
+
+namespace rotkit {
+
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+std::vector<std::string_view> split_colon(std::string_view text) {
+  std::vector<std::string_view> parts;
+  size_t start = 0;
+  while (true) {
+    const size_t pos = text.find(':', start);
+    parts.push_back(text.substr(start, pos == std::string_view::npos ? pos : pos - start));
+    if (pos == std::string_view::npos) break;
+    start = pos + 1;
+  }
+  return parts;
+}
+
+size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j)
+    prev[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t sub = prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1);
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, sub});
+    }
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+std::string suggestion(std::string_view text) {
+  std::string best;
+  size_t best_d = std::max<size_t>(3, text.size() / 3) + 1;
+  for (const auto& s : representation_spellings()) {
+    const size_t d = edit_distance(text, s);
+    if (d < best_d) {
+      best_d = d;
+      best = s;
+    }
+  }
+  return best.empty() ? std::string() : " (did you mean " + best + "?)";
+}
+
+std::optional<RepKind> kind_from_name(std::string_view n) {
+  if (n == "quat" || n == "quaternion") return RepKind::quat;
+  if (n == "matrix" || n == "rotmat" || n == "dcm") return RepKind::matrix;
+  if (n == "transform" || n == "se3") return RepKind::transform;
+  if (n == "pose") return RepKind::pose;
+  if (n == "rotvec" || n == "rotation-vector") return RepKind::rotvec;
+  if (n == "axis-angle" || n == "axisangle") return RepKind::axis_angle;
+  if (n == "euler") return RepKind::euler;
+  if (n == "mrp") return RepKind::mrp;
+  return std::nullopt;
+}
+
+const char* kind_name(RepKind k) {
+  switch (k) {
+    case RepKind::quat:
+      return "quat";
+    case RepKind::matrix:
+      return "matrix";
+    case RepKind::transform:
+      return "transform";
+    case RepKind::pose:
+      return "pose";
+    case RepKind::rotvec:
+      return "rotvec";
+    case RepKind::axis_angle:
+      return "axis-angle";
+    case RepKind::euler:
+      return "euler";
+    case RepKind::mrp:
+      return "mrp";
+  }
+  return "?";
+}
+
+// "r12", "T34": a letter and two one-digit indices.
+std::string indexed_name(char letter, int i, int j) {
+  return std::string{letter, static_cast<char>('0' + i), static_cast<char>('0' + j)};
+}
+
+bool has_quaternion(RepKind k) {
+  return k == RepKind::quat || k == RepKind::pose;
+}
+bool has_matrix(RepKind k) {
+  return k == RepKind::matrix || k == RepKind::transform;
+}
+
+// Quaternion numbers in the representation's order and convention -> Hamilton quaternion.
+Quat read_quat(const Representation& rep, const double* v) {
+  Quat q = rep.scalar_last ? Quat(v[3], v[0], v[1], v[2]) : Quat(v[0], v[1], v[2], v[3]);
+  return rep.jpl ? q.conjugate() : q;
+}
+
+void write_quat(const Representation& rep, const Quat& q_hamilton, double* out) {
+  // The sign is fixed once, on the Hamilton quaternion; the JPL one is its conjugate (same w).
+  const Quat h = canonical(q_hamilton);
+  const Quat q = rep.jpl ? h.conjugate() : h;
+  if (rep.scalar_last) {
+    out[0] = q.x(), out[1] = q.y(), out[2] = q.z(), out[3] = q.w();
+  } else {
+    out[0] = q.w(), out[1] = q.x(), out[2] = q.y(), out[3] = q.z();
+  }
+}
+
+DecodeResult check_quat(Quat& q, const Tolerance& tol) {
+  const double n = q.norm();
+  if (n == 0.0) return {Check::zero_quaternion, 0.0};
+  q.coeffs() /= n;
+  if (std::abs(n - 1.0) > tol.quat_norm) return {Check::quat_normalized, n};
+  return {};
+}
+
+DecodeResult check_matrix(Mat3& R, const Tolerance& tol) {
+  const double det = R.determinant();
+  if (!(det > 0.0)) return {Check::not_rotation, det};
+  const double err = orthonormality_error(R);
+  if (err > tol.orthonormality) {
+    R = nearest_rotation(R);
+    return {Check::matrix_projected, err};
+  }
+  return {};
+}
+
+Mat3 read_matrix3(const double* v, bool column_major, int row_stride) {
+  Mat3 R;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c)
+      R(r, c) = column_major ? v[c * row_stride + r] : v[r * row_stride + c];
+  return R;
+}
+
+}  // namespace
+
+RepresentationParse parse_representation(std::string_view text) {
+  RepresentationParse result;
+  const auto parts = split_colon(text);
+  const auto kind = kind_from_name(parts[0]);
+  if (!kind) {
+    result.error = "unknown representation '" + std::string(text) + "'" + suggestion(text);
+    return result;
+  }
+  Representation rep;
+  rep.kind = *kind;
+  size_t first_modifier = 1;
+  if (rep.kind == RepKind::euler) {
+    if (parts.size() < 2 || parts[1].empty()) {
+      result.error =
+          "euler needs an axis sequence, e.g. euler:ZYX (intrinsic) or euler:xyz "
+          "(extrinsic)";
+      return result;
+    }
+    const auto seq = parse_euler_sequence(parts[1]);
+    if (!seq) {
+      result.error = "'" + std::string(parts[1]) +
+                     "' is not an Euler axis sequence: three of x, y, z with no two consecutive "
+                     "equal, all uppercase (intrinsic) or all lowercase (extrinsic), or "
+                     "transforms3d's sxyz / rzyx" +
+                     suggestion(text);
+      return result;
+    }
+    rep.euler = *seq;
+    first_modifier = 2;
+  }
+  bool order_set = false, unit_set = false;
+  for (size_t i = first_modifier; i < parts.size(); ++i) {
+    const std::string_view m = parts[i];
+    const auto bad = [&](const std::string& why) {
+      result.error = "modifier '" + std::string(m) + "' " + why + " in '" + std::string(text) +
+                     "'" + suggestion(text);
+    };
+    if (m == "deg" || m == "rad") {
+      if (unit_set) return bad("repeats the angle unit"), result;
+      rep.degrees = m == "deg";
+      rep.unit_explicit = unit_set = true;
+    } else if (m == "passive" || m == "inv") {
+      rep.passive = true;
+    } else if ((m == "xyzw" || m == "wxyz") && has_quaternion(rep.kind)) {
+      if (order_set) return bad("repeats the quaternion order"), result;
+      rep.scalar_last = m == "xyzw";
+      order_set = true;
+    } else if ((m == "jpl" || m == "hamilton") && rep.kind == RepKind::quat) {
+      rep.jpl = m == "jpl";
+    } else if ((m == "col" || m == "row") && has_matrix(rep.kind)) {
+      rep.column_major = m == "col";
+    } else if ((m == "3x4" || m == "4x4") && rep.kind == RepKind::transform) {
+      rep.transform_rows = m == "3x4" ? TransformRows::three : TransformRows::four;
+    } else {
+      return bad(std::string("does not apply to ") + kind_name(rep.kind)), result;
+    }
+  }
+  // JPL quaternions are conventionally written scalar last (Trawny & Roumeliotis 2005).
+  if (rep.jpl && !order_set) rep.scalar_last = true;
+  result.rep = rep;
+  return result;
+}
+
+std::string to_string(const Representation& rep) {
+  std::string s = kind_name(rep.kind);
+  if (rep.kind == RepKind::euler) s += ":" + rep.euler.name();
+  if (rep.kind == RepKind::quat && rep.jpl) {
+    s += ":jpl";
+    if (!rep.scalar_last) s += ":wxyz";
+  } else if (has_quaternion(rep.kind) && rep.scalar_last) {
+    s += ":xyzw";
+  }
+  if (has_matrix(rep.kind) && rep.column_major) s += ":col";
+  if (rep.kind == RepKind::transform && rep.transform_rows == TransformRows::three) s += ":3x4";
+  if (rep.has_angles() && rep.degrees) s += ":deg";
+  if (rep.passive) s += ":passive";
+  return s;
+}
+
+int number_count(const Representation& rep) {
+  switch (rep.kind) {
+    case RepKind::quat:
+    case RepKind::axis_angle:
+      return 4;
+    case RepKind::matrix:
+      return 9;
+    case RepKind::transform:
+      return rep.transform_rows == TransformRows::three ? 12 : 16;
+    case RepKind::pose:
+      return 7;
+    case RepKind::rotvec:
+    case RepKind::euler:
+    case RepKind::mrp:
+      return 3;
+  }
+  return 0;
+}
+
+std::vector<std::string> field_names(const Representation& rep) {
+  std::vector<std::string> names;
+  const auto quat_names = [&] {
+    if (rep.scalar_last)
+      names.insert(names.end(), {"qx", "qy", "qz", "qw"});
+    else
+      names.insert(names.end(), {"qw", "qx", "qy", "qz"});
+  };
+  switch (rep.kind) {
+    case RepKind::quat:
+      quat_names();
+      break;
+    case RepKind::matrix:
+      for (int r = 1; r <= 3; ++r)
+        for (int c = 1; c <= 3; ++c)
+          names.push_back(indexed_name('r', rep.column_major ? c : r, rep.column_major ? r : c));
+      break;
+    case RepKind::transform: {
+      const int rows = number_count(rep) / 4;
+      for (int i = 0; i < rows * 4; ++i) {
+        const int r = rep.column_major ? i % rows : i / 4, c = rep.column_major ? i / rows : i % 4;
+        names.push_back(indexed_name('T', r + 1, c + 1));
+      }
+      break;
+    }
+    case RepKind::pose:
+      names.insert(names.end(), {"tx", "ty", "tz"});
+      quat_names();
+      break;
+    case RepKind::rotvec:
+      names.insert(names.end(), {"rx", "ry", "rz"});
+      break;
+    case RepKind::axis_angle:
+      names.insert(names.end(), {"ax", "ay", "az", "angle"});
+      break;
+    case RepKind::euler: {
+      const std::string seq = rep.euler.name();
+      for (int i = 0; i < 3; ++i)
+        names.push_back(std::string{seq[i], static_cast<char>('1' + i)});
+      break;
+    }
+    case RepKind::mrp:
+      names.insert(names.end(), {"p1", "p2", "p3"});
+      break;
+  }
+  return names;
+}
+
+const std::vector<std::string>& representation_spellings() {
+  static const std::vector<std::string> all = [] {
+    std::vector<std::string> v = {"quat",       "quat:xyzw",      "quat:jpl",  "quat:jpl:wxyz",
+                                  "matrix",     "matrix:col",     "transform", "transform:3x4",
+                                  "pose",       "pose:xyzw",      "rotvec",    "rotvec:deg",
+                                  "axis-angle", "axis-angle:deg", "mrp"};
+    for (const auto& seq : all_euler_sequences()) {
+      v.push_back("euler:" + seq.name());
+      v.push_back("euler:" + seq.name() + ":deg");
+    }
+    return v;
+  }();
+  return all;
+}
+
+std::string describe(const DecodeResult& r, const Representation& rep) {
+  const auto num = [](double x) {
+    std::string s = std::to_string(x);
+    while (s.size() > 1 && s.back() == '0')
+      s.pop_back();
+    if (!s.empty() && s.back() == '.') s.pop_back();
+    return s;
+  };
+  switch (r.check) {
+    case Check::ok:
+      return "ok";
+    case Check::quat_normalized:
+      return "quaternion norm " + num(r.detail) + " is not 1 (normalized)";
+    case Check::matrix_projected:
+      return "matrix is not orthonormal (max |R^T R - I| = " + num(r.detail) +
+             "); projected to the nearest rotation";
+    case Check::axis_normalized:
+      return "axis length " + num(r.detail) + " is not 1 (normalized)";
+    case Check::wrong_count:
+      return "expected " + std::to_string(number_count(rep)) + " numbers for " + to_string(rep) +
+             ", got " + num(r.detail);
+    case Check::not_finite:
+      return "non-finite value (NaN or infinity)";
+    case Check::zero_quaternion:
+      return "zero quaternion";
+    case Check::not_rotation:
+      return "matrix determinant " + num(r.detail) + " is not positive (a reflection or singular)";
+    case Check::bad_bottom_row:
+      return "bottom row of the transform is not 0 0 0 1";
+    case Check::zero_axis:
+      return "axis-angle has a zero axis and a non-zero angle";
+  }
+  return "?";
+}
+
+DecodeResult decode(const Representation& rep, std::span<const double> v, Pose& out,
+                    const Tolerance& tol) {
+  int expected = number_count(rep);
+  if (rep.kind == RepKind::transform && rep.transform_rows == TransformRows::automatic)
+    expected = v.size() == 12 ? 12 : 16;
+  if (static_cast<int>(v.size()) != expected)
+    return {Check::wrong_count, static_cast<double>(v.size())};
+  for (double x : v)
+    if (!std::isfinite(x)) return {Check::not_finite, 0.0};
+  const double angle_scale = rep.degrees ? kDeg : 1.0;
+  DecodeResult res;
+  out.translation.setZero();
+  switch (rep.kind) {
+    case RepKind::quat:
+      out.rotation = read_quat(rep, v.data());
+      res = check_quat(out.rotation, tol);
+      break;
+    case RepKind::pose:
+      out.translation = Vec3(v[0], v[1], v[2]);
+      out.rotation = read_quat(rep, v.data() + 3);
+      res = check_quat(out.rotation, tol);
+      break;
+    case RepKind::matrix: {
+      Mat3 R = read_matrix3(v.data(), rep.column_major, 3);
+      res = check_matrix(R, tol);
+      if (!is_error(res.check)) out.rotation = quat_from_matrix(R);
+      break;
+    }
+    case RepKind::transform: {
+      const int rows = expected / 4;
+      // Row-major: row r starts at 4 r. Column-major: column c starts at rows * c.
+      Mat3 R;
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c)
+          R(r, c) = rep.column_major ? v[c * rows + r] : v[r * 4 + c];
+      for (int r = 0; r < 3; ++r)
+        out.translation[r] = rep.column_major ? v[3 * rows + r] : v[r * 4 + 3];
+      if (rows == 4) {
+        const double b[4] = {rep.column_major ? v[3] : v[12], rep.column_major ? v[7] : v[13],
+                             rep.column_major ? v[11] : v[14], v[15]};
+        const double want[4] = {0, 0, 0, 1};
+        for (int i = 0; i < 4; ++i)
+          if (std::abs(b[i] - want[i]) > tol.bottom_row) return {Check::bad_bottom_row, 0.0};
+      }
+      res = check_matrix(R, tol);
+      if (!is_error(res.check)) out.rotation = quat_from_matrix(R);
+      break;
+    }
+    case RepKind::rotvec:
+      out.rotation = quat_from_rotvec(Vec3(v[0], v[1], v[2]) * angle_scale);
+      break;
+    case RepKind::axis_angle: {
+      Vec3 axis(v[0], v[1], v[2]);
+      const double angle = v[3] * angle_scale;
+      const double n = axis.norm();
+      if (n == 0.0) {
+        if (angle != 0.0) return {Check::zero_axis, 0.0};
+        out.rotation = Quat::Identity();
+        break;
+      }
+      axis /= n;
+      if (std::abs(n - 1.0) > tol.quat_norm) res = {Check::axis_normalized, n};
+      out.rotation = quat_from_axis_angle(axis, angle);
+      break;
+    }
+    case RepKind::euler:
+      out.rotation = quat_from_euler(rep.euler, Vec3(v[0], v[1], v[2]) * angle_scale);
+      break;
+    case RepKind::mrp:
+      out.rotation = quat_from_mrp(Vec3(v[0], v[1], v[2]));
+      break;
+  }
+  if (is_error(res.check)) return res;
+  if (rep.passive) out = inverse(out);
+  return res;
+}
+
+EncodeResult encode(const Representation& rep, const Pose& pose_in, double* out) {
+  const Pose pose = rep.passive ? inverse(pose_in) : pose_in;
+  const double angle_scale = rep.degrees ? 1.0 / kDeg : 1.0;
+  EncodeResult res;
+  res.count = number_count(rep);
+  switch (rep.kind) {
+    case RepKind::quat:
+      write_quat(rep, pose.rotation, out);
+      break;
+    case RepKind::pose:
+      for (int i = 0; i < 3; ++i)
+        out[i] = pose.translation[i];
+      write_quat(rep, pose.rotation, out + 3);
+      break;
+    case RepKind::matrix: {
+      const Mat3 R = matrix_from_quat(pose.rotation);
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c)
+          out[rep.column_major ? c * 3 + r : r * 3 + c] = R(r, c);
+      break;
+    }
+    case RepKind::transform: {
+      const int rows = res.count / 4;
+      Mat4 T = Mat4::Identity();
+      T.topLeftCorner<3, 3>() = matrix_from_quat(pose.rotation);
+      T.topRightCorner<3, 1>() = pose.translation;
+      for (int r = 0; r < rows; ++r)
+        for (int c = 0; c < 4; ++c)
+          out[rep.column_major ? c * rows + r : r * 4 + c] = T(r, c);
+      break;
+    }
+    case RepKind::rotvec: {
+      const Vec3 r = rotvec_from_quat(pose.rotation) * angle_scale;
+      for (int i = 0; i < 3; ++i)
+        out[i] = r[i];
+      break;
+    }
+    case RepKind::axis_angle: {
+      const AxisAngle aa = axis_angle_from_quat(pose.rotation);
+      for (int i = 0; i < 3; ++i)
+        out[i] = aa.axis[i];
+      out[3] = aa.angle * angle_scale;
+      break;
+    }
+    case RepKind::euler: {
+      const EulerAngles e = euler_from_quat(rep.euler, pose.rotation);
+      for (int i = 0; i < 3; ++i)
+        out[i] = e.angles_rad[i] * angle_scale;
+      res.gimbal_lock = e.gimbal_lock;
+      break;
+    }
+    case RepKind::mrp: {
+      const Vec3 p = mrp_from_quat(pose.rotation);
+      for (int i = 0; i < 3; ++i)
+        out[i] = p[i];
+      break;
+    }
+  }
+  return res;
+}
+
+}  // namespace rotkit

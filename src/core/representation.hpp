@@ -1,0 +1,117 @@
+#pragma once
+/// Representations of a rotation or rigid motion as a list of numbers, and the conversion of such
+/// a list to and from a Pose. Names and modifiers (see `representation_help`):
+///   quat[:wxyz|:xyzw][:jpl]   Hamilton unit quaternion, w x y z by default; jpl is the conjugate
+///                             quaternion, x y z w by default
+///   matrix[:col]              3x3 rotation matrix, row-major by default
+///   transform[:3x4|:4x4][:col] homogeneous [R t; 0 1], 16 numbers or the top 12
+///   pose[:xyzw]               tx ty tz qw qx qy qz (xyzw: the TUM order tx ty tz qx qy qz qw)
+///   rotvec                    rotation vector theta * axis
+///   axis-angle                ax ay az theta
+///   euler:SEQ                 three angles for the axis sequence SEQ (see euler.hpp)
+///   mrp                       modified Rodrigues parameters
+/// Modifiers on any name: deg / rad (angles of euler, rotvec, axis-angle), passive / inv (the
+/// numbers describe the frame transformation: the inverse of the active rotation).
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "euler.hpp"
+#include "types.hpp"
+
+namespace rotkit {
+
+enum class RepKind { quat, matrix, transform, pose, rotvec, axis_angle, euler, mrp };
+
+/// How many numbers a transform row holds: decided by the modifier, or by the input (16 when a
+/// row has at least 16 numbers, else 12) when `automatic`.
+enum class TransformRows { automatic, three, four };
+
+struct Representation {
+  RepKind kind = RepKind::quat;
+  bool scalar_last = false;    ///< quat / pose: x y z w order
+  bool jpl = false;            ///< quat / pose: JPL quaternion = conjugate of the Hamilton one
+  bool column_major = false;   ///< matrix / transform
+  bool degrees = false;        ///< angles of euler, rotvec, axis-angle
+  bool unit_explicit = false;  ///< :deg or :rad was written (so --degrees does not override it)
+  bool passive = false;        ///< numbers describe the inverse (frame) transformation
+  TransformRows transform_rows = TransformRows::automatic;
+  EulerSequence euler;
+
+  bool has_translation() const { return kind == RepKind::transform || kind == RepKind::pose; }
+  bool has_angles() const {
+    return kind == RepKind::euler || kind == RepKind::rotvec || kind == RepKind::axis_angle;
+  }
+};
+
+struct RepresentationParse {
+  std::optional<Representation> rep;
+  std::string error;  ///< when rep is empty: what is wrong, with a "did you mean" when one is close
+};
+
+/// Parses "name[:modifier...]" as listed above.
+RepresentationParse parse_representation(std::string_view text);
+
+/// The canonical spelling, e.g. "euler:ZYX:deg", "quat:xyzw".
+std::string to_string(const Representation& rep);
+
+/// Numbers in one value of `rep` (transform: 12 or 16; automatic counts as 16).
+int number_count(const Representation& rep);
+
+/// Output field names, e.g. qw qx qy qz; euler:ZYX gives Z1 Y2 X3 (axis and position).
+std::vector<std::string> field_names(const Representation& rep);
+
+/// Spellings offered by completions and suggestions: every name, common modifier combinations
+/// and all 24 Euler sequences.
+const std::vector<std::string>& representation_spellings();
+
+/// Outcome of reading numbers as a rotation. Warnings leave a usable value; errors do not.
+enum class Check {
+  ok,
+  quat_normalized,   ///< warning: |q| was off by more than 1e-6 (detail: |q|)
+  matrix_projected,  ///< warning: not orthonormal within 1e-6 (detail: max |R^T R - I|)
+  axis_normalized,   ///< warning: axis-angle axis not of unit length (detail: |axis|)
+  wrong_count,       ///< error (detail: numbers given)
+  not_finite,        ///< error: NaN or infinity
+  zero_quaternion,   ///< error
+  not_rotation,      ///< error: det <= 0, a reflection or singular matrix (detail: det)
+  bad_bottom_row,    ///< error: transform bottom row is not 0 0 0 1
+  zero_axis,         ///< error: axis-angle with zero axis and non-zero angle
+};
+
+inline bool is_error(Check c) {
+  return c >= Check::wrong_count;
+}
+
+struct DecodeResult {
+  Check check = Check::ok;
+  double detail = 0.0;
+};
+
+/// One-line description, e.g. "quaternion norm 2 is not 1 (normalized)".
+std::string describe(const DecodeResult& r, const Representation& rep);
+
+/// Tolerances of input validation.
+struct Tolerance {
+  double quat_norm = 1e-6;       ///< | |q| - 1 | above this warns
+  double orthonormality = 1e-6;  ///< max |R^T R - I| above this projects with a warning
+  double bottom_row = 1e-9;      ///< | [0 0 0 1] - bottom row | above this is an error
+};
+
+/// Reads `values` (as many as number_count, or 12/16 for an automatic transform) as `rep` into a
+/// pose (translation zero for rotation-only representations). On an error `out` is unspecified.
+DecodeResult decode(const Representation& rep, std::span<const double> values, Pose& out,
+                    const Tolerance& tol = {});
+
+struct EncodeResult {
+  int count = 0;             ///< numbers written
+  bool gimbal_lock = false;  ///< Euler output at a singular middle angle (third angle set to 0)
+};
+
+/// Writes `pose` as `rep` into out (room for 16), canonical: quaternion w >= 0 (canonical()),
+/// rotation-vector and axis-angle angle in [0, pi], Euler angles in their standard ranges.
+EncodeResult encode(const Representation& rep, const Pose& pose, double* out);
+
+}  // namespace rotkit

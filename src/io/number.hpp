@@ -1,0 +1,19 @@
+#pragma once
+/// Number parsing and printing for the stream formats: std::from_chars in, fmt's shortest
+/// round-trip (or fixed precision) out. No locale, no iostream.
+#include <string_view>
+
+#include <fmt/format.h>
+
+namespace rotkit::io {
+
+/// Parses the whole of `text` (surrounding spaces and tabs ignored; a leading '+' allowed) as a
+/// double. Accepts what strtod accepts in the C locale except hex floats; "nan", "inf" parse (the
+/// core rejects them). Returns false when the text is not exactly one number.
+bool parse_double(std::string_view text, double& out);
+
+/// Appends x to out: shortest round-trip text when precision < 0, else fixed with `precision`
+/// decimals. -0 prints as 0.
+void append_number(fmt::memory_buffer& out, double x, int precision);
+
+}  // namespace rotkit::io

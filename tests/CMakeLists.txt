@@ -1,0 +1,33 @@
+find_package(Catch2 2 REQUIRED)
+
+add_library(rotkit_catch_main STATIC catch_main.cpp)
+target_link_libraries(rotkit_catch_main PUBLIC Catch2::Catch2)
+target_compile_definitions(rotkit_catch_main PUBLIC
+  ROTKIT_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  ROTKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+include(Catch)
+
+# One test executable per layer, mirroring src/: every .cpp in tests/<layer>/ goes into it.
+foreach(layer core io cli)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*.cpp)
+  if(sources)
+    add_executable(${layer}_tests ${sources})
+    target_link_libraries(${layer}_tests PRIVATE rotkit_catch_main rotkit_${layer})
+    catch_discover_tests(${layer}_tests TEST_PREFIX "${layer}: ")
+  endif()
+endforeach()
+
+# Golden black-box cases: each folder under tests/golden/ holds cmd (arguments, run in that
+# folder), and the expected stdout (expout), stderr (experr) and exit status (expstatus).
+file(GLOB golden_cases LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/golden/*/*)
+foreach(case ${golden_cases})
+  if(IS_DIRECTORY ${case} AND EXISTS ${case}/cmd)
+    file(RELATIVE_PATH name ${CMAKE_CURRENT_SOURCE_DIR}/golden ${case})
+    add_test(NAME "golden: ${name}"
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_golden.sh $<TARGET_FILE:rotkit> ${case})
+  endif()
+endforeach()
+
+add_test(NAME "layering: core and io do not include upper layers"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.sh ${PROJECT_SOURCE_DIR}/src)
