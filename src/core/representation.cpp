@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <initializer_list>
 #include <numbers>
 
 #include "matrix.hpp"
@@ -14,6 +16,14 @@ namespace rotkit {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
+
+// Concatenation without `"literal" + std::string`, which trips a false -Wrestrict in g++ 12.
+std::string cat(std::initializer_list<std::string_view> parts) {
+  std::string s;
+  for (auto p : parts)
+    s.append(p);
+  return s;
+}
 
 std::vector<std::string_view> split_colon(std::string_view text) {
   std::vector<std::string_view> parts;
@@ -52,7 +62,7 @@ std::string suggestion(std::string_view text) {
       best = s;
     }
   }
-  return best.empty() ? std::string() : " (did you mean " + best + "?)";
+  return best.empty() ? std::string() : cat({" (did you mean ", best, "?)"});
 }
 
 std::optional<RepKind> kind_from_name(std::string_view n) {
@@ -152,7 +162,7 @@ RepresentationParse parse_representation(std::string_view text) {
   const auto parts = split_colon(text);
   const auto kind = kind_from_name(parts[0]);
   if (!kind) {
-    result.error = "unknown representation '" + std::string(text) + "'" + suggestion(text);
+    result.error = cat({"unknown representation '", text, "'", suggestion(text)});
     return result;
   }
   Representation rep;
@@ -167,11 +177,11 @@ RepresentationParse parse_representation(std::string_view text) {
     }
     const auto seq = parse_euler_sequence(parts[1]);
     if (!seq) {
-      result.error = "'" + std::string(parts[1]) +
-                     "' is not an Euler axis sequence: three of x, y, z with no two consecutive "
-                     "equal, all uppercase (intrinsic) or all lowercase (extrinsic), or "
-                     "transforms3d's sxyz / rzyx" +
-                     suggestion(text);
+      result.error = cat({"'", parts[1],
+                          "' is not an Euler axis sequence: three of x, y, z with no two "
+                          "consecutive equal, all uppercase (intrinsic) or all lowercase "
+                          "(extrinsic), or transforms3d's sxyz / rzyx",
+                          suggestion(text)});
       return result;
     }
     rep.euler = *seq;
@@ -181,8 +191,7 @@ RepresentationParse parse_representation(std::string_view text) {
   for (size_t i = first_modifier; i < parts.size(); ++i) {
     const std::string_view m = parts[i];
     const auto bad = [&](const std::string& why) {
-      result.error = "modifier '" + std::string(m) + "' " + why + " in '" + std::string(text) +
-                     "'" + suggestion(text);
+      result.error = cat({"modifier '", m, "' ", why, " in '", text, "'", suggestion(text)});
     };
     if (m == "deg" || m == "rad") {
       if (unit_set) return bad("repeats the angle unit"), result;
@@ -201,7 +210,7 @@ RepresentationParse parse_representation(std::string_view text) {
     } else if ((m == "3x4" || m == "4x4") && rep.kind == RepKind::transform) {
       rep.transform_rows = m == "3x4" ? TransformRows::three : TransformRows::four;
     } else {
-      return bad(std::string("does not apply to ") + kind_name(rep.kind)), result;
+      return bad(cat({"does not apply to ", kind_name(rep.kind)})), result;
     }
   }
   // JPL quaternions are conventionally written scalar last (Trawny & Roumeliotis 2005).
@@ -212,7 +221,7 @@ RepresentationParse parse_representation(std::string_view text) {
 
 std::string to_string(const Representation& rep) {
   std::string s = kind_name(rep.kind);
-  if (rep.kind == RepKind::euler) s += ":" + rep.euler.name();
+  if (rep.kind == RepKind::euler) s += cat({":", rep.euler.name()});
   if (rep.kind == RepKind::quat && rep.jpl) {
     s += ":jpl";
     if (!rep.scalar_last) s += ":wxyz";
@@ -300,8 +309,8 @@ const std::vector<std::string>& representation_spellings() {
                                   "pose",       "pose:xyzw",      "rotvec",    "rotvec:deg",
                                   "axis-angle", "axis-angle:deg", "mrp"};
     for (const auto& seq : all_euler_sequences()) {
-      v.push_back("euler:" + seq.name());
-      v.push_back("euler:" + seq.name() + ":deg");
+      v.push_back(cat({"euler:", seq.name()}));
+      v.push_back(cat({"euler:", seq.name(), ":deg"}));
     }
     return v;
   }();
@@ -310,31 +319,30 @@ const std::vector<std::string>& representation_spellings() {
 
 std::string describe(const DecodeResult& r, const Representation& rep) {
   const auto num = [](double x) {
-    std::string s = std::to_string(x);
-    while (s.size() > 1 && s.back() == '0')
-      s.pop_back();
-    if (!s.empty() && s.back() == '.') s.pop_back();
-    return s;
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.7g", x);
+    return std::string(buf);
   };
   switch (r.check) {
     case Check::ok:
       return "ok";
     case Check::quat_normalized:
-      return "quaternion norm " + num(r.detail) + " is not 1 (normalized)";
+      return cat({"quaternion norm ", num(r.detail), " is not 1 (normalized)"});
     case Check::matrix_projected:
-      return "matrix is not orthonormal (max |R^T R - I| = " + num(r.detail) +
-             "); projected to the nearest rotation";
+      return cat({"matrix is not orthonormal (max |R^T R - I| = ", num(r.detail),
+                  "); projected to the nearest rotation"});
     case Check::axis_normalized:
-      return "axis length " + num(r.detail) + " is not 1 (normalized)";
+      return cat({"axis length ", num(r.detail), " is not 1 (normalized)"});
     case Check::wrong_count:
-      return "expected " + std::to_string(number_count(rep)) + " numbers for " + to_string(rep) +
-             ", got " + num(r.detail);
+      return cat({"expected ", std::to_string(number_count(rep)), " numbers for ", to_string(rep),
+                  ", got ", num(r.detail)});
     case Check::not_finite:
       return "non-finite value (NaN or infinity)";
     case Check::zero_quaternion:
       return "zero quaternion";
     case Check::not_rotation:
-      return "matrix determinant " + num(r.detail) + " is not positive (a reflection or singular)";
+      return cat(
+          {"matrix determinant ", num(r.detail), " is not positive (a reflection or singular)"});
     case Check::bad_bottom_row:
       return "bottom row of the transform is not 0 0 0 1";
     case Check::zero_axis:
