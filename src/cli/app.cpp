@@ -1,9 +1,112 @@
 #include "cli/app.hpp"
 
+#include <csignal>
+#include <cstdio>
+#include <map>
+
+#include <unistd.h>
+
+#include <fmt/format.h>
+
+#include "cli/commands.hpp"
+#include "io/errors.hpp"
+
 namespace rotkit::cli {
 
-int main(int, char**) {
-  return 0;
+namespace {
+
+const Command kCommands[] = {
+    {"convert", "Convert rotations between representations", setup_convert},
+};
+
+void print_error(std::string_view what) {
+  const std::string line = fmt::format("rotkit: error: {}\n", what);
+  std::fwrite(line.data(), 1, line.size(), stderr);
+}
+
+}  // namespace
+
+std::span<const Command> commands() {
+  return kCommands;
+}
+
+int main(int argc, char** argv) {
+  std::signal(SIGPIPE, SIG_IGN);  // a closed stdout shows up as EPIPE from write(2)
+  CLI::App app{
+      "rotkit: 3D rotations from the command line: convert, compose, interpolate and "
+      "integrate rotations in any representation.",
+      "rotkit"};
+  app.set_version_flag("-V,--version", fmt::format("rotkit {}", ROTKIT_VERSION));
+  app.require_subcommand(0, 1);
+  std::map<const CLI::App*, Runner> runners;
+  for (const Command& c : commands()) {
+    CLI::App* sub = app.add_subcommand(c.name, c.summary);
+    runners[sub] = c.setup(*sub);
+  }
+  std::string help_topic;
+  CLI::App* help = app.add_subcommand("help", "Show help for a subcommand");
+  help->add_option("command", help_topic, "Subcommand");
+  app.footer("Run 'rotkit help CMD' or 'rotkit CMD --help' for a subcommand's options.");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    print_error(e.what());
+    std::fputs("Run 'rotkit --help' for usage.\n", stderr);
+    return 2;
+  }
+  if (help->parsed() || app.get_subcommands().empty()) {
+    if (help_topic.empty()) {
+      std::fputs(app.help().c_str(), stdout);
+      return 0;
+    }
+    for (const auto& [sub, runner] : runners) {
+      if (sub->get_name() == help_topic) {
+        std::fputs(sub->help().c_str(), stdout);
+        return 0;
+      }
+    }
+    print_error(fmt::format("help: unknown subcommand '{}'", help_topic));
+    return 2;
+  }
+  CLI::App* chosen = app.get_subcommands().front();
+  io::OutputSink out(1, isatty(1) == 1);
+  Diagnostics diag;
+  Context ctx{out, diag};
+  int status = 0;
+  try {
+    status = runners.at(chosen)(ctx);
+    out.flush();
+    diag.finish();
+  } catch (const io::BrokenPipe&) {
+    return 0;
+  } catch (const io::WriteError& e) {
+    print_error(e.what());
+    return 1;
+  } catch (const io::ParseError& e) {
+    try {
+      out.flush();
+    } catch (const io::BrokenPipe&) {
+    } catch (const io::WriteError&) {
+    }
+    diag.finish();
+    print_error(e.located());
+    return 1;
+  } catch (const io::InputError& e) {
+    out.flush();
+    diag.finish();
+    print_error(e.what());
+    return 1;
+  } catch (const UsageError& e) {
+    print_error(e.what());
+    return 2;
+  }
+  return status;
 }
 
 }  // namespace rotkit::cli

@@ -1,0 +1,118 @@
+#include "cli/columns.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <optional>
+
+#include <fmt/format.h>
+
+namespace rotkit::cli {
+
+namespace {
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t'))
+    s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t'))
+    s.remove_suffix(1);
+  return s;
+}
+
+bool parse_index(std::string_view s, size_t& out) {
+  if (s.empty()) return false;
+  const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
+  return ec == std::errc() && p == s.data() + s.size() && out > 0;
+}
+
+// Index of the header field called `name`, exactly or before a " [unit]" / " (unit)" suffix.
+std::optional<size_t> find_name(std::string_view name, const std::vector<std::string>& names) {
+  for (size_t i = 0; i < names.size(); ++i)
+    if (names[i] == name) return i;
+  for (size_t i = 0; i < names.size(); ++i) {
+    const std::string_view n = names[i];
+    if (n.size() > name.size() && n.substr(0, name.size()) == name &&
+        (n[name.size()] == ' ' || n[name.size()] == '[' || n[name.size()] == '('))
+      return i;
+  }
+  return std::nullopt;
+}
+
+std::string known_names(const std::vector<std::string>& names) {
+  if (names.empty()) return " (the input has no header line; use 1-based indices)";
+  std::string s = " (fields: ";
+  for (size_t i = 0; i < names.size(); ++i)
+    s += (i ? ", " : "") + names[i];
+  return s + ")";
+}
+
+}  // namespace
+
+size_t resolve_field(std::string_view entry, const std::vector<std::string>& names,
+                     size_t field_count, std::string_view what) {
+  entry = trim(entry);
+  size_t idx;
+  if (parse_index(entry, idx)) {
+    if (idx > field_count)
+      throw ColumnError(
+          fmt::format("{}: field {} does not exist: rows have {} fields", what, idx, field_count));
+    return idx - 1;
+  }
+  if (const auto i = find_name(entry, names)) {
+    if (*i >= field_count)
+      throw ColumnError(
+          fmt::format("{}: field '{}' is beyond the {} fields of a row", what, entry, field_count));
+    return *i;
+  }
+  throw ColumnError(fmt::format("{}: no field named '{}'{}", what, entry, known_names(names)));
+}
+
+std::vector<size_t> resolve_columns(std::string_view spec, const std::vector<std::string>& names,
+                                    size_t field_count, const std::vector<int>& counts,
+                                    std::string_view what) {
+  std::vector<size_t> cols;
+  spec = trim(spec);
+  if (spec.empty()) {
+    for (int c : counts) {  // counts are listed largest first
+      if (static_cast<size_t>(c) <= field_count) {
+        for (size_t i = field_count - c; i < field_count; ++i)
+          cols.push_back(i);
+        return cols;
+      }
+    }
+    return cols;  // too few fields: the caller reports it on the row
+  }
+  size_t start = 0;
+  while (start <= spec.size()) {
+    size_t end = spec.find(',', start);
+    if (end == std::string_view::npos) end = spec.size();
+    const std::string_view item = trim(spec.substr(start, end - start));
+    start = end + 1;
+    if (item.empty()) throw ColumnError(fmt::format("{}: empty entry in '{}'", what, spec));
+    // A range a-b of indices or names, unless the whole item is itself a name.
+    const size_t dash = item.find('-', 1);
+    if (dash != std::string_view::npos && !find_name(item, names)) {
+      const size_t a = resolve_field(item.substr(0, dash), names, field_count, what);
+      const size_t b = resolve_field(item.substr(dash + 1), names, field_count, what);
+      if (b < a) throw ColumnError(fmt::format("{}: range '{}' runs backwards", what, item));
+      for (size_t i = a; i <= b; ++i)
+        cols.push_back(i);
+    } else {
+      cols.push_back(resolve_field(item, names, field_count, what));
+    }
+    if (end == spec.size()) break;
+  }
+  std::vector<size_t> sorted = cols;
+  std::sort(sorted.begin(), sorted.end());
+  if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+    throw ColumnError(fmt::format("{}: a field is selected twice in '{}'", what, spec));
+  if (std::find(counts.begin(), counts.end(), static_cast<int>(cols.size())) == counts.end()) {
+    std::string want;
+    for (size_t i = 0; i < counts.size(); ++i)
+      want += (i ? " or " : "") + std::to_string(counts[i]);
+    throw ColumnError(
+        fmt::format("{}: '{}' selects {} fields, expected {}", what, spec, cols.size(), want));
+  }
+  return cols;
+}
+
+}  // namespace rotkit::cli

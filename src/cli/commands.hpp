@@ -1,0 +1,29 @@
+#pragma once
+/// The command table: one entry per subcommand, the single source of the subcommand list for
+/// the CLI, `rotkit help`, the man-page check and the shell completions.
+#include <functional>
+#include <span>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "cli/common.hpp"
+
+namespace rotkit::cli {
+
+/// Runs a parsed subcommand; returns the exit status.
+using Runner = std::function<int(Context&)>;
+
+struct Command {
+  const char* name;
+  const char* summary;
+  /// Registers the subcommand's options on `app` and returns its runner (which owns them).
+  Runner (*setup)(CLI::App& app);
+};
+
+std::span<const Command> commands();
+
+// One function per subcommand file.
+Runner setup_convert(CLI::App& app);
+
+}  // namespace rotkit::cli

@@ -1,0 +1,71 @@
+#pragma once
+/// What every stream subcommand shares: the input, output and representation options, the
+/// usage-error type, and the run context (where output and diagnostics go).
+#include <functional>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "cli/diagnostics.hpp"
+#include "core/representation.hpp"
+#include "io/line_reader.hpp"
+#include "io/writer.hpp"
+
+namespace rotkit::cli {
+
+/// A command line that cannot be carried out as written: exit status 2.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct CommonOptions {
+  std::string from = "quat";
+  std::string to = "quat";
+  bool degrees = false;
+  std::string input = "-";
+  std::string input_format = "auto";
+  int header_lines = -1;
+  std::string columns;
+  std::string format;  ///< empty: the input's format
+  int precision = -1;
+  bool line_buffered = false;
+  bool quiet = false;
+  bool strict = false;
+  bool skip_invalid = false;
+  int threads = 0;  ///< 0: one per core
+};
+
+/// --from, --to, --degrees.
+void add_representation_options(CLI::App& app, CommonOptions& o, const std::string& from_default,
+                                const std::string& to_default);
+/// -i/--input, --input-format, --header-lines, --columns.
+void add_input_options(CLI::App& app, CommonOptions& o);
+/// --format, --precision, --line-buffered.
+void add_output_options(CLI::App& app, CommonOptions& o);
+/// --quiet, --strict, --skip-invalid.
+void add_check_options(CLI::App& app, CommonOptions& o);
+
+/// Parses a representation given to `option`, applying --degrees unless the text says :deg or
+/// :rad. Throws UsageError with a "did you mean" suggestion.
+Representation resolve_representation(const std::string& text, bool degrees,
+                                      const std::string& option);
+
+/// Where a run reads and writes. Tests give string sources and a string sink.
+struct Context {
+  io::OutputSink& out;
+  Diagnostics& diag;
+  /// Opens an input by path ("-" is stdin).
+  std::function<std::unique_ptr<io::ByteSource>(const std::string&)> open = io::open_input;
+  /// The name used in messages for an input path.
+  static std::string display_name(const std::string& path) {
+    return path == "-" ? "<stdin>" : path;
+  }
+};
+
+/// The help text shared by every subcommand that reads representations.
+extern const char* const kRepresentationHelp;
+
+}  // namespace rotkit::cli

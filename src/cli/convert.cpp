@@ -1,0 +1,70 @@
+// rotkit convert: any representation to any other, from arguments or a stream.
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "cli/commands.hpp"
+#include "cli/literal.hpp"
+#include "cli/stream.hpp"
+
+namespace rotkit::cli {
+
+namespace {
+
+struct ConvertOptions {
+  CommonOptions common;
+  std::vector<std::string> values;
+};
+
+const char* const kConvertExamples = R"(
+Examples:
+  rotkit convert --from euler:ZYX --degrees --to quat 90 0 0
+      0.7071067811865476,0,0,0.7071067811865475
+  rotkit convert --to euler:ZYX:deg quat=0.7071067811865476,0,0,0.7071067811865475
+  rotkit convert --from quat --to matrix -- -0.5,0.5,0.5,0.5
+  rotkit convert --from pose:xyzw --to transform:3x4 -i trajectory_tum.txt
+  rotkit convert --columns qw,qx,qy,qz --to euler:ZYX:deg -i groundtruth.csv)";
+
+int run(const ConvertOptions& o, Context& ctx) {
+  const Representation to = resolve_representation(o.common.to, o.common.degrees, "--to");
+  Representation from = resolve_representation(o.common.from, o.common.degrees, "--from");
+  ctx.out.set_line_buffered(o.common.line_buffered || ctx.out.line_buffered());
+  if (o.values.empty())
+    return run_pose_stream(o.common, from, to, open_stream_input(o.common, ctx), ctx, nullptr);
+  // Values on the command line: a literal REP=NUMBERS, or bare numbers read with --from.
+  std::string joined;
+  for (const auto& v : o.values) {
+    if (!joined.empty()) joined += ',';
+    joined += v;
+  }
+  const size_t eq = joined.find('=');
+  if (eq != std::string::npos) {
+    from = resolve_representation(joined.substr(0, eq), o.common.degrees, "value");
+    joined = joined.substr(eq + 1);
+  }
+  StreamInput in;
+  in.source = io::string_source(joined + "\n");
+  in.name = "<args>";
+  in.from_arguments = true;
+  CommonOptions common = o.common;
+  common.columns.clear();
+  return run_pose_stream(common, from, to, std::move(in), ctx, nullptr);
+}
+
+}  // namespace
+
+Runner setup_convert(CLI::App& app) {
+  auto o = std::make_shared<ConvertOptions>();
+  add_representation_options(app, o->common, "quat", "quat");
+  add_input_options(app, o->common);
+  add_output_options(app, o->common);
+  add_check_options(app, o->common);
+  app.add_option("values", o->values,
+                 "One rotation: numbers (commas or spaces) read with --from, or REP=NUMBERS; "
+                 "without values, rows are read from --input or stdin")
+      ->type_name("VALUES");
+  app.footer(std::string(kRepresentationHelp) + "\n" + kConvertExamples);
+  return [o](Context& ctx) { return run(*o, ctx); };
+}
+
+}  // namespace rotkit::cli

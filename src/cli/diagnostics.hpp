@@ -1,0 +1,40 @@
+#pragma once
+/// Warnings and non-fatal errors of a run, printed one line each on stderr as
+/// `rotkit: warning: <input>:<line>: <what>` / `rotkit: error: ...`. The same warning repeated
+/// on many rows is printed for the first few rows and then summarized with a count at the end.
+#include <map>
+#include <string>
+#include <string_view>
+
+namespace rotkit::cli {
+
+class Diagnostics {
+ public:
+  /// capture: collect the text instead of writing to stderr (tests).
+  explicit Diagnostics(std::string* capture = nullptr) : capture_(capture) {}
+
+  void set_quiet(bool quiet) { quiet_ = quiet; }
+  /// A warning about one row; `kind` groups repeats (e.g. "quaternion normalized").
+  void warn(std::string_view located_what, std::string_view kind);
+  /// A warning printed once, unconditionally of kind.
+  void note(std::string_view what);
+  /// An error line ("rotkit: error: " + text); counts toward errors().
+  void error(std::string_view located_what);
+  /// Prints the summaries of repeated warnings.
+  void finish();
+  size_t errors() const { return errors_; }
+  size_t warnings() const { return warnings_; }
+
+  /// How many rows of one kind are printed before the rest is only counted.
+  static constexpr size_t kShown = 3;
+
+ private:
+  void emit(std::string_view line);
+
+  std::string* capture_;
+  bool quiet_ = false;
+  size_t errors_ = 0, warnings_ = 0;
+  std::map<std::string, size_t, std::less<>> counts_;
+};
+
+}  // namespace rotkit::cli

@@ -1,0 +1,57 @@
+#include "cli/literal.hpp"
+
+#include <fmt/format.h>
+
+#include "cli/common.hpp"
+#include "io/errors.hpp"
+#include "io/number.hpp"
+
+namespace rotkit::cli {
+
+bool parse_number_list(std::string_view text, std::vector<double>& out, std::string& bad) {
+  out.clear();
+  size_t i = 0;
+  while (i < text.size()) {
+    while (i < text.size() && (text[i] == ',' || text[i] == ' ' || text[i] == '\t'))
+      ++i;
+    if (i >= text.size()) break;
+    const size_t start = i;
+    while (i < text.size() && text[i] != ',' && text[i] != ' ' && text[i] != '\t')
+      ++i;
+    double x;
+    const std::string_view tok = text.substr(start, i - start);
+    if (!io::parse_double(tok, x)) {
+      bad = std::string(tok);
+      return false;
+    }
+    out.push_back(x);
+  }
+  return true;
+}
+
+RotationLiteral parse_rotation_literal(std::string_view text, const Representation& default_rep,
+                                       bool degrees, const std::string& what, Diagnostics& diag,
+                                       bool strict) {
+  RotationLiteral lit;
+  lit.rep = default_rep;
+  std::string_view numbers = text;
+  const size_t eq = text.find('=');
+  if (eq != std::string_view::npos) {
+    lit.rep = resolve_representation(std::string(text.substr(0, eq)), degrees, what);
+    numbers = text.substr(eq + 1);
+  }
+  std::vector<double> values;
+  std::string bad;
+  if (!parse_number_list(numbers, values, bad))
+    throw UsageError(fmt::format("{}: '{}' is not a number in '{}'", what, io::printable(bad),
+                                 io::printable(text, 80)));
+  const DecodeResult r = decode(lit.rep, values, lit.pose);
+  if (r.check != Check::ok) {
+    const std::string msg = fmt::format("{}: {}", what, describe(r, lit.rep));
+    if (is_error(r.check) || strict) throw UsageError(msg);
+    diag.warn(msg, msg);
+  }
+  return lit;
+}
+
+}  // namespace rotkit::cli

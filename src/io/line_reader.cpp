@@ -1,0 +1,129 @@
+#include "line_reader.hpp"
+
+#include <cerrno>
+#include <cstring>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "errors.hpp"
+
+namespace rotkit::io {
+
+namespace {
+
+class FdSource : public ByteSource {
+ public:
+  FdSource(int fd, std::string name, bool owned) : fd_(fd), name_(std::move(name)), owned_(owned) {}
+  ~FdSource() override {
+    if (owned_) ::close(fd_);
+  }
+  size_t read(char* buf, size_t n) override {
+    while (true) {
+      const ssize_t r = ::read(fd_, buf, n);
+      if (r >= 0) return static_cast<size_t>(r);
+      if (errno == EINTR) continue;
+      if (errno == EBADF) return 0;  // stdin closed at start: empty input
+      throw InputError(name_ + ": read error: " + std::strerror(errno));
+    }
+  }
+
+ private:
+  int fd_;
+  std::string name_;
+  bool owned_;
+};
+
+class StringSource : public ByteSource {
+ public:
+  explicit StringSource(std::string text) : text_(std::move(text)) {}
+  size_t read(char* buf, size_t n) override {
+    const size_t k = std::min(n, text_.size() - pos_);
+    std::memcpy(buf, text_.data() + pos_, k);
+    pos_ += k;
+    return k;
+  }
+
+ private:
+  std::string text_;
+  size_t pos_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<ByteSource> open_input(const std::string& path) {
+  if (path == "-") return std::make_unique<FdSource>(0, "<stdin>", false);
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw InputError(path + ": cannot open: " + std::strerror(errno));
+  struct stat st;
+  if (::fstat(fd, &st) == 0 && S_ISDIR(st.st_mode)) {
+    ::close(fd);
+    throw InputError(path + ": is a directory");
+  }
+  return std::make_unique<FdSource>(fd, path, true);
+}
+
+std::unique_ptr<ByteSource> string_source(std::string text) {
+  return std::make_unique<StringSource>(std::move(text));
+}
+
+LineReader::LineReader(std::unique_ptr<ByteSource> source, size_t block_size)
+    : source_(std::move(source)), buf_(block_size * 2), block_size_(block_size) {}
+
+bool LineReader::fill() {
+  if (eof_) return false;
+  if (begin_ > 0 && (end_ - begin_) < begin_) {
+    std::memmove(buf_.data(), buf_.data() + begin_, end_ - begin_);
+    end_ -= begin_;
+    begin_ = 0;
+  }
+  if (buf_.size() - end_ < block_size_) buf_.resize(std::max(buf_.size() * 2, end_ + block_size_));
+  const size_t n = source_->read(buf_.data() + end_, buf_.size() - end_);
+  if (n == 0) {
+    eof_ = true;
+    return false;
+  }
+  end_ += n;
+  return true;
+}
+
+bool LineReader::next(std::string_view& line) {
+  while (true) {
+    const char* start = buf_.data() + begin_;
+    const void* nl = std::memchr(start + scanned_, '\n', end_ - begin_ - scanned_);
+    if (nl != nullptr || (eof_ && end_ > begin_)) {
+      size_t len = nl ? static_cast<const char*>(nl) - start : end_ - begin_;
+      const size_t consumed = nl ? len + 1 : len;
+      if (len > 0 && start[len - 1] == '\r') --len;
+      line = std::string_view(start, len);
+      if (at_start_) {
+        at_start_ = false;
+        if (line.substr(0, 3) == "\xEF\xBB\xBF") line.remove_prefix(3);
+      }
+      begin_ += consumed;
+      scanned_ = 0;
+      ++line_number_;
+      return true;
+    }
+    if (eof_) return false;
+    scanned_ = end_ - begin_;  // offsets from begin_ survive the compaction in fill()
+    fill();  // at end of input, the loop runs once more to return a last unterminated line
+  }
+}
+
+std::string_view LineReader::peek() {
+  if (begin_ == end_) {
+    begin_ = end_ = 0;
+    scanned_ = 0;
+    fill();
+  }
+  return std::string_view(buf_.data() + begin_, end_ - begin_);
+}
+
+void LineReader::consume(size_t n) {
+  begin_ += n;
+  scanned_ = 0;
+}
+
+}  // namespace rotkit::io

@@ -1,0 +1,110 @@
+#pragma once
+/// Row input in every supported format, streaming: CSV (comma or semicolon), TSV, whitespace-
+/// separated text, JSON (an array of arrays or of objects) and JSON Lines. The format is detected
+/// from the content unless given. Leading non-numeric lines of text input are headers; later
+/// blank and '#' lines are comments; both pass through to the output.
+#include <deque>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "line_reader.hpp"
+
+namespace rotkit::io {
+
+enum class InputFormat { automatic, csv, semicolon, tsv, whitespace, json, jsonl };
+
+/// Parses an --input-format name: csv, semicolon (or scsv), tsv, ssv (or whitespace), json,
+/// jsonl; false for an unknown name.
+bool parse_input_format(std::string_view name, InputFormat& out);
+
+struct Record {
+  enum class Kind { header, comment, data };
+  Kind kind = Kind::data;
+  size_t line = 0;        ///< 1-based line where the record starts
+  std::string_view text;  ///< header / comment: the whole line; data: the whole row text
+  /// Data: the raw text of each field (text formats: between delimiters, untrimmed; JSON: the
+  /// value's JSON text, strings with their quotes). Valid until the next call to next().
+  std::vector<std::string_view> fields;
+};
+
+class RecordReader {
+ public:
+  /// header_lines < 0: detect (leading lines that do not start like a number are headers);
+  /// otherwise exactly that many leading lines are headers.
+  RecordReader(std::unique_ptr<ByteSource> source, std::string input_name,
+               InputFormat format = InputFormat::automatic, int header_lines = -1);
+
+  /// Next record; false at end of input. Throws ParseError for binary input, malformed JSON and
+  /// JSON object rows whose keys differ from the first row's.
+  bool next(Record& record);
+
+  const std::string& input_name() const { return name_; }
+  /// The detected (or given) format; automatic until the first data row was read.
+  InputFormat format() const { return format_; }
+  bool is_json() const { return format_ == InputFormat::json || format_ == InputFormat::jsonl; }
+  /// JSON rows are objects (fields are named by their keys).
+  bool json_objects() const { return json_objects_; }
+  /// The delimiter of text input (',' ';' '\t' or ' ' for whitespace).
+  char delimiter() const;
+  /// Field names: the keys of the first JSON object row, or the fields of the last header line
+  /// (a leading '#' and surrounding spaces removed, trailing empty names dropped). Known once the
+  /// first data row was read (headers are held back until then).
+  const std::vector<std::string>& field_names() const { return names_; }
+  /// Line number of the last header line (0: none) and its prefix ("#", "# " or "").
+  size_t names_line() const { return names_line_; }
+  const std::string& names_prefix() const { return names_prefix_; }
+
+  /// Splits a text line with this reader's delimiter (exposed for tests and the header rewrite).
+  void split(std::string_view line, std::vector<std::string_view>& fields) const;
+
+ private:
+  bool read_line(std::string_view& line);
+  bool next_json(Record& record);
+  bool next_json_document_element(std::string& element, size_t& start_line);
+  void parse_json_row(std::string_view text, size_t line, Record& record);
+  void detect_from(std::string_view first_data_line);
+  /// Throws ParseError and ends the input: after it, next() returns false.
+  [[noreturn]] void fail_document(std::string input, size_t line, std::string field,
+                                  const std::string& what);
+  void check_text(std::string_view line, size_t line_no) const;
+  bool looks_numeric(std::string_view line) const;
+
+  LineReader lines_;
+  std::string name_;
+  InputFormat format_;
+  int header_lines_;
+  bool started_ = false;
+  bool fatal_ = false;
+  bool json_objects_ = false;
+  bool json_done_ = false;  // JSON document: the closing ']' was read
+  bool json_doc_started_ = false;
+  bool json_arrays_seen_ = false;
+  int json_depth_ = 0;
+  bool json_in_string_ = false;
+  bool json_escape_ = false;
+  bool json_expect_element_ = false;
+  std::vector<bool> json_seen_;
+  std::vector<std::string> names_;
+  size_t names_line_ = 0;
+  std::string names_prefix_;
+
+  struct Held {
+    Record::Kind kind;
+    size_t line;
+    std::string text;
+  };
+  std::deque<Held> held_;   // header lines held back until the first data row
+  std::string held_text_;   // storage of the held record being returned
+  std::string first_data_;  // the first data line, copied while headers are returned
+  size_t first_data_line_ = 0;
+  bool first_data_pending_ = false;
+  std::string json_buf_;      // current JSON element / row text
+  std::string json_pending_;  // JSON document bytes after the current element
+  size_t json_pending_line_ = 1;
+  std::vector<std::string_view> scratch_;
+  std::vector<std::string_view> scratch_keys_;
+};
+
+}  // namespace rotkit::io
