@@ -1,0 +1,60 @@
+#include "mean.hpp"
+
+#include <cmath>
+
+#include <Eigen/Eigenvalues>
+
+#include "quaternion.hpp"
+
+namespace rotkit {
+
+namespace {
+
+/// Eigen decomposition of M / W (the scale keeps the entries of order one for any weights).
+Eigen::SelfAdjointEigenSolver<Mat4> solve(const Mat4& m, double total_weight) {
+  return Eigen::SelfAdjointEigenSolver<Mat4>(m / total_weight);
+}
+
+}  // namespace
+
+bool QuaternionMean::add(const Quat& q, double weight) {
+  if (!std::isfinite(weight) || weight < 0.0) return false;
+  if (!q.coeffs().allFinite()) return false;
+  const double norm = q.norm();
+  if (norm == 0.0) return false;
+  const Eigen::Vector4d v = q.coeffs() / norm;
+  m_.noalias() += weight * (v * v.transpose());
+  total_weight_ += weight;
+  ++count_;
+  return true;
+}
+
+std::optional<Quat> QuaternionMean::result() const {
+  if (count_ == 0 || !(total_weight_ > 0.0)) return std::nullopt;
+  const auto solver = solve(m_, total_weight_);
+  // Eigenvalues are sorted in increasing order: the last column belongs to the largest.
+  const Eigen::Vector4d v = solver.eigenvectors().col(3);
+  return canonical(Quat(v(3), v(0), v(1), v(2)).normalized());
+}
+
+std::optional<double> QuaternionMean::eigenvalue_ratio() const {
+  if (count_ == 0 || !(total_weight_ > 0.0)) return std::nullopt;
+  const auto solver = solve(m_, total_weight_);
+  const Eigen::Vector4d lambda = solver.eigenvalues();
+  return std::max(0.0, lambda(2)) / lambda(3);
+}
+
+bool PoseMean::add(const Pose& pose, double weight) {
+  if (!pose.translation.allFinite()) return false;
+  if (!rotation_.add(pose.rotation, weight)) return false;
+  weighted_translation_sum_ += weight * pose.translation;
+  return true;
+}
+
+std::optional<Pose> PoseMean::result() const {
+  const std::optional<Quat> q = rotation_.result();
+  if (!q) return std::nullopt;
+  return Pose{*q, weighted_translation_sum_ / rotation_.total_weight()};
+}
+
+}  // namespace rotkit

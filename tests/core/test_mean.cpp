@@ -1,0 +1,206 @@
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <numbers>
+#include <optional>
+#include <random>
+#include <vector>
+
+#include "core/mean.hpp"
+#include "core/quaternion.hpp"
+#include "core/rotvec.hpp"
+#include "core/slerp.hpp"
+
+namespace {
+
+using rotkit::angle_between;
+using rotkit::canonical;
+using rotkit::Pose;
+using rotkit::PoseMean;
+using rotkit::Quat;
+using rotkit::quat_from_rotvec;
+using rotkit::QuaternionMean;
+using rotkit::Vec3;
+
+Quat neg(const Quat& q) {
+  return Quat(-q.w(), -q.x(), -q.y(), -q.z());
+}
+
+double distance(const Quat& a, const Quat& b) {
+  return (a.coeffs() - b.coeffs()).cwiseAbs().maxCoeff();
+}
+
+Quat random_quat(std::mt19937& rng) {
+  std::normal_distribution<double> n(0.0, 1.0);
+  return Quat(n(rng), n(rng), n(rng), n(rng)).normalized();
+}
+
+Vec3 random_unit(std::mt19937& rng) {
+  std::normal_distribution<double> n(0.0, 1.0);
+  return Vec3(n(rng), n(rng), n(rng)).normalized();
+}
+
+bool is_canonical(const Quat& q) {
+  return distance(canonical(q), q) == 0.0;
+}
+
+}  // namespace
+
+TEST_CASE("mean of nothing is undefined", "[mean]") {
+  QuaternionMean mean;
+  CHECK(mean.count() == 0);
+  CHECK_FALSE(mean.result().has_value());
+  CHECK_FALSE(mean.eigenvalue_ratio().has_value());
+  CHECK(mean.add(Quat::Identity(), 0.0));
+  CHECK(mean.add(Quat(0.0, 1.0, 0.0, 0.0), 0.0));
+  CHECK(mean.count() == 2);
+  CHECK_FALSE(mean.result().has_value());
+  PoseMean poses;
+  CHECK_FALSE(poses.result().has_value());
+}
+
+TEST_CASE("mean rejects invalid samples", "[mean]") {
+  QuaternionMean mean;
+  CHECK_FALSE(mean.add(Quat::Identity(), -1.0));
+  CHECK_FALSE(mean.add(Quat::Identity(), NAN));
+  CHECK_FALSE(mean.add(Quat::Identity(), INFINITY));
+  CHECK_FALSE(mean.add(Quat(0.0, 0.0, 0.0, 0.0)));
+  CHECK_FALSE(mean.add(Quat(NAN, 0.0, 0.0, 1.0)));
+  CHECK(mean.count() == 0);
+  CHECK_FALSE(mean.result().has_value());
+  PoseMean poses;
+  CHECK_FALSE(poses.add(Pose{Quat::Identity(), Vec3(0.0, NAN, 0.0)}));
+  CHECK_FALSE(poses.add(Pose{}, -2.0));
+  CHECK(poses.count() == 0);
+}
+
+TEST_CASE("mean of one rotation is that rotation", "[mean]") {
+  std::mt19937 rng(1);
+  for (int k = 0; k < 50; ++k) {
+    const Quat q = random_quat(rng);
+    QuaternionMean mean;
+    CHECK(mean.add(q, 0.3));
+    const std::optional<Quat> m = mean.result();
+    REQUIRE(m.has_value());
+    CHECK(is_canonical(*m));
+    CHECK(distance(*m, canonical(q)) <= 1e-15);
+    CHECK(angle_between(*m, q) <= 1e-15);
+    CHECK(*mean.eigenvalue_ratio() <= 1e-15);
+    // A non-unit quaternion counts as its rotation.
+    QuaternionMean scaled;
+    scaled.add(Quat(3.0 * q.coeffs()));
+    CHECK(distance(*scaled.result(), *m) <= 1e-15);
+  }
+}
+
+TEST_CASE("mean does not depend on the signs of the samples", "[mean]") {
+  std::mt19937 rng(2);
+  for (int k = 0; k < 20; ++k) {
+    const Quat q = random_quat(rng);
+    QuaternionMean copies;
+    for (int i = 0; i < 5; ++i)
+      copies.add(i % 2 ? neg(q) : q);
+    CHECK(distance(*copies.result(), canonical(q)) <= 1e-15);
+
+    std::vector<Quat> samples;
+    for (int i = 0; i < 7; ++i)
+      samples.push_back(q * quat_from_rotvec(0.3 * random_unit(rng)));
+    QuaternionMean plain;
+    QuaternionMean flipped;
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      plain.add(samples[i]);
+      flipped.add(i % 3 ? samples[i] : neg(samples[i]));
+    }
+    CHECK(distance(*plain.result(), *flipped.result()) <= 1e-15);
+  }
+}
+
+TEST_CASE("mean of symmetric perturbations is the centre", "[mean]") {
+  std::mt19937 rng(3);
+  for (double size : {1e-12, 1e-8, 1e-3, 0.5, 1.5}) {
+    for (int k = 0; k < 10; ++k) {
+      const Quat q = random_quat(rng);
+      QuaternionMean mean;
+      for (int i = 0; i < 4; ++i) {
+        const Vec3 d = size * random_unit(rng);
+        const double w = 0.5 + i;
+        // Right and left perturbations, each with its mirror image of the same weight.
+        mean.add(q * quat_from_rotvec(d), w);
+        mean.add(q * quat_from_rotvec(-d), w);
+        mean.add(quat_from_rotvec(d) * q, 2.0 * w);
+        mean.add(neg(quat_from_rotvec(-d) * q), 2.0 * w);
+      }
+      const std::optional<Quat> m = mean.result();
+      REQUIRE(m.has_value());
+      CHECK(is_canonical(*m));
+      CHECK(angle_between(*m, q) <= 1e-14);
+    }
+  }
+}
+
+TEST_CASE("mean weights", "[mean]") {
+  std::mt19937 rng(4);
+  for (int k = 0; k < 20; ++k) {
+    const Quat a = random_quat(rng);
+    const double theta = 0.2 + 0.1 * k;  // rotation angle between the two, up to 2.1 rad
+    const Quat b = a * quat_from_rotvec(theta * random_unit(rng));
+    const double w1 = 1.0 + k % 3;
+    const double w2 = 0.5 + k % 4;
+    QuaternionMean mean;
+    mean.add(a, w1);
+    mean.add(b, w2);
+    // Two samples: the mean lies on the arc between them, at the angle alpha (along the unit
+    // sphere of quaternions, where the arc is theta / 2 long) maximizing
+    // w1 cos^2(alpha) + w2 cos^2(theta / 2 - alpha): tan(2 alpha) = w2 sin(theta) / (w1 + w2
+    // cos(theta)).
+    const double alpha = 0.5 * std::atan2(w2 * std::sin(theta), w1 + w2 * std::cos(theta));
+    const Quat expected = rotkit::slerp(a, b, alpha / (0.5 * theta));
+    CHECK(angle_between(*mean.result(), expected) <= 1e-14);
+    // Equal weights: the midpoint.
+    QuaternionMean equal;
+    equal.add(a, 2.0);
+    equal.add(b, 2.0);
+    CHECK(angle_between(*equal.result(), rotkit::slerp(a, b, 0.5)) <= 1e-14);
+    // Integer weights are repetitions; a common scale does not matter.
+    QuaternionMean repeated;
+    QuaternionMean scaled;
+    for (int i = 0; i < 3; ++i)
+      repeated.add(a);
+    repeated.add(b);
+    scaled.add(a, 3e-7);
+    scaled.add(b, 1e-7);
+    CHECK(angle_between(*repeated.result(), *scaled.result()) <= 1e-14);
+    // A zero weight is no sample.
+    QuaternionMean with_zero;
+    with_zero.add(a);
+    with_zero.add(b, 0.0);
+    CHECK(angle_between(*with_zero.result(), a) <= 1e-15);
+  }
+}
+
+TEST_CASE("mean of rotations a half turn apart is flagged as ambiguous", "[mean]") {
+  QuaternionMean mean;
+  mean.add(Quat::Identity());
+  mean.add(Quat(0.0, 0.0, 0.0, 1.0));  // pi about z
+  CHECK(*mean.eigenvalue_ratio() == Approx(1.0).margin(1e-15));
+  REQUIRE(mean.result().has_value());  // one of the minimizers, the arc between them
+  CHECK(mean.result()->x() == Approx(0.0).margin(1e-15));
+  CHECK(mean.result()->y() == Approx(0.0).margin(1e-15));
+}
+
+TEST_CASE("pose mean averages rotations and translations", "[mean]") {
+  std::mt19937 rng(5);
+  const Quat q = random_quat(rng);
+  const Vec3 d = 0.2 * random_unit(rng);
+  PoseMean mean;
+  CHECK(mean.add(Pose{q * quat_from_rotvec(d), Vec3(1.0, 2.0, 3.0)}, 1.0));
+  CHECK(mean.add(Pose{q * quat_from_rotvec(-d), Vec3(-3.0, 0.0, 7.0)}, 1.0));
+  CHECK(mean.add(Pose{neg(q), Vec3(5.0, 1.0, -1.0)}, 2.0));
+  const std::optional<Pose> m = mean.result();
+  REQUIRE(m.has_value());
+  CHECK(mean.count() == 3);
+  CHECK(angle_between(m->rotation, q) <= 1e-15);
+  const Vec3 expected =
+      (Vec3(1.0, 2.0, 3.0) + Vec3(-3.0, 0.0, 7.0) + 2.0 * Vec3(5.0, 1.0, -1.0)) / 4.0;
+  CHECK((m->translation - expected).norm() <= 1e-15);
+  CHECK(mean.rotation_mean().total_weight() == 4.0);
+}
