@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 
 #include "quaternion.hpp"
 
@@ -31,9 +32,17 @@ bool QuaternionMean::add(const Quat& q, double weight) {
 
 std::optional<Quat> QuaternionMean::result() const {
   if (count_ == 0 || !(total_weight_ > 0.0)) return std::nullopt;
+  const Mat4 m = m_ / total_weight_;
   const auto solver = solve(m_, total_weight_);
   // Eigenvalues are sorted in increasing order: the last column belongs to the largest.
-  const Eigen::Vector4d v = solver.eigenvectors().col(3);
+  Eigen::Vector4d v = solver.eigenvectors().col(3);
+  // One step of inverse iteration with the shift just above lambda_1 (relative 1e-9, far above
+  // rounding, so M - sigma I is regular): it multiplies the error in the direction of the other
+  // eigenvectors by 1e-9 / (lambda_1 - lambda_k) and brings the QR solver's few 1e-15 down to
+  // the 1e-16 of the data.
+  const double sigma = solver.eigenvalues()(3) * (1.0 + 1e-9);
+  const Eigen::Vector4d refined = (m - sigma * Mat4::Identity()).fullPivLu().solve(v);
+  if (refined.allFinite() && refined.norm() > 0.0) v = refined.normalized();
   return canonical(Quat(v(3), v(0), v(1), v(2)).normalized());
 }
 

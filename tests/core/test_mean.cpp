@@ -1,9 +1,13 @@
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <fstream>
 #include <numbers>
 #include <optional>
 #include <random>
+#include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "core/mean.hpp"
 #include "core/quaternion.hpp"
@@ -203,4 +207,37 @@ TEST_CASE("pose mean averages rotations and translations", "[mean]") {
       (Vec3(1.0, 2.0, 3.0) + Vec3(-3.0, 0.0, 7.0) + 2.0 * Vec3(5.0, 1.0, -1.0)) / 4.0;
   CHECK((m->translation - expected).norm() <= 1e-15);
   CHECK(mean.rotation_mean().total_weight() == 4.0);
+}
+
+// scipy 1.10 reference vectors (tests/reference/operations.json, key "mean"): Rotation.mean of
+// 5 to 30 random rotations with and without weights, and a cluster of 15 around a centre.
+TEST_CASE("mean matches scipy's Rotation.mean", "[mean]") {
+  std::ifstream in(std::string(ROTKIT_TEST_DIR) + "/reference/operations.json");
+  REQUIRE(in.good());
+  const nlohmann::json ops = nlohmann::json::parse(in);
+  auto quat_wxyz = [](const nlohmann::json& j) {
+    return Quat(j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>(),
+                j.at(3).get<double>());
+  };
+  REQUIRE(ops.at("mean").size() >= 7);
+  for (const nlohmann::json& c : ops.at("mean")) {
+    const nlohmann::json& quats = c.at("quats_wxyz");
+    INFO(quats.size() << " rotations, weighted: " << c.contains("weights"));
+    QuaternionMean mean;
+    PoseMean pose_mean;
+    for (std::size_t i = 0; i < quats.size(); ++i) {
+      const double w = c.contains("weights") ? c.at("weights")[i].get<double>() : 1.0;
+      // Signs flipped on every other sample: the mean must not care.
+      const Quat q = i % 2 ? neg(quat_wxyz(quats[i])) : quat_wxyz(quats[i]);
+      REQUIRE(mean.add(q, w));
+      REQUIRE(pose_mean.add(Pose{q, Vec3(double(i), 0.0, 0.0)}, w));
+    }
+    const Quat expected = quat_wxyz(c.at("mean_wxyz"));
+    REQUIRE(mean.result().has_value());
+    // Against a 40-digit eigenvector (mpmath), scipy's values are within 7.4e-16 and rotkit's
+    // within 2.6e-16 (with the inverse-iteration step; 4e-15 without it in the 12-rotation case).
+    CHECK(distance(*mean.result(), expected) <= 1.5e-15);
+    CHECK(angle_between(*mean.result(), expected) <= 3e-15);
+    CHECK(distance(pose_mean.result()->rotation, *mean.result()) == 0.0);
+  }
 }

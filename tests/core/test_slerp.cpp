@@ -1,10 +1,14 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <fstream>
 #include <numbers>
 #include <optional>
 #include <random>
+#include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "core/quaternion.hpp"
 #include "core/rotvec.hpp"
@@ -515,5 +519,54 @@ TEST_CASE("squad through two keyframes is slerp", "[slerp]") {
   for (double t = 1.0; t <= 3.0; t += 0.1) {
     CHECK(sign_free_distance(squad.at(t)->rotation, piecewise.at(t)->rotation) <= 1e-15);
     CHECK((squad.at(t)->translation - piecewise.at(t)->translation).norm() <= 1e-14);
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// scipy 1.10 reference vectors (tests/reference/operations.json, key "slerp"): Slerp over 2 to 6
+// keyframes, including two keys 1e-10 rad apart, keys given with either sign and 179 degrees.
+
+namespace {
+
+Quat quat_wxyz(const nlohmann::json& j) {
+  return Quat(j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>(),
+              j.at(3).get<double>());
+}
+
+nlohmann::json load_operations() {
+  std::ifstream in(std::string(ROTKIT_TEST_DIR) + "/reference/operations.json");
+  REQUIRE(in.good());
+  return nlohmann::json::parse(in);
+}
+
+}  // namespace
+
+TEST_CASE("slerp matches scipy's Slerp", "[slerp]") {
+  const nlohmann::json ops = load_operations();
+  REQUIRE(ops.at("slerp").size() >= 9);
+  for (const nlohmann::json& c : ops.at("slerp")) {
+    INFO(c.at("name").get<std::string>());
+    std::vector<Keyframe> keys;
+    const nlohmann::json& times = c.at("times");
+    for (std::size_t i = 0; i < times.size(); ++i) {
+      keys.push_back(Keyframe{times[i].get<double>(),
+                              Pose{quat_wxyz(c.at("key_quats_wxyz")[i]), Vec3::Zero()}});
+    }
+    const KeyframeInterpolator k = make(keys, InterpolationMethod::slerp);
+    const nlohmann::json& queries = c.at("query_times");
+    for (std::size_t j = 0; j < queries.size(); ++j) {
+      const double t = queries[j].get<double>();
+      INFO("t = " << t);
+      const Quat expected = quat_wxyz(c.at("results_wxyz")[j]);
+      const std::optional<Pose> p = k.at(t);
+      REQUIRE(p.has_value());
+      CHECK(distance(rotkit::canonical(p->rotation), expected) <= 1e-15);
+      CHECK(angle_between(p->rotation, expected) <= 2e-15);
+      if (keys.size() == 2) {
+        const double u = (t - keys[0].time_s) / (keys[1].time_s - keys[0].time_s);
+        const Quat direct = slerp(keys[0].pose.rotation, keys[1].pose.rotation, u);
+        CHECK(distance(rotkit::canonical(direct), expected) <= 1e-15);
+      }
+    }
   }
 }
