@@ -13,7 +13,8 @@
 
 namespace rotkit {
 
-/// One step from sample k to sample k+1, dt = t_{k+1} - t_k, Omega(w) = 1/2 [0, w]:
+/// One step from sample k to sample k+1, dt = t_{k+1} - t_k, Omega(w) = 1/2 [0, w]; every step
+/// ends with a normalization:
 /// - euler:    q+ = normalize(q + dt f(q, w_k)), f(q, w) = q (x) Omega(w) (world: Omega(w) (x) q).
 /// - midpoint: q_half = q + dt/2 f(q, w_k); q+ = normalize(q + dt f(q_half, w_half)).
 /// - rk4:      the classical Runge-Kutta scheme with stage rates w_k, w_half, w_half, w_{k+1};
@@ -26,8 +27,11 @@ namespace rotkit {
 ///             for Hamilton quaternions: the term is the second Magnus term (the coning correction,
 ///             theta = wbar dt + dt^2/12 w_k x w_{k+1} for a linearly varying rate; Bortz 1971),
 ///             whose sign flips between right (body) and left (world) multiplication.
-/// euler, midpoint and rk4 are global order 1, 2 and 4 (rk4 with cubic rate interpolation); exp and
-/// exp2 are order 2, exp2 removing the secular coning drift of exp.
+/// Global orders on sampled smooth rates: euler 1, midpoint 2, rk4 4 with cubic rate interpolation
+/// (2 with linear), exp 2, exp2 2. exp2 has an O(dt^5) local error when the rate is linear within
+/// the step, but the trapezoidal mean wbar treats the samples as a piecewise-linear rate, which
+/// limits it to order 2 (it then agrees with rk4 on linearly interpolated rates); on classical
+/// coning it halves the drift of exp. The small-angle branch of Exp is quat_from_rotvec's.
 enum class IntegrationMethod { euler, midpoint, rk4, exp, exp2 };
 
 /// How midpoint and rk4 get the rate w_half at t_half = (t_k + t_{k+1}) / 2 (the other methods use
@@ -52,7 +56,8 @@ struct IntegratorOptions {
 /// Streaming integrator with constant memory (the last four samples) and no heap allocation of its
 /// own. Push the samples in order, then call finish(); every call appends to `ready` (it does not
 /// clear it, so a caller that clears and reuses one vector allocates nothing per sample) the
-/// orientations that became final, in sample order, each orientation exactly once.
+/// orientations that became final, in sample order, each orientation exactly once: push() appends
+/// at most one, finish() at most one.
 /// Latency: the orientation of sample 0 is ready when sample 0 is pushed. With midpoint or rk4 and
 /// cubic interpolation, the step k -> k+1 needs sample k+2, so the orientation of sample k+1 is
 /// ready when sample k+2 is pushed (one sample of latency) or at finish(); with any other setting

@@ -1,7 +1,9 @@
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <cstdint>
+#include <cstddef>
 #include <functional>
+#include <numbers>
 #include <random>
 #include <vector>
 
@@ -43,7 +45,7 @@ Vec3 zx_omega_world(double t) {
 /// half-cone angle alpha at rate Omega, q(t) = Exp(Omega t z) (x) Exp(alpha x) (x) Exp(-Omega t z).
 /// Body rate: Omega [-sin(alpha) sin(Omega t), sin(alpha) cos(Omega t), cos(alpha) - 1].
 constexpr double kAlpha = 0.05;
-constexpr double kOmega = 2.0 * M_PI * 2.0;
+constexpr double kOmega = 2.0 * std::numbers::pi * 2.0;
 
 Quat coning_q(double t) {
   return quat_from_rotvec(Vec3(0, 0, kOmega * t)) * quat_from_rotvec(Vec3(kAlpha, 0, 0)) *
@@ -105,11 +107,14 @@ Errors errors(const Trajectory& q, const Rate& omega, const std::vector<double>&
   const std::vector<Quat> q_est = rotkit::integrate(t, w, o);
   REQUIRE(q_est.size() == t.size());
   Errors e;
+  double norm_error = 0.0;
   for (std::size_t k = 0; k < t.size(); ++k) {
+    norm_error = std::max(norm_error, std::abs(q_est[k].norm() - 1.0));
     const double err = angle_between(q_est[k], q(t[k]));
     e.max_rad = std::max(e.max_rad, err);
     e.final_rad = err;
   }
+  CHECK(norm_error < 1e-15);
   return e;
 }
 
@@ -226,9 +231,12 @@ TEST_CASE("kinematics: world-frame rates give the body-frame trajectory", "[kine
     const auto q_body = rotkit::integrate(t, w_body, o);
     o.world_frame = true;
     const auto q_world = rotkit::integrate(t, w_world, o);
-    for (std::size_t k = 0; k < t.size(); ++k) {
-      REQUIRE(angle_between(q_body[k], q_world[k]) < 2e-3);
-    }
+    const bool rk4_cubic =
+        c.method == IntegrationMethod::rk4 && c.interp == RateInterpolation::cubic;
+    double d = 0.0;
+    for (std::size_t k = 0; k < t.size(); ++k)
+      d = std::max(d, angle_between(q_body[k], q_world[k]));
+    CHECK(d < (rk4_cubic ? 1e-10 : 1e-4));
   }
 }
 
@@ -321,7 +329,7 @@ TEST_CASE("kinematics: one step of each scheme by hand", "[kinematics]") {
   auto add = [](const Quat& a, const Quat& b, double s) {
     return Quat(a.coeffs() + s * b.coeffs());
   };
-  auto qdot = [](const Quat& q, const Vec3& w) { return Quat(0.5 * (q * pure(w)).coeffs()); };
+  auto qdot = [](const Quat& q, const Vec3& v) { return Quat(0.5 * (q * pure(v)).coeffs()); };
   const Vec3 wm = 0.5 * (w0 + w1);  // with two samples the half-step rate is linear
 
   const Quat euler = add(q0, qdot(q0, w0), dt).normalized();
