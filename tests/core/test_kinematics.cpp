@@ -439,8 +439,12 @@ TEST_CASE("kinematics: streaming equals batch, with at most one sample of latenc
         integrator.push(t[k], w[k], ready);
         CHECK(ready.size() <= 1);
         all.insert(all.end(), ready.begin(), ready.end());
-        // After pushing sample k, the orientations of samples 0 .. k-1 are out.
-        CHECK(all.size() >= k);
+        // After pushing sample k, the orientations of samples 0 .. k-1 are out, and 0 .. k when
+        // no half-step rate is interpolated by the cubic.
+        const bool lookahead =
+            c.interp == RateInterpolation::cubic &&
+            (c.method == IntegrationMethod::midpoint || c.method == IntegrationMethod::rk4);
+        CHECK(all.size() == (lookahead && k > 0 ? k : k + 1));
         CHECK(integrator.count() == k + 1);
       }
       ready.clear();
