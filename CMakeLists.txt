@@ -28,6 +28,7 @@ if(ROTKIT_SANITIZE)
 endif()
 
 add_subdirectory(src)
+add_subdirectory(bench)
 
 if(ROTKIT_BUILD_TESTS)
   enable_testing()

@@ -1,0 +1,238 @@
+#!/usr/bin/env python3
+"""rotkit benchmark: rows/s of rotkit against a floor program and against pandas + scipy.
+
+  python3 bench/run.py [--build build] [--rows 1000000] [--repeat 5] [--jobs convert,...]
+
+Generates its inputs (in a temporary folder), then for each job runs the contenders
+alternately --repeat times and reports the median wall time as rows/s and MB/s, the ratio to
+the floor (bench/floor.cpp: same reader, number parser and writer, no rotation logic), the
+ratio to the Python script a user would write (pandas + scipy, when importable) and the peak
+RSS. Prints a Markdown table. Use Debian's /usr/bin/python3 for the pandas/scipy contender.
+"""
+import argparse
+import math
+import os
+import random
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+PY_CONVERT = r'''
+import sys, pandas as pd
+from scipy.spatial.transform import Rotation as R
+src, dst, kind = sys.argv[1:4]
+if kind == "jsonl":
+    df = pd.read_json(src, lines=True)
+else:
+    df = pd.read_csv(src)
+cols = list(df.columns)
+job = sys.argv[4]
+if job == "quat2euler":
+    q = df[cols[1:5]].to_numpy()
+    e = R.from_quat(q[:, [1, 2, 3, 0]]).as_euler("ZYX")
+    out = pd.DataFrame({cols[0]: df[cols[0]], "Z1": e[:, 0], "Y2": e[:, 1], "X3": e[:, 2]})
+elif job == "matrix2quat":
+    m = df[cols[1:10]].to_numpy().reshape(-1, 3, 3)
+    q = R.from_matrix(m).as_quat()
+    out = pd.DataFrame({cols[0]: df[cols[0]], "qw": q[:, 3], "qx": q[:, 0], "qy": q[:, 1], "qz": q[:, 2]})
+elif job == "euler2matrix":
+    e = df[cols[1:4]].to_numpy()
+    m = R.from_euler("ZYX", e, degrees=True).as_matrix().reshape(-1, 9)
+    out = pd.DataFrame(m, columns=[f"r{i}{j}" for i in (1, 2, 3) for j in (1, 2, 3)])
+    out.insert(0, cols[0], df[cols[0]])
+elif job == "quat2xyzw":
+    q = df[cols[1:5]].to_numpy()
+    out = pd.DataFrame({cols[0]: df[cols[0]], "qx": q[:, 1], "qy": q[:, 2], "qz": q[:, 3], "qw": q[:, 0]})
+if kind == "jsonl":
+    out.to_json(dst, orient="records", lines=True)
+else:
+    out.to_csv(dst, index=False)
+'''
+
+
+def write_inputs(d, rows, rng):
+    t0 = 1_700_000_000_000_000_000
+    paths = {}
+
+    def rand_quat():
+        q = [rng.gauss(0, 1) for _ in range(4)]
+        n = math.sqrt(sum(c * c for c in q))
+        q = [c / n for c in q]
+        return q if q[0] >= 0 else [-c for c in q]
+
+    def mat(q):
+        w, x, y, z = q
+        return [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y),
+                2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),
+                2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]
+
+    specs = {
+        "quat.csv": ("t,qw,qx,qy,qz", lambda: rand_quat()),
+        "matrix.csv": ("t," + ",".join(f"r{i}{j}" for i in (1, 2, 3) for j in (1, 2, 3)),
+                       lambda: mat(rand_quat())),
+        "euler.csv": ("t,yaw,pitch,roll", lambda: [rng.uniform(-180, 180), rng.uniform(-90, 90),
+                                                   rng.uniform(-180, 180)]),
+    }
+    for name, (header, gen) in specs.items():
+        p = os.path.join(d, name)
+        with open(p, "w") as f:
+            f.write(header + "\n")
+            for k in range(rows):
+                f.write(f"{t0 + k * 5_000_000}," + ",".join(repr(v) for v in gen()) + "\n")
+        paths[name] = p
+    p = os.path.join(d, "quat.jsonl")
+    with open(paths["quat.csv"]) as src, open(p, "w") as f:
+        next(src)
+        for line in src:
+            t, w, x, y, z = line.strip().split(",")
+            f.write(f'{{"t":{t},"qw":{w},"qx":{x},"qy":{y},"qz":{z}}}\n')
+    paths["quat.jsonl"] = p
+    # A gyro log, 200 Hz, smooth rates.
+    p = os.path.join(d, "gyro.csv")
+    with open(p, "w") as f:
+        f.write("t,wx,wy,wz\n")
+        for k in range(rows):
+            t = k / 200.0
+            f.write(f"{t0 + k * 5_000_000},{0.5 * math.sin(t)!r},{0.3 * math.cos(0.7 * t)!r},"
+                    f"{0.2 + 0.1 * math.sin(1.3 * t)!r}\n")
+    paths["gyro.csv"] = p
+    # Keyframes (every 10th row of the trajectory) and query times for slerp.
+    p = os.path.join(d, "keys.csv")
+    with open(paths["quat.csv"]) as src, open(p, "w") as f:
+        next(src)
+        for k, line in enumerate(src):
+            if k % 10 == 0:
+                t, w, x, y, z = line.strip().split(",")
+                f.write(f"{int(t) / 1e9!r},{w},{x},{y},{z}\n")
+    paths["keys.csv"] = p
+    p = os.path.join(d, "times.txt")
+    with open(p, "w") as f:
+        span = (rows - 10) * 0.005
+        for k in range(rows):
+            f.write(f"{t0 / 1e9 + k * span / rows!r}\n")
+    paths["times.txt"] = p
+    return paths
+
+
+def run_once(argv, stdin_path, stdout_path):
+    with open(stdin_path, "rb") as fin, open(stdout_path, "wb") as fout:
+        start = time.perf_counter()
+        proc = subprocess.Popen(argv, stdin=fin, stdout=fout, stderr=subprocess.PIPE)
+        _, status, usage = os.wait4(proc.pid, 0)
+        elapsed = time.perf_counter() - start
+        err = proc.stderr.read().decode(errors="replace")
+        proc.stderr.close()
+    if status != 0:
+        raise RuntimeError(f"{' '.join(argv)} failed ({status}): {err[:300]}")
+    return elapsed, usage.ru_maxrss / 1024.0  # MiB
+
+
+def has_subcommand(rotkit, name):
+    return subprocess.run([rotkit, "help", name], stdout=subprocess.DEVNULL,
+                          stderr=subprocess.DEVNULL).returncode == 0
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    ap.add_argument("--build", default="build")
+    ap.add_argument("--rows", type=int, default=1_000_000)
+    ap.add_argument("--repeat", type=int, default=5)
+    ap.add_argument("--jobs", default="")
+    ap.add_argument("--no-python", action="store_true")
+    args = ap.parse_args()
+    rotkit = os.path.abspath(os.path.join(args.build, "src", "rotkit"))
+    floor = os.path.abspath(os.path.join(args.build, "bench", "rotkit_floor"))
+    python = "/usr/bin/python3" if os.path.exists("/usr/bin/python3") else sys.executable
+    have_py = not args.no_python and subprocess.run(
+        [python, "-c", "import pandas, scipy"], capture_output=True).returncode == 0
+    tmp = tempfile.mkdtemp(prefix="rotkit-bench-")
+    try:
+        rng = random.Random(5)
+        print(f"generating {args.rows} rows in {tmp} ...", file=sys.stderr)
+        p = write_inputs(tmp, args.rows, rng)
+        py_script = os.path.join(tmp, "convert.py")
+        with open(py_script, "w") as f:
+            f.write(PY_CONVERT)
+        out = os.path.join(tmp, "out")
+        # job: (label, input, rotkit argv, floor IN OUT, python job or None, required subcommand)
+        jobs = [
+            ("convert quat→euler:ZYX (CSV)", "quat.csv", ["convert", "--to", "euler:ZYX"], (4, 3), ("csv", "quat2euler"), "convert"),
+            ("convert quat→euler:ZYX (JSONL)", "quat.jsonl", ["convert", "--to", "euler:ZYX"], (4, 3), ("jsonl", "quat2euler"), "convert"),
+            ("convert matrix→quat (CSV)", "matrix.csv", ["convert", "--from", "matrix"], (9, 4), ("csv", "matrix2quat"), "convert"),
+            ("convert euler:ZYX:deg→matrix (CSV)", "euler.csv", ["convert", "--from", "euler:ZYX:deg", "--to", "matrix"], (3, 9), ("csv", "euler2matrix"), "convert"),
+            ("convert quat→quat:xyzw (CSV)", "quat.csv", ["convert", "--to", "quat:xyzw"], (4, 4), ("csv", "quat2xyzw"), "convert"),
+            ("convert quat→euler:ZYX (CSV, 1 thread)", "quat.csv", ["convert", "--to", "euler:ZYX", "--threads", "1"], (4, 3), None, "convert"),
+            ("compose --left (CSV)", "quat.csv", ["compose", "--left", "euler:ZYX:deg=10,20,30"], (4, 4), None, "compose"),
+            ("slerp --keyframes at times", "times.txt", ["slerp", "--keyframes", p["keys.csv"], "--at", "-"], (1, 5), None, "slerp"),
+            ("integrate --method rk4 (CSV)", "gyro.csv", ["integrate", "--time-unit", "ns", "--method", "rk4"], (3, 4), None, "integrate"),
+            ("integrate --method exp (CSV)", "gyro.csv", ["integrate", "--time-unit", "ns", "--method", "exp"], (3, 4), None, "integrate"),
+        ]
+        if args.jobs:
+            keep = args.jobs.split(",")
+            jobs = [j for j in jobs if any(k in j[0] for k in keep)]
+        rows_out = []
+        for label, inp, argv, (n_in, n_out), py, sub in jobs:
+            if not has_subcommand(rotkit, sub):
+                print(f"skip {label}: no subcommand {sub}", file=sys.stderr)
+                continue
+            path = p[inp]
+            size_mb = os.path.getsize(path) / 1e6
+            contenders = {"rotkit": [rotkit] + argv, "floor": [floor, str(n_in), str(n_out)]}
+            if py and have_py:
+                contenders["python"] = None
+            times = {k: [] for k in contenders}
+            rss = {k: 0.0 for k in contenders}
+            try:
+                for _ in range(args.repeat):
+                    for name, cmd in contenders.items():
+                        if name == "python":
+                            ext = py[0]
+                            dst = out + "." + ext
+                            start = time.perf_counter()
+                            pr = subprocess.run([python, py_script, path, dst, ext, py[1]],
+                                                capture_output=True)
+                            if pr.returncode != 0:
+                                raise RuntimeError(pr.stderr.decode()[:300])
+                            times[name].append(time.perf_counter() - start)
+                        else:
+                            t, m = run_once(cmd, path, out)
+                            times[name].append(t)
+                            rss[name] = max(rss[name], m)
+            except RuntimeError as e:
+                print(f"skip {label}: {e}", file=sys.stderr)
+                continue
+            med = {k: statistics.median(v) for k, v in times.items()}
+            rows_out.append((label, args.rows / med["rotkit"], size_mb / med["rotkit"],
+                             med["floor"] / med["rotkit"],
+                             (med["python"] / med["rotkit"]) if "python" in med else None,
+                             rss["rotkit"]))
+            print(f"done {label}", file=sys.stderr)
+        # Start-up: one conversion from command-line values vs the floor on empty input.
+        empty = os.path.join(tmp, "empty")
+        open(empty, "w").close()
+        starts = {"rotkit": [], "floor": []}
+        for _ in range(100):
+            t, _ = run_once([rotkit, "convert", "--from", "euler:ZYX:deg", "90", "0", "0"], empty, out)
+            starts["rotkit"].append(t)
+            t, _ = run_once([floor, "4", "4"], empty, out)
+            starts["floor"].append(t)
+        s_rot = statistics.median(starts["rotkit"]) * 1e3
+        s_floor = statistics.median(starts["floor"]) * 1e3
+        print(f"\nrotkit benchmark, {time.strftime('%Y-%m-%d')}, {os.cpu_count()} cores, "
+              f"{args.rows} rows, median of {args.repeat} runs\n")
+        print("| job | rows/s | MB/s | vs floor | vs pandas+scipy | peak RSS |")
+        print("| --- | ---: | ---: | ---: | ---: | ---: |")
+        for label, rps, mbs, vf, vp, m in rows_out:
+            vps = f"{vp:.1f}×" if vp else "–"
+            print(f"| {label} | {rps / 1e6:.2f} M | {mbs:.0f} | {vf:.0%} | {vps} | {m:.1f} MiB |")
+        print(f"\nStart-up (one conversion from arguments): {s_rot:.2f} ms; floor on empty input: "
+              f"{s_floor:.2f} ms; ratio {s_rot / s_floor:.2f}.")
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    main()
