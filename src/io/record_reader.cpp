@@ -38,6 +38,31 @@ bool line_is_text(std::string_view s) {
   return true;
 }
 
+// The JSON number grammar: -?(0|[1-9][0-9]*)(.[0-9]+)?([eE][+-]?[0-9]+)?
+bool is_json_number(std::string_view s) {
+  size_t i = 0;
+  const auto digits = [&] {
+    const size_t start = i;
+    while (i < s.size() && s[i] >= '0' && s[i] <= '9') ++i;
+    return i > start;
+  };
+  if (i < s.size() && s[i] == '-') ++i;
+  if (i < s.size() && s[i] == '0')
+    ++i;
+  else if (!digits())
+    return false;
+  if (i < s.size() && s[i] == '.') {
+    ++i;
+    if (!digits()) return false;
+  }
+  if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
+    ++i;
+    if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
+    if (!digits()) return false;
+  }
+  return i == s.size();
+}
+
 // End of the JSON string starting at text[pos] == '"' (index one past the closing quote).
 size_t scan_json_string(std::string_view text, size_t pos) {
   for (size_t i = pos + 1; i < text.size(); ++i) {
@@ -460,7 +485,7 @@ void RecordReader::parse_json_row(std::string_view text, size_t line, Record& re
              text[i] != '}')
         ++i;
       const std::string_view v = text.substr(start, i - start);
-      if (v != "true" && v != "false" && v != "null" && !nlohmann::json::accept(v))
+      if (v != "true" && v != "false" && v != "null" && !is_json_number(v))
         fail("invalid JSON value '" + printable(v) + "'");
     }
     return text.substr(start, i - start);
