@@ -1,0 +1,258 @@
+// Properties of the representation layer over every representation and modifier: round trips
+// at identity, near identity, random rotations, pi, near pi and gimbal lock; canonical outputs;
+// the source text's two world->camera Euler matrices reproduced with :passive; parse errors.
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <catch2/catch.hpp>
+
+#include "core/matrix.hpp"
+#include "core/quaternion.hpp"
+#include "core/representation.hpp"
+#include "core/rotvec.hpp"
+
+using namespace rotkit;
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+Representation rep(const std::string& s) {
+  const auto p = parse_representation(s);
+  INFO(s << ": " << p.error);
+  REQUIRE(p.rep);
+  return *p.rep;
+}
+
+// The fixtures every property runs over.
+std::vector<std::pair<std::string, Quat>> fixtures() {
+  std::vector<std::pair<std::string, Quat>> f;
+  const Vec3 oblique = Vec3(1, -2, 3).normalized();
+  f.emplace_back("identity", Quat::Identity());
+  for (double a : {1e-9, 1e-12, 1e-6})
+    f.emplace_back("small " + std::to_string(a), quat_from_rotvec(a * oblique));
+  f.emplace_back("pi about x", Quat(0, 1, 0, 0));
+  f.emplace_back("pi about y", Quat(0, 0, 1, 0));
+  f.emplace_back("pi about z", Quat(0, 0, 0, 1));
+  f.emplace_back("pi oblique", quat_from_axis_angle(oblique, kPi));
+  f.emplace_back("pi - 1e-9 oblique", quat_from_axis_angle(oblique, kPi - 1e-9));
+  f.emplace_back("pi/2 about y", quat_from_axis_angle(Vec3::UnitY(), kPi / 2));
+  // Gimbal lock for every Tait-Bryan and proper sequence.
+  for (const auto& seq : all_euler_sequences()) {
+    const double mid = seq.proper() ? 0.0 : kPi / 2;
+    f.emplace_back("lock " + seq.name(), quat_from_euler(seq, Vec3(0.3, mid, -0.4)));
+    f.emplace_back("lock2 " + seq.name(),
+                   quat_from_euler(seq, Vec3(-1.1, seq.proper() ? kPi : -kPi / 2, 0.7)));
+    f.emplace_back("near lock " + seq.name(), quat_from_euler(seq, Vec3(0.3, mid + 1e-9, -0.4)));
+  }
+  std::mt19937_64 rng(42);
+  std::normal_distribution<double> n(0, 1);
+  for (int i = 0; i < 40; ++i) {
+    Quat q(n(rng), n(rng), n(rng), n(rng));
+    q.normalize();
+    f.emplace_back("random " + std::to_string(i), q);
+  }
+  return f;
+}
+
+std::vector<std::string> all_spellings() {
+  std::vector<std::string> s = {"quat",          "quat:xyzw",  "quat:jpl",       "quat:jpl:wxyz",
+                                "matrix",        "matrix:col", "transform",      "transform:3x4",
+                                "transform:col", "pose",       "pose:xyzw",      "rotvec",
+                                "rotvec:deg",    "axis-angle", "axis-angle:deg", "mrp",
+                                "quat:passive",  "matrix:inv", "rotvec:passive"};
+  for (const auto& seq : all_euler_sequences()) {
+    s.push_back("euler:" + seq.name());
+    s.push_back("euler:" + seq.name() + ":deg");
+    s.push_back("euler:" + seq.name() + ":passive");
+  }
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("every representation round-trips every fixture below 1e-14 rad", "[representation]") {
+  const auto fx = fixtures();
+  double worst = 0;
+  for (const auto& name : all_spellings()) {
+    const Representation r = rep(name);
+    for (const auto& [label, q] : fx) {
+      Pose p;
+      p.rotation = q;
+      p.translation = Vec3(1.5, -2, 0.25);
+      double buf[16];
+      const EncodeResult e = encode(r, p, buf);
+      Pose back;
+      const DecodeResult d = decode(r, std::span<const double>(buf, e.count), back);
+      INFO(name << " / " << label);
+      REQUIRE(d.check == Check::ok);
+      const double err = angle_between(q, back.rotation);
+      worst = std::max(worst, err);
+      CHECK(err < 1e-14);
+      if (r.has_translation()) CHECK((back.translation - p.translation).norm() < 1e-14);
+    }
+  }
+  CHECK(worst < 1e-14);
+}
+
+TEST_CASE("outputs are canonical", "[representation]") {
+  for (const auto& [label, q] : fixtures()) {
+    INFO(label);
+    Pose p;
+    p.rotation = Quat(-q.w(), -q.x(), -q.y(), -q.z());  // the sign must not matter
+    double b[16];
+    encode(rep("quat"), p, b);
+    CHECK(b[0] >= 0);
+    if (b[0] == 0) {
+      const double first = b[1] != 0 ? b[1] : (b[2] != 0 ? b[2] : b[3]);
+      CHECK(first > 0);
+    }
+    encode(rep("quat:jpl:wxyz"), p, b);
+    CHECK(b[0] >= 0);
+    encode(rep("rotvec"), p, b);
+    CHECK(Vec3(b[0], b[1], b[2]).norm() <= kPi * (1 + 4e-16));
+    encode(rep("axis-angle"), p, b);
+    CHECK(b[3] >= 0);
+    CHECK(b[3] <= kPi * (1 + 4e-16));
+    CHECK(Vec3(b[0], b[1], b[2]).norm() == Approx(1.0).epsilon(1e-15));
+    encode(rep("mrp"), p, b);
+    CHECK(Vec3(b[0], b[1], b[2]).norm() <= 1 + 1e-15);
+    for (const auto& seq : all_euler_sequences()) {
+      Representation e = rep("euler:" + seq.name());
+      encode(e, p, b);
+      CHECK(std::abs(b[0]) <= kPi);
+      CHECK(std::abs(b[2]) <= kPi);
+      if (seq.proper()) {
+        CHECK(b[1] >= 0);
+        CHECK(b[1] <= kPi);
+      } else {
+        CHECK(std::abs(b[1]) <= kPi / 2);
+      }
+    }
+  }
+}
+
+TEST_CASE("gimbal lock sets the third angle to 0 and is flagged", "[representation]") {
+  for (const auto& seq : all_euler_sequences()) {
+    INFO(seq.name());
+    const double mid = seq.proper() ? 0.0 : kPi / 2;
+    const Quat q = quat_from_euler(seq, Vec3(0.3, mid, -0.4));
+    const EulerAngles e = euler_from_quat(seq, q);
+    CHECK(e.gimbal_lock);
+    CHECK(e.angles_rad[2] == 0.0);
+    CHECK(angle_between(quat_from_euler(seq, e.angles_rad), q) < 1e-14);
+    // 1e-9 rad away from the lock is not a lock, and is exact.
+    const Quat near = quat_from_euler(seq, Vec3(0.3, mid + 1e-9, -0.4));
+    const EulerAngles en = euler_from_quat(seq, near);
+    CHECK_FALSE(en.gimbal_lock);
+    CHECK(angle_between(quat_from_euler(seq, en.angles_rad), near) < 1e-14);
+  }
+}
+
+TEST_CASE("the source text's world->camera Euler matrices are euler:...:passive",
+          "[representation]") {
+  // The tutorial's matrices are passive (world->camera) matrices of intrinsic sequences, the
+  // transposes of the active ones; written out entry by entry here as printed there.
+  const double a = 0.3, b = -1.1, c = 2.4;
+  const double ca = std::cos(a), sa = std::sin(a), cb = std::cos(b), sb = std::sin(b),
+               cc = std::cos(c), sc = std::sin(c);
+  Mat3 xyz;  // R(a, b, c) for the sequence X, Y, Z
+  xyz << cb * cc, ca * sc + sa * sb * cc, sa * sc - ca * sb * cc,  //
+      -cb * sc, ca * cc - sa * sb * sc, sa * cc + ca * sb * sc,    //
+      sb, -sa * cb, ca * cb;
+  Mat3 zxz;  // R(a, b, c) for the sequence Z, X, Z (the text's "zxx" is a typo for zxz)
+  zxz << ca * cc - sa * cb * sc, sa * cc + ca * cb * sc, sb * sc,  //
+      -ca * sc - sa * cb * cc, -sa * sc + ca * cb * cc, sb * cc,   //
+      sa * sb, -ca * sb, cb;
+  for (const auto& [name, want] :
+       {std::pair{"euler:XYZ:passive", xyz}, {"euler:ZXZ:passive", zxz}}) {
+    INFO(name);
+    Pose p;
+    const double v[3] = {a, b, c};
+    REQUIRE(decode(rep(name), v, p).check == Check::ok);
+    double m[9];
+    encode(rep("matrix"), p, m);
+    for (int i = 0; i < 9; ++i)
+      CHECK(m[i] == Approx(want(i / 3, i % 3)).margin(1e-15));
+    // And the active reading is the transpose.
+    Pose active;
+    REQUIRE(decode(rep(std::string(name).substr(0, 9)), v, active).check == Check::ok);
+    CHECK((matrix_from_quat(active.rotation) - want.transpose()).cwiseAbs().maxCoeff() < 1e-15);
+  }
+}
+
+TEST_CASE("the quaternion of a matrix is not its conjugate (source text trap)",
+          "[representation]") {
+  // 90 degrees about z: R maps x to y. Its quaternion is (cos 45, 0, 0, +sin 45).
+  Mat3 R;
+  R << 0, -1, 0, 1, 0, 0, 0, 0, 1;
+  const Quat q = quat_from_matrix(R);
+  CHECK(q.w() == Approx(std::sqrt(0.5)));
+  CHECK(q.z() == Approx(std::sqrt(0.5)));
+  CHECK((matrix_from_quat(q) - R).cwiseAbs().maxCoeff() < 1e-15);
+  // 180 degrees, where the text's formula divides by q0 = 0.
+  Mat3 Rpi;
+  Rpi << -1, 0, 0, 0, 1, 0, 0, 0, -1;
+  const Quat qpi = quat_from_matrix(Rpi);
+  CHECK(std::abs(qpi.y()) == Approx(1.0));
+  CHECK((matrix_from_quat(qpi) - Rpi).cwiseAbs().maxCoeff() < 1e-15);
+}
+
+TEST_CASE("the inverse is the conjugate: q^-1 q = 1 (not q*/|q|)", "[representation]") {
+  Pose p;
+  const double v[4] = {2, 0, 0, 2};  // |q| = 2*sqrt(2): normalized with a warning
+  const DecodeResult d = decode(rep("quat"), v, p);
+  CHECK(d.check == Check::quat_normalized);
+  CHECK(d.detail == Approx(std::sqrt(8.0)));
+  const Pose inv = inverse(p);
+  CHECK(angle_between(inv.rotation * p.rotation, Quat::Identity()) < 1e-15);
+}
+
+TEST_CASE("input validation", "[representation]") {
+  Pose p;
+  const double zero[4] = {0, 0, 0, 0};
+  CHECK(decode(rep("quat"), zero, p).check == Check::zero_quaternion);
+  const double nan[4] = {NAN, 0, 0, 1};
+  CHECK(decode(rep("quat"), nan, p).check == Check::not_finite);
+  const double slightly[4] = {1 + 1e-7, 0, 0, 0};
+  CHECK(decode(rep("quat"), slightly, p).check == Check::ok);
+  const double reflection[9] = {1, 0, 0, 0, 1, 0, 0, 0, -1};
+  CHECK(decode(rep("matrix"), reflection, p).check == Check::not_rotation);
+  const double skewed[9] = {1, 0.01, 0, 0, 1, 0, 0, 0, 1};
+  CHECK(decode(rep("matrix"), skewed, p).check == Check::matrix_projected);
+  CHECK(orthonormality_error(matrix_from_quat(p.rotation)) < 1e-15);
+  const double bottom[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 1, 1};
+  CHECK(decode(rep("transform"), bottom, p).check == Check::bad_bottom_row);
+  const double zero_axis[4] = {0, 0, 0, 1};
+  CHECK(decode(rep("axis-angle"), zero_axis, p).check == Check::zero_axis);
+  const double three[3] = {1, 2, 3};
+  CHECK(decode(rep("quat"), three, p).check == Check::wrong_count);
+  const double t12[12] = {1, 0, 0, 5, 0, 1, 0, 6, 0, 0, 1, 7};
+  REQUIRE(decode(rep("transform"), t12, p).check == Check::ok);
+  CHECK(p.translation == Vec3(5, 6, 7));
+}
+
+TEST_CASE("representation names: spellings, errors and suggestions", "[representation]") {
+  CHECK(to_string(rep("euler:ZYX:deg")) == "euler:ZYX:deg");
+  CHECK(to_string(rep("euler:rzyx")) == "euler:ZYX");
+  CHECK(to_string(rep("euler:sxyz")) == "euler:xyz");
+  CHECK(to_string(rep("quat:jpl")) == "quat:jpl");
+  CHECK(rep("quat:jpl").scalar_last);
+  CHECK_FALSE(rep("quat:jpl:wxyz").scalar_last);
+  CHECK(rep("matrix:inv").passive);
+  CHECK(number_count(rep("transform:3x4")) == 12);
+  const auto bad = parse_representation("qaut:xyzw");
+  CHECK_FALSE(bad.rep);
+  CHECK(bad.error.find("did you mean quat:xyzw?") != std::string::npos);
+  CHECK(parse_representation("euler").error.find("axis sequence") != std::string::npos);
+  CHECK_FALSE(parse_representation("euler:ZZY").rep);
+  CHECK_FALSE(parse_representation("euler:ZyX").rep);
+  CHECK(parse_representation("matrix:xyzw").error.find("does not apply to matrix") !=
+        std::string::npos);
+  CHECK(field_names(rep("euler:ZYX")) == std::vector<std::string>{"Z1", "Y2", "X3"});
+  CHECK(field_names(rep("pose:xyzw")) ==
+        std::vector<std::string>{"tx", "ty", "tz", "qx", "qy", "qz", "qw"});
+}
