@@ -118,6 +118,14 @@ std::string_view LineReader::peek() {
     scanned_ = 0;
     fill();
   }
+  if (at_start_) {  // the BOM, as in next(), even when the first bytes come one at a time
+    while (end_ - begin_ < 3 && fill()) {
+    }
+    at_start_ = false;
+    if (std::string_view(buf_.data() + begin_, end_ - begin_).substr(0, 3) == "\xEF\xBB\xBF")
+      begin_ += 3;
+    if (begin_ == end_) return peek();
+  }
   return std::string_view(buf_.data() + begin_, end_ - begin_);
 }
 

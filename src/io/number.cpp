@@ -1,7 +1,9 @@
 #include "number.hpp"
 
 #include <charconv>
+#include <cstdlib>
 #include <iterator>
+#include <string>
 
 namespace rotkit::io {
 
@@ -18,17 +20,31 @@ bool parse_double(std::string_view text, double& out) {
   const char* end = text.data() + text.size();
   const auto [ptr, ec] = std::from_chars(text.data(), end, out);
   if (ptr != end) return false;
-  // Out of range (1e400): from_chars reports it; the value is not representable, so it is an
-  // error rather than a silent infinity or zero.
-  return ec == std::errc();
+  if (ec == std::errc()) return true;
+  // Out of range. Too large (1e400) is not representable: an error rather than a silent
+  // infinity. Too small (1e-400) reads as zero, as strtod reads it (the rare path uses strtod
+  // to tell the two apart; rotkit never changes the C locale).
+  const std::string copy(text);
+  const double v = std::strtod(copy.c_str(), nullptr);
+  if (v != 0.0) return false;
+  out = v;
+  return true;
 }
 
 void append_number(fmt::memory_buffer& out, double x, int precision) {
   x += 0.0;  // -0 -> +0
-  if (precision < 0)
+  if (precision < 0) {
     fmt::format_to(std::back_inserter(out), "{}", x);
-  else
-    fmt::format_to(std::back_inserter(out), "{:.{}f}", x, precision);
+    return;
+  }
+  const size_t start = out.size();
+  fmt::format_to(std::back_inserter(out), "{:.{}f}", x, precision);
+  // A small negative value rounds to "-0.000": print it as "0.000", as -0 prints as 0.
+  if (out[start] != '-') return;
+  for (size_t i = start + 1; i < out.size(); ++i)
+    if (out[i] != '0' && out[i] != '.') return;
+  std::copy(out.begin() + start + 1, out.end(), out.begin() + start);
+  out.resize(out.size() - 1);
 }
 
 }  // namespace rotkit::io

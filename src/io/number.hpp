@@ -9,7 +9,8 @@ namespace rotkit::io {
 
 /// Parses the whole of `text` (surrounding spaces and tabs ignored; a leading '+' allowed) as a
 /// double. Accepts what strtod accepts in the C locale except hex floats; "nan", "inf" parse (the
-/// core rejects them). Returns false when the text is not exactly one number.
+/// core rejects them). A value too large for a double (1e400) is rejected; one too small (1e-400)
+/// reads as 0. Returns false when the text is not exactly one number.
 bool parse_double(std::string_view text, double& out);
 
 /// Appends x to out: shortest round-trip text when precision < 0, else fixed with `precision`

@@ -1,5 +1,6 @@
 #include "record_reader.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cstring>
 
@@ -43,7 +44,8 @@ bool is_json_number(std::string_view s) {
   size_t i = 0;
   const auto digits = [&] {
     const size_t start = i;
-    while (i < s.size() && s[i] >= '0' && s[i] <= '9') ++i;
+    while (i < s.size() && s[i] >= '0' && s[i] <= '9')
+      ++i;
     return i > start;
   };
   if (i < s.size() && s[i] == '-') ++i;
@@ -170,7 +172,8 @@ void RecordReader::check_text(std::string_view line, size_t line_no) const {
 }
 
 bool RecordReader::looks_numeric(std::string_view line) const {
-  const std::string_view t = trim(line);
+  std::string_view t = trim(line);
+  if (!t.empty() && t.front() == '"') t = trim(t.substr(1));  // a quoted first field: "1.5",...
   if (t.empty()) return false;
   const char c = t.front();
   if ((c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.') return true;
@@ -197,7 +200,17 @@ void RecordReader::detect_from(std::string_view line) {
 
 bool RecordReader::next(Record& rec) {
   if (fatal_) return false;
-  if (is_json()) return next_json(rec);
+  const auto pop_held = [&] {
+    Held h = std::move(held_.front());
+    held_.pop_front();
+    held_text_ = std::move(h.text);
+    rec.kind = h.kind;
+    rec.line = h.line;
+    rec.text = held_text_;
+    rec.fields.clear();
+    return true;
+  };
+  if (is_json()) return held_.empty() ? next_json(rec) : pop_held();
   if (!started_) {
     started_ = true;
     // Hold back leading header lines until the first data row fixes the dialect.
@@ -206,7 +219,9 @@ bool RecordReader::next(Record& rec) {
     while (read_line(line)) {
       const size_t no = lines_.line_number();
       check_text(line, no);
-      if (held_.empty() && format_ == InputFormat::automatic && header_lines_ < 0 &&
+      const bool only_blank_held =
+          std::all_of(held_.begin(), held_.end(), [](const Held& h) { return is_blank(h.text); });
+      if (only_blank_held && format_ == InputFormat::automatic && header_lines_ < 0 &&
           !is_blank(line)) {
         // JSON Lines start with a row; a JSON document with '[' and then a row (or nothing).
         const std::string_view t = trim(line);
@@ -214,8 +229,10 @@ bool RecordReader::next(Record& rec) {
         if (t.front() == '{')
           format_ = InputFormat::jsonl;
         else if (t.front() == '[')
-          format_ = rest.empty() || rest.front() == '[' || rest.front() == '{' ? InputFormat::json
-                                                                               : InputFormat::jsonl;
+          format_ =
+              rest.empty() || rest.front() == '[' || rest.front() == '{' || rest.front() == ']'
+                  ? InputFormat::json
+                  : InputFormat::jsonl;
       }
       if (format_ == InputFormat::json || format_ == InputFormat::jsonl) {
         if (format_ == InputFormat::json) {
@@ -229,17 +246,7 @@ bool RecordReader::next(Record& rec) {
         }
         for (auto& h : held_)
           h.kind = Record::Kind::comment;  // blank lines before JSON
-        if (!held_.empty()) {
-          const Held h = std::move(held_.front());
-          held_.pop_front();
-          held_text_ = h.text;
-          rec.kind = h.kind;
-          rec.line = h.line;
-          rec.text = held_text_;
-          rec.fields.clear();
-          return true;
-        }
-        return next_json(rec);
+        return held_.empty() ? next_json(rec) : pop_held();
       }
       const bool header = header_lines_ >= 0 ? count < header_lines_ : !looks_numeric(line);
       if (!header) {
@@ -284,16 +291,7 @@ bool RecordReader::next(Record& rec) {
       break;
     }
   }
-  if (!held_.empty()) {
-    Held h = std::move(held_.front());
-    held_.pop_front();
-    held_text_ = std::move(h.text);
-    rec.kind = h.kind;
-    rec.line = h.line;
-    rec.text = held_text_;
-    rec.fields.clear();
-    return true;
-  }
+  if (!held_.empty()) return pop_held();
   std::string_view line;
   size_t no;
   if (first_data_pending_) {
@@ -536,6 +534,10 @@ void RecordReader::parse_json_row(std::string_view text, size_t line, Record& re
   }
   if (json_arrays_seen_) fail("JSON rows mix arrays and objects");
   if (!json_objects_) {
+    for (size_t k = 1; k < scratch_keys_.size(); ++k)
+      if (std::find(scratch_keys_.begin(), scratch_keys_.begin() + k, scratch_keys_[k]) !=
+          scratch_keys_.begin() + k)
+        throw ParseError(name_, line, std::string(scratch_keys_[k]), "duplicate key");
     json_objects_ = true;
     for (auto k : scratch_keys_)
       names_.emplace_back(k);

@@ -1,0 +1,172 @@
+// io/number: parsing with from_chars, shortest round-trip and fixed printing.
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <random>
+#include <string>
+
+#include <catch2/catch.hpp>
+
+#include "io/number.hpp"
+
+using rotkit::io::append_number;
+using rotkit::io::parse_double;
+
+namespace {
+
+std::string print(double x, int precision = -1) {
+  fmt::memory_buffer b;
+  append_number(b, x, precision);
+  return fmt::to_string(b);
+}
+
+bool parses(std::string_view text) {
+  double x;
+  return parse_double(text, x);
+}
+
+double parsed(std::string_view text) {
+  double x = 12345.0;
+  REQUIRE(parse_double(text, x));
+  return x;
+}
+
+}  // namespace
+
+TEST_CASE("parse_double reads plain numbers", "[number]") {
+  CHECK(parsed("0") == 0.0);
+  CHECK(parsed("1") == 1.0);
+  CHECK(parsed("-2.5") == -2.5);
+  CHECK(parsed("+2.5") == 2.5);
+  CHECK(parsed(".5") == 0.5);
+  CHECK(parsed("5.") == 5.0);
+  CHECK(parsed("1e3") == 1000.0);
+  CHECK(parsed("1E-3") == 0.001);
+  CHECK(parsed("-1.5e+2") == -150.0);
+  CHECK(parsed("0.1") == 0.1);
+  CHECK(parsed("1700000000000000000") == 1.7e18);
+  CHECK(parsed("0.7071067811865476") == 0.7071067811865476);
+}
+
+TEST_CASE("parse_double ignores surrounding spaces and tabs", "[number]") {
+  CHECK(parsed("  1.5") == 1.5);
+  CHECK(parsed("1.5  ") == 1.5);
+  CHECK(parsed("\t-1.5\t") == -1.5);
+  CHECK(parsed(" +3 ") == 3.0);
+  CHECK(parsed("2\r") == 2.0);
+}
+
+TEST_CASE("parse_double rejects what is not exactly one number", "[number]") {
+  CHECK_FALSE(parses(""));
+  CHECK_FALSE(parses("   "));
+  CHECK_FALSE(parses("+"));
+  CHECK_FALSE(parses("-"));
+  CHECK_FALSE(parses("abc"));
+  CHECK_FALSE(parses("1.5x"));
+  CHECK_FALSE(parses("1 2"));
+  CHECK_FALSE(parses("1,5"));
+  CHECK_FALSE(parses("+-1"));
+  CHECK_FALSE(parses("++1"));
+  CHECK_FALSE(parses("--1"));
+  CHECK_FALSE(parses("0x10"));
+  CHECK_FALSE(parses("0x1p3"));
+  CHECK_FALSE(parses("1e"));
+  CHECK_FALSE(parses("e5"));
+  CHECK_FALSE(parses("."));
+  CHECK_FALSE(parses("\"1\""));
+}
+
+TEST_CASE("parse_double rejects values out of the double range", "[number]") {
+  CHECK_FALSE(parses("1e400"));
+  CHECK_FALSE(parses("-1e400"));
+  CHECK_FALSE(parses("1e999999"));
+  // The largest double and the smallest normal one are fine.
+  CHECK(parsed("1.7976931348623157e308") == std::numeric_limits<double>::max());
+  CHECK(parsed("2.2250738585072014e-308") == std::numeric_limits<double>::min());
+  // Subnormals parse; a value below the smallest one reads as zero, as with strtod.
+  CHECK(parsed("5e-324") == std::numeric_limits<double>::denorm_min());
+  CHECK(parsed("1e-310") == 1e-310);
+  CHECK(parsed("1e-400") == 0.0);
+  CHECK(parsed("-1e-400") == 0.0);
+  CHECK(parsed("0.0000001e-999") == 0.0);
+  CHECK_FALSE(parses("1e400x"));
+}
+
+TEST_CASE("parse_double reads nan and inf (the core rejects them)", "[number]") {
+  CHECK(std::isnan(parsed("nan")));
+  CHECK(std::isnan(parsed("NaN")));
+  CHECK(std::isnan(parsed("-nan")));
+  CHECK(parsed("inf") == std::numeric_limits<double>::infinity());
+  CHECK(parsed("-inf") == -std::numeric_limits<double>::infinity());
+  CHECK(parsed("Infinity") == std::numeric_limits<double>::infinity());
+  CHECK(parsed("+inf") == std::numeric_limits<double>::infinity());
+  CHECK_FALSE(parses("nanx"));
+  CHECK_FALSE(parses("infinit"));
+}
+
+TEST_CASE("append_number prints the shortest round-trip text", "[number]") {
+  CHECK(print(0.0) == "0");
+  CHECK(print(1.0) == "1");
+  CHECK(print(-2.5) == "-2.5");
+  CHECK(print(0.1) == "0.1");
+  CHECK(print(0.7071067811865476) == "0.7071067811865476");
+  CHECK(print(1.0 / 3.0) == "0.3333333333333333");
+  CHECK(print(1e-20) == "1e-20");
+  CHECK(print(std::numeric_limits<double>::max()) == "1.7976931348623157e+308");
+  CHECK(print(std::numeric_limits<double>::denorm_min()) == "5e-324");
+}
+
+TEST_CASE("append_number prints -0 as 0", "[number]") {
+  CHECK(print(-0.0) == "0");
+  CHECK(print(-0.0, 3) == "0.000");
+  CHECK(print(-0.0, 0) == "0");
+}
+
+TEST_CASE("append_number with a precision prints fixed decimals", "[number]") {
+  CHECK(print(1.0, 3) == "1.000");
+  CHECK(print(0.7071067811865476, 6) == "0.707107");
+  CHECK(print(-2.5, 1) == "-2.5");
+  CHECK(print(2.5, 0) == "2");  // round half to even, as printf
+  CHECK(print(1e-7, 3) == "0.000");
+  CHECK(print(123456.789, 2) == "123456.79");
+}
+
+TEST_CASE("append_number with a precision never prints a negative zero", "[number]") {
+  CHECK(print(-1e-7, 3) == "0.000");
+  CHECK(print(-0.0004, 3) == "0.000");
+  CHECK(print(-0.4, 0) == "0");
+  CHECK(print(-0.0005, 3) == "-0.001");
+  CHECK(print(-1e-300, 17) == "0.00000000000000000");
+}
+
+TEST_CASE("shortest text parses back to the same double", "[number]") {
+  std::mt19937_64 rng(42);
+  std::uniform_int_distribution<uint64_t> bits;
+  int checked = 0;
+  for (int i = 0; i < 20000; ++i) {
+    uint64_t u = bits(rng);
+    double x;
+    std::memcpy(&x, &u, sizeof x);
+    if (!std::isfinite(x)) continue;
+    const std::string s = print(x);
+    double y = 0;
+    INFO(s);
+    REQUIRE(parse_double(s, y));
+    if (x == 0.0) {
+      CHECK(y == 0.0);
+      CHECK_FALSE(std::signbit(y));
+    } else {
+      CHECK(y == x);
+    }
+    ++checked;
+  }
+  CHECK(checked > 19000);
+  // Values typical of rotations.
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (int i = 0; i < 20000; ++i) {
+    const double x = unit(rng);
+    double y = 0;
+    REQUIRE(parse_double(print(x), y));
+    CHECK(y == x);
+  }
+}

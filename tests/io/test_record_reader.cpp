@@ -1,0 +1,642 @@
+// io/record_reader: format detection, headers and comments, field splitting, JSON documents and
+// JSON Lines, and the errors of bad input.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <catch2/catch.hpp>
+
+#include "io/errors.hpp"
+#include "io/record_reader.hpp"
+
+using rotkit::io::ByteSource;
+using rotkit::io::InputFormat;
+using rotkit::io::ParseError;
+using rotkit::io::Record;
+using rotkit::io::RecordReader;
+using rotkit::io::string_source;
+
+namespace {
+
+using Kind = Record::Kind;
+using V = std::vector<std::string>;
+
+class ChunkedSource : public ByteSource {
+ public:
+  ChunkedSource(std::string text, size_t chunk) : text_(std::move(text)), chunk_(chunk) {}
+  size_t read(char* buf, size_t n) override {
+    const size_t k = std::min({n, chunk_, text_.size() - pos_});
+    std::copy_n(text_.data() + pos_, k, buf);
+    pos_ += k;
+    return k;
+  }
+
+ private:
+  std::string text_;
+  size_t chunk_;
+  size_t pos_ = 0;
+};
+
+/// A record copied out of the reader.
+struct Rec {
+  Kind kind;
+  size_t line;
+  std::string text;
+  V fields;
+};
+
+struct Read {
+  std::vector<Rec> recs;
+  InputFormat format = InputFormat::automatic;
+  V names;
+  size_t names_line = 0;
+  std::string names_prefix;
+  char delimiter = 0;
+  bool objects = false;
+
+  V data(size_t i) const;  // fields of the i-th data record
+  size_t count(Kind k) const {
+    size_t n = 0;
+    for (const auto& r : recs)
+      n += r.kind == k;
+    return n;
+  }
+};
+
+V Read::data(size_t i) const {
+  for (const auto& r : recs)
+    if (r.kind == Kind::data && i-- == 0) return r.fields;
+  FAIL("no data record " << i);
+  return {};
+}
+
+Read read_all(RecordReader& r) {
+  Read out;
+  Record rec;
+  while (r.next(rec)) {
+    Rec c{rec.kind, rec.line, std::string(rec.text), {}};
+    for (auto f : rec.fields)
+      c.fields.emplace_back(f);
+    if (rec.kind != Kind::data) CHECK(rec.fields.empty());
+    out.recs.push_back(std::move(c));
+  }
+  out.format = r.format();
+  out.names = r.field_names();
+  out.names_line = r.names_line();
+  out.names_prefix = r.names_prefix();
+  out.delimiter = r.delimiter();
+  out.objects = r.json_objects();
+  return out;
+}
+
+Read read_text(const std::string& text, InputFormat format = InputFormat::automatic,
+               int header_lines = -1, size_t chunk = 0) {
+  std::unique_ptr<ByteSource> src =
+      chunk ? std::unique_ptr<ByteSource>(std::make_unique<ChunkedSource>(text, chunk))
+            : string_source(text);
+  RecordReader r(std::move(src), "in.txt", format, header_lines);
+  return read_all(r);
+}
+
+/// The error of reading `text` (whatever came before it).
+ParseError error_of(const std::string& text, InputFormat format = InputFormat::automatic) {
+  RecordReader r(string_source(text), "in.txt", format);
+  Record rec;
+  try {
+    while (r.next(rec)) {
+    }
+  } catch (const ParseError& e) {
+    // After an error the reader may go on (one bad row) or stop; either way it terminates.
+    int guard = 0;
+    try {
+      while (r.next(rec) && ++guard < 1000) {
+      }
+    } catch (const ParseError&) {
+    }
+    return e;
+  }
+  FAIL("no ParseError for: " << text);
+  return ParseError("", 0, "", "");
+}
+
+}  // namespace
+
+TEST_CASE("parse_input_format knows every name", "[record_reader]") {
+  InputFormat f;
+  const std::pair<const char*, InputFormat> names[] = {{"auto", InputFormat::automatic},
+                                                       {"csv", InputFormat::csv},
+                                                       {"semicolon", InputFormat::semicolon},
+                                                       {"scsv", InputFormat::semicolon},
+                                                       {"tsv", InputFormat::tsv},
+                                                       {"ssv", InputFormat::whitespace},
+                                                       {"whitespace", InputFormat::whitespace},
+                                                       {"json", InputFormat::json},
+                                                       {"jsonl", InputFormat::jsonl},
+                                                       {"ndjson", InputFormat::jsonl}};
+  for (const auto& [n, want] : names) {
+    INFO(n);
+    REQUIRE(rotkit::io::parse_input_format(n, f));
+    CHECK(f == want);
+  }
+  CHECK_FALSE(rotkit::io::parse_input_format("xml", f));
+  CHECK_FALSE(rotkit::io::parse_input_format("CSV", f));
+  CHECK_FALSE(rotkit::io::parse_input_format("", f));
+}
+
+TEST_CASE("empty input has no records", "[record_reader]") {
+  const Read r = read_text("");
+  CHECK(r.recs.empty());
+  CHECK(r.names.empty());
+}
+
+TEST_CASE("comma-separated input", "[record_reader]") {
+  const Read r = read_text("1,2,3,4\n5,6,7,8\n");
+  CHECK(r.format == InputFormat::csv);
+  CHECK(r.delimiter == ',');
+  REQUIRE(r.recs.size() == 2);
+  CHECK(r.recs[0].kind == Kind::data);
+  CHECK(r.recs[0].line == 1);
+  CHECK(r.recs[0].text == "1,2,3,4");
+  CHECK(r.recs[0].fields == V{"1", "2", "3", "4"});
+  CHECK(r.recs[1].line == 2);
+  CHECK(r.recs[1].fields == V{"5", "6", "7", "8"});
+  CHECK(r.names.empty());
+  CHECK(r.names_line == 0);
+}
+
+TEST_CASE("fields are untrimmed and empty fields are kept", "[record_reader]") {
+  const Read r = read_text("1, 2 ,,4,\n");
+  CHECK(r.data(0) == V{"1", " 2 ", "", "4", ""});
+  const Read s = read_text("0,1\n,1\n");
+  CHECK(s.data(1) == V{"", "1"});
+  // As a first line, a leading empty field is a header (pandas writes ",qw,qx,..." for an index).
+  const Read h = read_text(",qw\n0,1\n");
+  CHECK(h.count(Kind::header) == 1);
+  CHECK(h.names == V{"", "qw"});
+}
+
+TEST_CASE("semicolon-separated input", "[record_reader]") {
+  const Read r = read_text("1;2,5;3\n4;5;6\n");
+  CHECK(r.format == InputFormat::semicolon);
+  CHECK(r.delimiter == ';');
+  CHECK(r.data(0) == V{"1", "2,5", "3"});
+  CHECK(r.data(1) == V{"4", "5", "6"});
+}
+
+TEST_CASE("tab-separated input", "[record_reader]") {
+  const Read r = read_text("1\t2\t3\n4\t\t6\n");
+  CHECK(r.format == InputFormat::tsv);
+  CHECK(r.delimiter == '\t');
+  CHECK(r.data(0) == V{"1", "2", "3"});
+  CHECK(r.data(1) == V{"4", "", "6"});
+}
+
+TEST_CASE("whitespace-separated input", "[record_reader]") {
+  const Read r = read_text("1 2  3\n  4 5 \t 6  \n");
+  CHECK(r.format == InputFormat::whitespace);
+  CHECK(r.delimiter == ' ');
+  CHECK(r.data(0) == V{"1", "2", "3"});
+  CHECK(r.data(1) == V{"4", "5", "6"});
+  const Read one = read_text("42\n");
+  CHECK(one.format == InputFormat::whitespace);
+  CHECK(one.data(0) == V{"42"});
+}
+
+TEST_CASE("the given input format overrides detection", "[record_reader]") {
+  const Read r = read_text("1,5 2,5\n", InputFormat::whitespace);
+  CHECK(r.data(0) == V{"1,5", "2,5"});
+  const Read c = read_text("1;2,3\n", InputFormat::csv);
+  CHECK(c.data(0) == V{"1;2", "3"});
+}
+
+TEST_CASE("CRLF line ends and a BOM are not part of the data", "[record_reader]") {
+  const Read r = read_text("\xEF\xBB\xBF#t,qw,qx,qy,qz\r\n1,1,0,0,0\r\n2,1,0,0,0\r\n");
+  REQUIRE(r.recs.size() == 3);
+  CHECK(r.recs[0].kind == Kind::header);
+  CHECK(r.recs[0].text == "#t,qw,qx,qy,qz");
+  CHECK(r.names == V{"t", "qw", "qx", "qy", "qz"});
+  CHECK(r.data(0) == V{"1", "1", "0", "0", "0"});
+  CHECK(r.data(1).back() == "0");
+}
+
+TEST_CASE("EuRoC header: held back, names parsed", "[record_reader]") {
+  const std::string text =
+      "#timestamp [ns],p_RS_R_x [m],p_RS_R_y [m],p_RS_R_z [m],q_RS_w [],q_RS_x [],q_RS_y [],"
+      "q_RS_z []\n"
+      "1403636579758555392,4.688319,-1.786938,0.783338,0.534108,-0.153029,-0.827383,-0.082152\n";
+  const Read r = read_text(text);
+  REQUIRE(r.recs.size() == 2);
+  CHECK(r.recs[0].kind == Kind::header);
+  CHECK(r.recs[0].line == 1);
+  CHECK(r.recs[1].kind == Kind::data);
+  CHECK(r.recs[1].line == 2);
+  CHECK(r.format == InputFormat::csv);
+  CHECK(r.names == V{"timestamp [ns]", "p_RS_R_x [m]", "p_RS_R_y [m]", "p_RS_R_z [m]", "q_RS_w []",
+                     "q_RS_x []", "q_RS_y []", "q_RS_z []"});
+  CHECK(r.names_line == 1);
+  CHECK(r.names_prefix == "#");
+  CHECK(r.data(0)[0] == "1403636579758555392");
+}
+
+TEST_CASE("TUM header: whitespace names after '# '", "[record_reader]") {
+  const Read r = read_text(
+      "# timestamp tx ty tz qx qy qz qw\n"
+      "1305031102.175304 1.3405 0.6266 1.6575 0.6574 0.6126 -0.2949 -0.3248\n");
+  CHECK(r.format == InputFormat::whitespace);
+  CHECK(r.names == V{"timestamp", "tx", "ty", "tz", "qx", "qy", "qz", "qw"});
+  CHECK(r.names_prefix == "# ");
+  CHECK(r.data(0).size() == 8);
+}
+
+TEST_CASE("several header lines: names from the last non-blank one", "[record_reader]") {
+  const Read r = read_text(
+      "# ground truth\n"
+      "# created by a test\n"
+      "time,w,x,y,z\n"
+      "\n"
+      "0,1,0,0,0\n");
+  REQUIRE(r.recs.size() == 5);
+  for (int i = 0; i < 4; ++i)
+    CHECK(r.recs[static_cast<size_t>(i)].kind == Kind::header);
+  CHECK(r.recs[3].text == "");
+  CHECK(r.names == V{"time", "w", "x", "y", "z"});
+  CHECK(r.names_line == 3);
+  CHECK(r.names_prefix == "");
+}
+
+TEST_CASE("header names: quotes and trailing empty names removed", "[record_reader]") {
+  const Read r = read_text("\"t\", \"qw\" ,qx,qy,qz,,\n1,1,0,0,0,,\n");
+  CHECK(r.names == V{"t", "qw", "qx", "qy", "qz"});
+}
+
+TEST_CASE("a header line before semicolon data is split with ';'", "[record_reader]") {
+  const Read r = read_text("t;qw;qx;qy;qz\n0;1;0;0;0\n");
+  CHECK(r.format == InputFormat::semicolon);
+  CHECK(r.names == V{"t", "qw", "qx", "qy", "qz"});
+}
+
+TEST_CASE("header_lines given: exactly that many", "[record_reader]") {
+  // A numeric-looking first line taken as header when asked.
+  const Read r = read_text("1,2,3\n4,5,6\n", InputFormat::automatic, 1);
+  REQUIRE(r.recs.size() == 2);
+  CHECK(r.recs[0].kind == Kind::header);
+  CHECK(r.names == V{"1", "2", "3"});
+  CHECK(r.recs[1].kind == Kind::data);
+  // Zero: a '#' first line is data (and will fail as a number later).
+  const Read z = read_text("a,b\n1,2\n", InputFormat::automatic, 0);
+  CHECK(z.count(Kind::header) == 0);
+  CHECK(z.data(0) == V{"a", "b"});
+}
+
+TEST_CASE("nan and inf start data lines, words start headers", "[record_reader]") {
+  const Read r = read_text("nan,1,0,0\n");
+  CHECK(r.count(Kind::header) == 0);
+  const Read i = read_text("-inf,1\n");
+  CHECK(i.count(Kind::header) == 0);
+  const Read n = read_text("name,1\n2,3\n");
+  CHECK(n.count(Kind::header) == 1);
+  const Read infx = read_text("information,x\n2,3\n");
+  CHECK(infx.count(Kind::header) == 1);
+  CHECK(infx.names == V{"information", "x"});
+}
+
+TEST_CASE("blank and '#' lines after the first data row are comments", "[record_reader]") {
+  const Read r = read_text("1,2\n\n# note\n  \n3,4\n#\n");
+  REQUIRE(r.recs.size() == 6);
+  const Kind want[] = {Kind::data,    Kind::comment, Kind::comment,
+                       Kind::comment, Kind::data,    Kind::comment};
+  for (size_t i = 0; i < 6; ++i) {
+    INFO(i);
+    CHECK(r.recs[i].kind == want[i]);
+    CHECK(r.recs[i].line == i + 1);
+  }
+  CHECK(r.recs[2].text == "# note");
+  CHECK(r.recs[3].text == "  ");
+}
+
+TEST_CASE("a header-only input gives its header records", "[record_reader]") {
+  const Read r = read_text("# t qw qx qy qz\n");
+  REQUIRE(r.recs.size() == 1);
+  CHECK(r.recs[0].kind == Kind::header);
+  CHECK(r.count(Kind::data) == 0);
+}
+
+TEST_CASE("quoted CSV fields keep delimiters inside", "[record_reader]") {
+  const Read r = read_text("0,1,2,3\n\"a,b\",1,\"say \"\"hi\"\", ok\",2\n");
+  CHECK(r.data(1) == V{"\"a,b\"", "1", "\"say \"\"hi\"\", ok\"", "2"});
+  const Read s = read_text("x;\"1;2\";3\n", InputFormat::semicolon, 0);
+  CHECK(s.data(0) == V{"x", "\"1;2\"", "3"});
+  // A quoted number starts a data line; a quoted name a header.
+  const Read q = read_text("\"1\",\"2\"\n");
+  CHECK(q.count(Kind::header) == 0);
+  CHECK(q.data(0) == V{"\"1\"", "\"2\""});
+  const Read n = read_text("\"t\",\"w\"\n\"1\",\"2\"\n");
+  CHECK(n.count(Kind::header) == 1);
+  CHECK(n.names == V{"t", "w"});
+}
+
+TEST_CASE("split is exposed for the header rewrite", "[record_reader]") {
+  RecordReader r(string_source("1;2\n"), "x");
+  rotkit::io::Record rec;
+  REQUIRE(r.next(rec));
+  std::vector<std::string_view> f;
+  r.split("a;b;;c", f);
+  REQUIRE(f.size() == 4);
+  CHECK(f[2].empty());
+  CHECK(f[3] == "c");
+  r.split("", f);
+  CHECK(f.size() == 1);
+}
+
+TEST_CASE("long lines and 1-byte reads", "[record_reader]") {
+  std::string text(200000, 'h');
+  text.front() = '#';
+  text += '\n';
+  std::string row;
+  for (int i = 0; i < 30000; ++i) {
+    if (i) row += ',';
+    row += std::to_string(i);
+  }
+  text += row + "\n" + row + "\r\n";
+  const Read r = read_text(text);
+  REQUIRE(r.recs.size() == 3);
+  CHECK(r.data(0).size() == 30000);
+  CHECK(r.data(1).back() == "29999");
+  const Read c = read_text("# a b\n1 2\n3 4\n", InputFormat::automatic, -1, 1);
+  CHECK(c.names == V{"a", "b"});
+  CHECK(c.data(1) == V{"3", "4"});
+}
+
+TEST_CASE("binary data is an error, never a header", "[record_reader]") {
+  {
+    const ParseError e = error_of(std::string("\x00\x01\x02\x03", 4));
+    CHECK(e.line() == 1);
+    CHECK(std::string(e.what()) == "binary data (a NUL byte or invalid UTF-8) in the input");
+    CHECK(e.located() == "in.txt:1: binary data (a NUL byte or invalid UTF-8) in the input");
+  }
+  {
+    const ParseError e = error_of("\x89PNG\r\n\x1a\n");
+    CHECK(e.line() == 1);
+  }
+  {
+    const ParseError e = error_of("1,2\n3,\xff\n");
+    CHECK(e.line() == 2);
+  }
+  {
+    const ParseError e = error_of(std::string("# head\n1,2\0,3\n", 15));
+    CHECK(e.line() == 2);
+  }
+  {  // UTF-8 in a header is fine.
+    const Read r = read_text("# t, \xc3\xa9, \xe2\x82\xac\n1,2,3\n");
+    CHECK(r.names == V{"t", "\xc3\xa9", "\xe2\x82\xac"});
+  }
+  {  // An overlong encoding and a surrogate are not UTF-8.
+    CHECK(error_of("# \xc0\xaf\n1\n").line() == 1);
+    CHECK(error_of("# \xed\xa0\x80\n1\n").line() == 1);
+  }
+}
+
+TEST_CASE("a header run without data is bounded", "[record_reader]") {
+  std::string text;
+  for (int i = 0; i < 10005; ++i)
+    text += "word\n";
+  const ParseError e = error_of(text);
+  CHECK(std::string(e.what()).find("no numeric data") != std::string::npos);
+}
+
+// ---------------------------------------------------------------------------------------- JSON
+
+TEST_CASE("JSON array of arrays on one line", "[record_reader][json]") {
+  const Read r = read_text("[[1,0,0,0],[0.5, 0.5, 0.5, 0.5]]\n");
+  CHECK(r.format == InputFormat::json);
+  CHECK_FALSE(r.objects);
+  REQUIRE(r.count(Kind::data) == 2);
+  CHECK(r.data(0) == V{"1", "0", "0", "0"});
+  CHECK(r.data(1) == V{"0.5", "0.5", "0.5", "0.5"});
+  CHECK(r.recs[0].line == 1);
+  CHECK(r.recs[1].line == 1);
+}
+
+TEST_CASE("JSON array of arrays pretty-printed", "[record_reader][json]") {
+  const std::string text =
+      "[\n"
+      "  [\n"
+      "    1,\n"
+      "    0, 0, 0\n"
+      "  ],\n"
+      "  [0.5, 0.5, 0.5, 0.5]\n"
+      "]\n";
+  for (size_t chunk : {0, 1, 2, 7}) {
+    INFO("chunk " << chunk);
+    const Read r = read_text(text, InputFormat::automatic, -1, chunk);
+    CHECK(r.format == InputFormat::json);
+    REQUIRE(r.count(Kind::data) == 2);
+    CHECK(r.data(0) == V{"1", "0", "0", "0"});
+    CHECK(r.recs[0].line == 2);
+    CHECK(r.recs[1].line == 6);
+  }
+}
+
+TEST_CASE("JSON array of objects: keys become names", "[record_reader][json]") {
+  const std::string text =
+      "[{\"t\": 1700000000000000000, \"qw\": 1, \"qx\": 0, \"qy\": 0, \"qz\": 0},\n"
+      " {\"qx\": 0.5, \"t\": 2, \"qw\": 0.5, \"qy\": 0.5, \"qz\": 0.5}]";
+  const Read r = read_text(text);
+  CHECK(r.format == InputFormat::json);
+  CHECK(r.objects);
+  CHECK(r.names == V{"t", "qw", "qx", "qy", "qz"});
+  CHECK(r.data(0) == V{"1700000000000000000", "1", "0", "0", "0"});
+  // Fields in the first row's key order, whatever the order of the row.
+  CHECK(r.data(1) == V{"2", "0.5", "0.5", "0.5", "0.5"});
+  CHECK(r.recs[1].line == 2);
+}
+
+TEST_CASE("JSON values keep their JSON text", "[record_reader][json]") {
+  const Read r = read_text(
+      "[{\"id\": \"a,b\\\"c\", \"v\": [1, 2], \"n\": null, \"b\": true, \"x\": -1.5e-3}]");
+  CHECK(r.data(0) == V{"\"a,b\\\"c\"", "[1, 2]", "null", "true", "-1.5e-3"});
+}
+
+TEST_CASE("pretty-printed JSON array of objects", "[record_reader][json]") {
+  const std::string text =
+      "[\n"
+      "  {\n"
+      "    \"t\": 0,\n"
+      "    \"q\": \"]}[{,\"\n"
+      "  },\n"
+      "  {\n"
+      "    \"t\": 1,\n"
+      "    \"q\": \"x\"\n"
+      "  }\n"
+      "]\n";
+  const Read r = read_text(text, InputFormat::automatic, -1, 3);
+  REQUIRE(r.count(Kind::data) == 2);
+  CHECK(r.data(0) == V{"0", "\"]}[{,\""});
+  CHECK(r.data(1) == V{"1", "\"x\""});
+  CHECK(r.recs[0].line == 2);
+  CHECK(r.recs[1].line == 6);
+}
+
+TEST_CASE("an empty JSON array has no rows", "[record_reader][json]") {
+  CHECK(read_text("[]").recs.empty());
+  CHECK(read_text("[\n]\n").recs.empty());
+  CHECK(read_text("  [ ]  \n\n").recs.empty());
+}
+
+TEST_CASE("JSON Lines of objects and of arrays", "[record_reader][json]") {
+  const Read r = read_text(
+      "{\"t\": 1, \"qw\": 1, \"qx\": 0, \"qy\": 0, \"qz\": 0}\n"
+      "\n"
+      "{\"t\": 2, \"qw\": 0, \"qx\": 1, \"qy\": 0, \"qz\": 0}\r\n");
+  CHECK(r.format == InputFormat::jsonl);
+  CHECK(r.objects);
+  REQUIRE(r.recs.size() == 3);
+  CHECK(r.recs[1].kind == Kind::comment);
+  CHECK(r.recs[2].line == 3);
+  CHECK(r.data(1) == V{"2", "0", "1", "0", "0"});
+  const Read a = read_text("[1, 0, 0, 0]\n[0, 1, 0, 0]\n");
+  CHECK(a.format == InputFormat::jsonl);
+  CHECK_FALSE(a.objects);
+  CHECK(a.data(1) == V{"0", "1", "0", "0"});
+}
+
+TEST_CASE("JSON with a BOM, CRLF and leading blank lines", "[record_reader][json]") {
+  const Read r = read_text("\xEF\xBB\xBF[[1,0,0,0],\r\n[0,1,0,0]]\r\n");
+  CHECK(r.format == InputFormat::json);
+  CHECK(r.data(1) == V{"0", "1", "0", "0"});
+  const Read l = read_text("\xEF\xBB\xBF{\"a\":1}\r\n{\"a\":2}\r\n");
+  CHECK(l.format == InputFormat::jsonl);
+  CHECK(l.data(1) == V{"2"});
+  const Read b = read_text("\n\n[[1,0,0,0]]\n");
+  CHECK(b.format == InputFormat::json);
+  CHECK(b.count(Kind::data) == 1);
+  const Read b2 = read_text("\n  \n[\n[1,0,0,0]]\n");
+  REQUIRE(b2.recs.size() == 3);
+  CHECK(b2.recs[0].kind == Kind::comment);
+  CHECK(b2.recs[1].kind == Kind::comment);
+  CHECK(b2.recs[2].line == 4);
+  const Read bl = read_text("\n{\"a\":1}\n");
+  CHECK(bl.format == InputFormat::jsonl);
+  CHECK(bl.data(0) == V{"1"});
+}
+
+TEST_CASE("JSON given as the input format", "[record_reader][json]") {
+  const Read r = read_text("[[1,2]]", InputFormat::json);
+  CHECK(r.data(0) == V{"1", "2"});
+  const Read l = read_text("[1,2]\n[3,4]\n", InputFormat::jsonl);
+  CHECK(l.data(1) == V{"3", "4"});
+  CHECK(error_of("", InputFormat::json).what() == std::string("empty JSON input"));
+  // A BOM also when the document is read as raw bytes, however they arrive.
+  for (size_t chunk : {0, 1, 2}) {
+    const Read b = read_text("\xEF\xBB\xBF[[1,2]]", InputFormat::json, -1, chunk);
+    CHECK(b.data(0) == V{"1", "2"});
+  }
+  CHECK(error_of("\xEF\xBB\xBF", InputFormat::json).what() == std::string("empty JSON input"));
+}
+
+TEST_CASE("truncated JSON documents are errors", "[record_reader][json]") {
+  for (const char* text : {"[[1,0,0,0],[0,1", "[[1,0,0,0]", "[[1,0,0,0],", "[\n[1,0,0,0],\n",
+                           "[{\"a\": 1}, {\"a\": \"unterminated"}) {
+    INFO(text);
+    const ParseError e = error_of(text);
+    CHECK(std::string(e.what()) == "unexpected end of JSON input (truncated document)");
+  }
+  // Rows before the truncation are read.
+  RecordReader r(string_source("[[1,0,0,0],\n[0,1,0,0],\n[0,0"), "x");
+  Record rec;
+  REQUIRE(r.next(rec));
+  REQUIRE(r.next(rec));
+  CHECK(rec.line == 2);
+  CHECK_THROWS_AS(r.next(rec), ParseError);
+  CHECK_FALSE(r.next(rec));  // the reader stops after it
+}
+
+TEST_CASE("malformed JSON documents are errors", "[record_reader][json]") {
+  CHECK(std::string(error_of("[[1,2],,[3,4]]").what()) == "unexpected ',' in the JSON array");
+  CHECK(std::string(error_of("[[1,2],]").what()) == "unexpected ']' in the JSON array");
+  CHECK(std::string(error_of("[[1,2]] x").what()) == "unexpected text after the JSON array");
+  CHECK(std::string(error_of("[[1,2]][[3]]").what()) == "unexpected text after the JSON array");
+  CHECK(std::string(error_of("{\"a\": [1, 2}").what()).find("JSON") != std::string::npos);
+  CHECK(error_of("[[1,2] [3,4]]").line() == 1);
+  CHECK(std::string(error_of("[1, 2, 3]", InputFormat::json).what()) ==
+        "expected a JSON array or object for each row");
+  CHECK(std::string(error_of("[[1, 2, 3 4]]").what()) == "expected ',' or ']' in the JSON row");
+  CHECK(std::string(error_of("[[1, abc]]").what()) == "invalid JSON value 'abc'");
+  CHECK(std::string(error_of("[[1, 01]]").what()) == "invalid JSON value '01'");
+  CHECK(error_of("[[1,2],\n[3,4]\n,{\"a\":1}]").line() == 3);
+}
+
+TEST_CASE("malformed JSON Lines are errors on their line", "[record_reader][json]") {
+  const ParseError e = error_of("{\"a\": 1}\n{\"a\": 2\n{\"a\": 3}\n");
+  CHECK(e.line() == 2);
+  CHECK(std::string(e.what()) == "unexpected end of JSON row");
+  CHECK(error_of("{\"a\": 1}\n[1]\n").line() == 2);  // mixed arrays and objects
+  CHECK(std::string(error_of("[1]\n{\"a\": 1}\n").what()) == "JSON rows mix arrays and objects");
+  CHECK(error_of("{\"a\": 1} x\n").line() == 1);
+}
+
+TEST_CASE("JSON object rows: missing, extra and duplicate keys", "[record_reader][json]") {
+  {
+    const ParseError e = error_of("{\"a\": 1, \"b\": 2}\n{\"a\": 3}\n");
+    CHECK(e.line() == 2);
+    CHECK(e.field() == "b");
+    CHECK(e.located() == "in.txt:2:b: missing key");
+  }
+  {
+    const ParseError e = error_of("{\"a\": 1, \"b\": 2}\n{\"a\": 3, \"b\": 4, \"c\": 5}\n");
+    CHECK(e.line() == 2);
+    CHECK(e.field() == "c");
+    CHECK(std::string(e.what()) == "unexpected key (not in the first row)");
+  }
+  {
+    const ParseError e = error_of("{\"a\": 1, \"b\": 2}\n{\"a\": 3, \"a\": 4}\n");
+    CHECK(e.line() == 2);
+    CHECK(e.field() == "a");
+    CHECK(std::string(e.what()) == "duplicate key");
+  }
+  {  // A duplicate key in the first row.
+    const ParseError e = error_of("{\"a\": 1, \"a\": 2, \"b\": 3}\n");
+    CHECK(e.line() == 1);
+    CHECK(e.field() == "a");
+    CHECK(std::string(e.what()) == "duplicate key");
+  }
+  {  // In a document, the row's starting line.
+    const ParseError e = error_of("[\n{\"a\": 1},\n{\"b\": 1}\n]");
+    CHECK(e.line() == 3);
+  }
+}
+
+TEST_CASE("JSON rows after a bad row go on (one bad row)", "[record_reader][json]") {
+  RecordReader r(string_source("{\"a\": 1}\n{\"a\": x}\n{\"a\": 3}\n"), "x");
+  Record rec;
+  REQUIRE(r.next(rec));
+  CHECK_THROWS_AS(r.next(rec), ParseError);
+  REQUIRE(r.next(rec));
+  CHECK(rec.line == 3);
+  CHECK(rec.fields.size() == 1);
+  CHECK(rec.fields[0] == "3");
+}
+
+TEST_CASE("binary data in JSON is an error", "[record_reader][json]") {
+  CHECK(error_of(std::string("[[1,\0]]", 7)).line() == 1);
+  CHECK(error_of("{\"a\": \"\xff\"}\n").line() == 1);
+}
+
+TEST_CASE("a large JSON document is read row by row", "[record_reader][json]") {
+  std::string text = "[";
+  for (int i = 0; i < 20000; ++i) {
+    text += i ? ",[" : "[";
+    text += std::to_string(i);
+    text += ",1,0,0,0]";
+  }
+  text += "]";
+  RecordReader r(std::make_unique<ChunkedSource>(text, 4093), "x");
+  Record rec;
+  int n = 0;
+  while (r.next(rec)) {
+    REQUIRE(rec.fields.size() == 5);
+    REQUIRE(rec.fields[0] == std::to_string(n));
+    ++n;
+  }
+  CHECK(n == 20000);
+}

@@ -1,0 +1,370 @@
+// io/writer: OutputSink buffering and errors, RecordWriter in every format.
+#include <fcntl.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include "io/errors.hpp"
+#include "io/writer.hpp"
+
+using rotkit::io::OutputFormat;
+using rotkit::io::OutputOptions;
+using rotkit::io::OutputSink;
+using rotkit::io::RecordWriter;
+
+namespace {
+
+using V = std::vector<std::string>;
+
+OutputOptions opts(OutputFormat f, int precision = -1, char delimiter = ',') {
+  OutputOptions o;
+  o.format = f;
+  o.precision = precision;
+  o.delimiter = delimiter;
+  return o;
+}
+
+/// Two rows: a passed-through timestamp and a quaternion.
+std::string two_rows(OutputOptions o, const V& names = {}, bool header = false) {
+  std::string out;
+  {
+    OutputSink sink(&out);
+    RecordWriter w(sink, o);
+    if (!names.empty()) w.set_names(names);
+    if (header) w.names_line("#", names);
+    w.begin_row();
+    w.raw_field("1700000000000000000", false);
+    w.number_field(1.0);
+    w.number_field(0.0);
+    w.number_field(-0.0);
+    w.number_field(0.7071067811865476);
+    w.end_row();
+    w.begin_row();
+    w.raw_field("2", false);
+    w.number_field(0.5);
+    w.number_field(-0.5);
+    w.number_field(0.25);
+    w.number_field(1e-20);
+    w.end_row();
+    w.finish();
+    sink.flush();
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("parse_output_format knows every name", "[writer]") {
+  OutputFormat f;
+  const std::pair<const char*, OutputFormat> names[] = {
+      {"csv", OutputFormat::csv},   {"tsv", OutputFormat::tsv},     {"ssv", OutputFormat::ssv},
+      {"json", OutputFormat::json}, {"jsonl", OutputFormat::jsonl}, {"ndjson", OutputFormat::jsonl},
+      {"text", OutputFormat::text}};
+  for (const auto& [n, want] : names) {
+    INFO(n);
+    REQUIRE(rotkit::io::parse_output_format(n, f));
+    CHECK(f == want);
+  }
+  CHECK_FALSE(rotkit::io::parse_output_format("semicolon", f));
+  CHECK_FALSE(rotkit::io::parse_output_format("", f));
+}
+
+TEST_CASE("CSV output", "[writer]") {
+  CHECK(two_rows(opts(OutputFormat::csv)) ==
+        "1700000000000000000,1,0,0,0.7071067811865476\n"
+        "2,0.5,-0.5,0.25,1e-20\n");
+}
+
+TEST_CASE("CSV output with ';'", "[writer]") {
+  CHECK(two_rows(opts(OutputFormat::csv, -1, ';')) ==
+        "1700000000000000000;1;0;0;0.7071067811865476\n"
+        "2;0.5;-0.5;0.25;1e-20\n");
+}
+
+TEST_CASE("TSV and SSV output", "[writer]") {
+  CHECK(two_rows(opts(OutputFormat::tsv)) ==
+        "1700000000000000000\t1\t0\t0\t0.7071067811865476\n"
+        "2\t0.5\t-0.5\t0.25\t1e-20\n");
+  CHECK(two_rows(opts(OutputFormat::ssv)) ==
+        "1700000000000000000 1 0 0 0.7071067811865476\n"
+        "2 0.5 -0.5 0.25 1e-20\n");
+}
+
+TEST_CASE("a precision gives fixed decimals", "[writer]") {
+  CHECK(two_rows(opts(OutputFormat::csv, 3)) ==
+        "1700000000000000000,1.000,0.000,0.000,0.707\n"
+        "2,0.500,-0.500,0.250,0.000\n");
+}
+
+TEST_CASE("JSON output: one array of arrays", "[writer]") {
+  const std::string out = two_rows(opts(OutputFormat::json));
+  CHECK(out ==
+        "[\n"
+        "[1700000000000000000,1,0,0,0.7071067811865476],\n"
+        "[2,0.5,-0.5,0.25,1e-20]\n"
+        "]\n");
+  const auto j = nlohmann::json::parse(out);
+  REQUIRE(j.size() == 2);
+  CHECK(j[0][0].get<uint64_t>() == 1700000000000000000u);
+  CHECK(j[1][4].get<double>() == 1e-20);
+}
+
+TEST_CASE("JSON output with names: objects", "[writer]") {
+  const V names{"t", "qw", "qx", "qy", "qz"};
+  const std::string out = two_rows(opts(OutputFormat::json), names, true);
+  CHECK(out ==
+        "[\n"
+        "{\"t\":1700000000000000000,\"qw\":1,\"qx\":0,\"qy\":0,\"qz\":0.7071067811865476},\n"
+        "{\"t\":2,\"qw\":0.5,\"qx\":-0.5,\"qy\":0.25,\"qz\":1e-20}\n"
+        "]\n");
+  const auto j = nlohmann::json::parse(out);
+  CHECK(j[1]["qx"].get<double>() == -0.5);
+}
+
+TEST_CASE("JSON Lines output", "[writer]") {
+  CHECK(two_rows(opts(OutputFormat::jsonl)) ==
+        "[1700000000000000000,1,0,0,0.7071067811865476]\n"
+        "[2,0.5,-0.5,0.25,1e-20]\n");
+  const std::string out = two_rows(opts(OutputFormat::jsonl), {"t", "a", "b", "c", "d"});
+  CHECK(out ==
+        "{\"t\":1700000000000000000,\"a\":1,\"b\":0,\"c\":0,\"d\":0.7071067811865476}\n"
+        "{\"t\":2,\"a\":0.5,\"b\":-0.5,\"c\":0.25,\"d\":1e-20}\n");
+}
+
+TEST_CASE("JSON output of no rows is an empty array", "[writer]") {
+  std::string out;
+  OutputSink sink(&out);
+  RecordWriter w(sink, opts(OutputFormat::json));
+  w.raw_line("# dropped");
+  w.finish();
+  w.finish();  // once only
+  sink.flush();
+  CHECK(out == "[]\n");
+  std::string l;
+  OutputSink s2(&l);
+  RecordWriter w2(s2, opts(OutputFormat::jsonl));
+  w2.finish();
+  s2.flush();
+  CHECK(l.empty());
+}
+
+TEST_CASE("JSON output: passed-through fields become valid JSON", "[writer]") {
+  std::string out;
+  {
+    OutputSink sink(&out);
+    RecordWriter w(sink, opts(OutputFormat::jsonl));
+    w.set_names({"id", "n", "s", "q\"k", "x", "t"});
+    w.begin_row();
+    w.raw_field("cam0", false);            // a word: a JSON string
+    w.raw_field("-1.5e3", false);          // a number stays a number
+    w.raw_field("say \"hi\"\\\t", false);  // escaped
+    w.raw_field("007", false);             // not a JSON number: a string
+    w.raw_field("\"already\"", true);      // JSON text from JSON input, as is
+    w.raw_field("1.", false);
+    w.end_row();
+    w.begin_row();
+    for (const char* f : {"0", "-0", "1e5", "1.5E-3", "0.25", "19700101000000000000"})
+      w.raw_field(f, false);  // JSON numbers
+    w.end_row();
+    w.begin_row();
+    for (const char* f : {".5", "-.5", "+1", "1e", "0x1", "--1"})
+      w.raw_field(f, false);  // not JSON numbers
+    w.end_row();
+    w.finish();
+  }
+  CHECK(
+      out ==
+      "{\"id\":\"cam0\",\"n\":-1.5e3,\"s\":\"say \\\"hi\\\"\\\\\\u0009\",\"q\\\"k\":\"007\","
+      "\"x\":\"already\",\"t\":\"1.\"}\n"
+      "{\"id\":0,\"n\":-0,\"s\":1e5,\"q\\\"k\":1.5E-3,\"x\":0.25,\"t\":19700101000000000000}\n"
+      "{\"id\":\".5\",\"n\":\"-.5\",\"s\":\"+1\",\"q\\\"k\":\"1e\",\"x\":\"0x1\",\"t\":\"--1\"}\n");
+  const auto j = nlohmann::json::parse(out.substr(0, out.find('\n')));
+  CHECK(j["s"] == "say \"hi\"\\\t");
+  CHECK(j["q\"k"] == "007");
+}
+
+TEST_CASE("JSON output: non-finite numbers are null", "[writer]") {
+  std::string out;
+  {
+    OutputSink sink(&out);
+    RecordWriter w(sink, opts(OutputFormat::jsonl));
+    w.begin_row();
+    w.number_field(std::numeric_limits<double>::quiet_NaN());
+    w.number_field(std::numeric_limits<double>::infinity());
+    w.end_row();
+  }
+  CHECK(out == "[null,null]\n");
+}
+
+TEST_CASE("text formats: JSON string fields lose their quotes", "[writer]") {
+  std::string out;
+  {
+    OutputSink sink(&out);
+    RecordWriter w(sink, opts(OutputFormat::csv));
+    w.begin_row();
+    w.raw_field("\"cam0\"", true);
+    w.raw_field("12", true);
+    w.raw_field("\"x\"", false);  // from text input: byte for byte
+    w.end_row();
+  }
+  CHECK(out == "cam0,12,\"x\"\n");
+}
+
+TEST_CASE("raw lines and names lines", "[writer]") {
+  std::string out;
+  {
+    OutputSink sink(&out);
+    RecordWriter w(sink, opts(OutputFormat::csv));
+    w.raw_line("# a comment, kept");
+    w.raw_line("");
+    w.names_line("#", {"timestamp [ns]", "qw", "qx"});
+    w.names_line("", {"a"});
+    w.names_line("# ", {});
+  }
+  CHECK(out == "# a comment, kept\n\n#timestamp [ns],qw,qx\na\n# \n");
+  std::string t;
+  {
+    OutputSink sink(&t);
+    RecordWriter w(sink, opts(OutputFormat::tsv));
+    w.names_line("# ", {"t", "qw"});
+  }
+  CHECK(t == "# t\tqw\n");
+  std::string j;
+  {
+    OutputSink sink(&j);
+    RecordWriter w(sink, opts(OutputFormat::json));
+    w.raw_line("# dropped");
+    w.names_line("#", {"a"});
+  }
+  CHECK(j.empty());
+}
+
+TEST_CASE("text output: aligned columns, 6 decimals by default", "[writer]") {
+  const V names{"t", "qw", "qx", "qy", "a_long_field_name"};
+  std::string out;
+  {
+    OutputSink sink(&out);
+    RecordWriter w(sink, opts(OutputFormat::text));
+    w.set_names(names);
+    w.names_line("#", names);
+    w.begin_row();
+    w.raw_field("1700000000000000000", false);
+    w.number_field(1.0);
+    w.number_field(-0.0);
+    w.number_field(-0.5);
+    w.number_field(0.7071067811865476);
+    w.end_row();
+    w.finish();
+  }
+  const std::string want =
+      "#          t           qw           qx           qy a_long_field_name\n"
+      "1700000000000000000     1.000000     0.000000    -0.500000          0.707107\n";
+  CHECK(out == want);
+  // Every field right-aligned at the end of its column, except where a field is wider.
+  std::string aligned;
+  {
+    OutputSink sink(&aligned);
+    RecordWriter w(sink, opts(OutputFormat::text));
+    w.set_names({"a", "b"});
+    w.names_line("", {"a", "b"});
+    w.begin_row();
+    w.raw_field("1", false);
+    w.number_field(2.0);
+    w.end_row();
+  }
+  CHECK(aligned ==
+        "           a            b\n"
+        "           1     2.000000\n");
+}
+
+TEST_CASE("text output keeps a given precision", "[writer]") {
+  std::string out;
+  {
+    OutputSink sink(&out);
+    RecordWriter w(sink, opts(OutputFormat::text, 2));
+    w.begin_row();
+    w.number_field(1.0);
+    w.number_field(-0.25);
+    w.end_row();
+  }
+  CHECK(out == "        1.00        -0.25\n");
+}
+
+TEST_CASE("OutputSink buffers and flushes", "[writer]") {
+  std::string out;
+  OutputSink sink(&out);
+  CHECK_FALSE(sink.line_buffered());
+  fmt::format_to(std::back_inserter(sink.buffer()), "abc\n");
+  sink.row_done();
+  CHECK(out.empty());  // small: still buffered
+  sink.set_line_buffered(true);
+  sink.row_done();
+  CHECK(out == "abc\n");
+  sink.set_line_buffered(false);
+  const std::string big(70000, 'x');
+  sink.buffer().append(big.data(), big.data() + big.size());
+  sink.row_done();
+  CHECK(out.size() == 4 + 70000);
+}
+
+TEST_CASE("OutputSink flushes in its destructor", "[writer]") {
+  std::string out;
+  {
+    OutputSink sink(&out);
+    sink.buffer().push_back('z');
+  }
+  CHECK(out == "z");
+}
+
+TEST_CASE("OutputSink to a file descriptor", "[writer]") {
+  int fds[2];
+  REQUIRE(::pipe(fds) == 0);
+  {
+    OutputSink sink(fds[1]);
+    fmt::format_to(std::back_inserter(sink.buffer()), "1,2\n");
+    sink.flush();
+  }
+  char buf[16] = {};
+  CHECK(::read(fds[0], buf, sizeof buf) == 4);
+  CHECK(std::string(buf) == "1,2\n");
+  ::close(fds[0]);
+  ::close(fds[1]);
+}
+
+TEST_CASE("OutputSink: a closed pipe is BrokenPipe, a full disk a WriteError", "[writer]") {
+  int fds[2];
+  REQUIRE(::pipe(fds) == 0);
+  ::close(fds[0]);
+  // SIGPIPE is ignored by rotkit's main; here too, so that write(2) returns EPIPE.
+  struct sigaction sa {
+  }, old{};
+  sa.sa_handler = SIG_IGN;
+  ::sigaction(SIGPIPE, &sa, &old);
+  {
+    OutputSink sink(fds[1]);
+    sink.buffer().push_back('x');
+    CHECK_THROWS_AS(sink.flush(), rotkit::io::BrokenPipe);
+    sink.buffer().push_back('y');
+  }  // the destructor does not throw
+  ::sigaction(SIGPIPE, &old, nullptr);
+  ::close(fds[1]);
+  const int full = ::open("/dev/full", O_WRONLY);
+  if (full >= 0) {
+    OutputSink sink(full);
+    sink.buffer().push_back('x');
+    try {
+      sink.flush();
+      FAIL("no exception");
+    } catch (const rotkit::io::WriteError& e) {
+      CHECK(std::string(e.what()) == "write error: No space left on device");
+    }
+    ::close(full);
+  }
+}
