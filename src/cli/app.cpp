@@ -17,6 +17,7 @@ namespace {
 
 const Command kCommands[] = {
     {"convert", "Convert rotations between representations", setup_convert},
+    {"compose", "Multiply rotations and poses (A B C: C acts first), or every row", setup_compose},
 };
 
 void print_error(std::string_view what) {

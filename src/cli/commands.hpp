@@ -25,5 +25,6 @@ std::span<const Command> commands();
 
 // One function per subcommand file.
 Runner setup_convert(CLI::App& app);
+Runner setup_compose(CLI::App& app);
 
 }  // namespace rotkit::cli

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <iterator>
 
 #include <fmt/format.h>
 
@@ -58,8 +59,16 @@ std::string_view unquote(std::string_view s) {
 class Engine {
  public:
   Engine(const CommonOptions& o, Representation from, const Representation& to,
-         io::RecordReader& reader, io::RecordWriter& writer, Context& ctx, const PoseFn& fn)
-      : o_(o), from_(from), to_(to), reader_(reader), writer_(writer), ctx_(ctx), fn_(fn) {}
+         io::RecordReader& reader, io::RecordWriter& writer, Context& ctx, const StreamSpec& spec,
+         const RowFn& fn)
+      : o_(o),
+        from_(from),
+        to_(to),
+        reader_(reader),
+        writer_(writer),
+        ctx_(ctx),
+        spec_(spec),
+        fn_(fn) {}
 
   void setup(const io::Record& rec, const std::vector<io::Record>& held_headers,
              const std::vector<std::string>& held_text) {
@@ -73,27 +82,73 @@ class Engine {
     else
       counts = {number_count(from_)};
     const auto& names = reader_.field_names();
-    try {
-      cols_ = resolve_columns(o_.columns, names, o_.columns.empty() ? effective : field_count_,
-                              counts, "--columns");
-    } catch (const ColumnError& e) {
-      throw UsageError(e.what());
+    std::vector<bool> is_extra(field_count_, false);
+    if (spec_.extra_count > 0) {
+      try {
+        if (spec_.extra_columns.empty() && !spec_.read_rotation) {
+          extra_cols_ =
+              resolve_columns("", names, effective, {spec_.extra_count}, spec_.extra_option);
+        } else {
+          extra_cols_ = resolve_columns(spec_.extra_columns, names, field_count_,
+                                        {spec_.extra_count}, spec_.extra_option);
+        }
+      } catch (const ColumnError& e) {
+        throw UsageError(e.what());
+      }
+      if (extra_cols_.empty())
+        throw io::ParseError(
+            reader_.input_name(), rec.line, "",
+            fmt::format("expected {} numbers, got {}", spec_.extra_count, effective));
+      for (size_t c : extra_cols_)
+        is_extra[c] = true;
     }
-    if (cols_.empty())
-      throw io::ParseError(reader_.input_name(), rec.line, "",
-                           fmt::format("expected {} numbers for {}, got {}", counts.back(),
-                                       to_string(from_), effective));
+    if (spec_.read_rotation) {
+      try {
+        if (o_.columns.empty() && !extra_cols_.empty()) {
+          // The last fields that are not extra fields.
+          std::vector<size_t> free;
+          for (size_t i = 0; i < effective; ++i)
+            if (!is_extra[i]) free.push_back(i);
+          for (int c : counts) {
+            if (static_cast<size_t>(c) <= free.size()) {
+              cols_.assign(free.end() - c, free.end());
+              break;
+            }
+          }
+        } else {
+          cols_ = resolve_columns(o_.columns, names, o_.columns.empty() ? effective : field_count_,
+                                  counts, "--columns");
+        }
+      } catch (const ColumnError& e) {
+        throw UsageError(e.what());
+      }
+      if (cols_.empty())
+        throw io::ParseError(reader_.input_name(), rec.line, "",
+                             fmt::format("expected {} numbers for {}, got {}", counts.back(),
+                                         to_string(from_), effective - extra_cols_.size()));
+      for (size_t c : cols_)
+        if (is_extra[c])
+          throw UsageError(fmt::format("{}: field {} is also a rotation field (--columns)",
+                                       spec_.extra_option, field_label(c)));
+    }
     if (from_.kind == RepKind::transform && from_.transform_rows == TransformRows::automatic)
       from_.transform_rows = cols_.size() == 12 ? TransformRows::three : TransformRows::four;
-    const size_t insert_at = *std::min_element(cols_.begin(), cols_.end());
+    const bool write_rotation = spec_.read_rotation && spec_.write_rotation;
+    const size_t insert_at =
+        write_rotation ? *std::min_element(cols_.begin(), cols_.end()) : field_count_;
     std::vector<bool> is_rot(field_count_, false);
-    for (size_t c : cols_)
-      is_rot[c] = true;
+    if (write_rotation)
+      for (size_t c : cols_)
+        is_rot[c] = true;
     for (size_t i = 0; i < field_count_; ++i) {
-      if (i == insert_at)
+      if (i == insert_at) {
         layout_.push_back(-1);
-      else if (!is_rot[i])
+      } else if (spec_.write_extra && is_extra[i]) {
+        const auto j = std::find(extra_cols_.begin(), extra_cols_.end(), i) - extra_cols_.begin();
+        layout_.push_back(-2 - static_cast<int>(j));
+      } else if (!is_rot[i]) {
         layout_.push_back(static_cast<int>(i));
+      }
     }
     // Output names: the header's (or JSON keys), with the rotation's replaced.
     const bool names_fit =
@@ -101,13 +156,18 @@ class Engine {
     if (names_fit) {
       const auto rot_names = field_names(to_);
       for (int k : layout_) {
-        if (k < 0)
+        if (k == -1)
           out_names_.insert(out_names_.end(), rot_names.begin(), rot_names.end());
+        else if (k < -1)
+          out_names_.push_back(extra_cols_[-2 - k] < names.size() ? names[extra_cols_[-2 - k]]
+                                                                  : "");
         else
           out_names_.push_back(static_cast<size_t>(k) < names.size() ? names[k] : "");
       }
-      if (writer_.is_json()) writer_.set_names(out_names_);
+      if (writer_.is_json() && spec_.write_rows) writer_.set_names(out_names_);
     }
+    names_fit_ = names_fit;
+    if (!spec_.write_rows) return;
     for (size_t i = 0; i < held_headers.size(); ++i) {
       if (held_headers[i].kind == io::Record::Kind::header &&
           held_headers[i].line == reader_.names_line() && names_fit && !reader_.is_json())
@@ -129,17 +189,15 @@ class Engine {
                            fmt::format("expected {} fields as in line {}, got {}", field_count_,
                                        first_line_, rec.fields.size()));
     std::array<double, 16> in{};
-    for (size_t k = 0; k < cols_.size(); ++k) {
-      std::string_view text = rec.fields[cols_[k]];
-      if (!reader_.is_json()) text = unquote(text);
-      if (!io::parse_double(text, in[k]))
-        throw io::ParseError(input, rec.line, field_label(cols_[k]),
-                             text.empty()
-                                 ? std::string("empty field, expected a number")
-                                 : fmt::format("'{}' is not a number", io::printable(text)));
-    }
+    for (size_t k = 0; k < cols_.size(); ++k)
+      in[k] = number(rec, cols_[k]);
+    std::array<double, 16> extra{};
+    for (size_t k = 0; k < extra_cols_.size(); ++k)
+      extra[k] = number(rec, extra_cols_[k]);
     Pose pose;
-    const DecodeResult d = decode(from_, std::span<const double>(in.data(), cols_.size()), pose);
+    const DecodeResult d =
+        spec_.read_rotation ? decode(from_, std::span<const double>(in.data(), cols_.size()), pose)
+                            : DecodeResult{};
     if (d.check != Check::ok) {
       const std::string what = describe(d, from_);
       if (is_error(d.check) || o_.strict)
@@ -147,12 +205,18 @@ class Engine {
       ctx_.diag.warn(fmt::format("{}:{}: {}", input, rec.line, what),
                      fmt::format("{}: {}", input, describe(DecodeResult{d.check, 0}, from_)));
     }
+    RowData data;
+    data.line = rec.line;
+    data.extra = std::span<double>(extra.data(), extra_cols_.size());
     if (fn_) {
       std::string error;
-      if (!fn_(pose, error)) throw io::ParseError(input, rec.line, "", error);
+      if (!fn_(pose, data, error)) throw io::ParseError(input, rec.line, "", error);
     }
+    if (!data.emit || !spec_.write_rows) return;
     std::array<double, 16> out;
-    const EncodeResult e = encode(to_, pose, out.data());
+    const EncodeResult e = spec_.read_rotation && spec_.write_rotation
+                               ? encode(to_, pose, out.data())
+                               : EncodeResult{};
     if (e.gimbal_lock) {
       if (o_.strict)
         throw io::ParseError(
@@ -162,14 +226,51 @@ class Engine {
     }
     writer_.begin_row();
     for (int k : layout_) {
-      if (k < 0) {
+      if (k == -1) {
         for (int i = 0; i < e.count; ++i)
           writer_.number_field(out[i]);
+      } else if (k < -1) {
+        writer_.number_field(extra[-2 - k]);
       } else {
         writer_.raw_field(rec.fields[k], reader_.is_json());
       }
     }
     writer_.end_row();
+  }
+
+  /// Writes `pose` as the only row: the rotation fields with their names (StreamSpec::summary).
+  void summary_row(const Pose& pose) {
+    if (names_fit_) {
+      const auto rot_names = field_names(to_);
+      if (writer_.is_json())
+        writer_.set_names(rot_names);
+      else if (reader_.names_line() > 0)
+        writer_.names_line(reader_.names_prefix(), rot_names);
+    }
+    std::array<double, 16> out;
+    const EncodeResult e = encode(to_, pose, out.data());
+    if (e.gimbal_lock) {
+      if (o_.strict)
+        throw io::ParseError(
+            reader_.input_name(), 0, "",
+            fmt::format("gimbal lock in {}: the third angle is not determined", to_string(to_)));
+      ++gimbal_rows_;
+    }
+    writer_.begin_row();
+    for (int i = 0; i < e.count; ++i)
+      writer_.number_field(out[i]);
+    writer_.end_row();
+  }
+
+  double number(const io::Record& rec, size_t col) const {
+    std::string_view text = rec.fields[col];
+    if (!reader_.is_json()) text = unquote(text);
+    double x;
+    if (!io::parse_double(text, x))
+      throw io::ParseError(reader_.input_name(), rec.line, field_label(col),
+                           text.empty() ? std::string("empty field, expected a number")
+                                        : fmt::format("'{}' is not a number", io::printable(text)));
+    return x;
   }
 
   void finish() {
@@ -188,10 +289,14 @@ class Engine {
   io::RecordReader& reader_;
   io::RecordWriter& writer_;
   Context& ctx_;
-  const PoseFn& fn_;
+  const StreamSpec& spec_;
+  const RowFn& fn_;
   size_t field_count_ = 0;
   std::vector<size_t> cols_;
-  std::vector<int> layout_;  // output fields: -1 the rotation, k >= 0 input field k
+  std::vector<size_t> extra_cols_;
+  // Output fields: -1 the rotation, k >= 0 input field k, -2 - j extra number j.
+  std::vector<int> layout_;
+  bool names_fit_ = false;
   std::vector<std::string> out_names_;
   size_t gimbal_rows_ = 0;
 };
@@ -207,6 +312,13 @@ StreamInput open_stream_input(const CommonOptions& o, Context& ctx) {
 
 int run_pose_stream(const CommonOptions& o, const Representation& from, const Representation& to,
                     StreamInput input, Context& ctx, const PoseFn& fn) {
+  RowFn row_fn;
+  if (fn) row_fn = [&fn](Pose& pose, RowData&, std::string& error) { return fn(pose, error); };
+  return run_row_stream(o, from, to, std::move(input), ctx, StreamSpec{}, row_fn);
+}
+
+int run_row_stream(const CommonOptions& o, const Representation& from, const Representation& to,
+                   StreamInput input, Context& ctx, const StreamSpec& spec, const RowFn& fn) {
   io::InputFormat format = io::InputFormat::automatic;
   if (input.from_arguments)
     format = io::InputFormat::csv;
@@ -238,11 +350,11 @@ int run_pose_stream(const CommonOptions& o, const Representation& from, const Re
       }
       make_writer();
       if (rec.kind != io::Record::Kind::data) {
-        writer->raw_line(rec.text);
+        if (spec.write_rows) writer->raw_line(rec.text);
         continue;
       }
       if (!engine) {
-        auto e = std::make_unique<Engine>(o, from, to, reader, *writer, ctx, fn);
+        auto e = std::make_unique<Engine>(o, from, to, reader, *writer, ctx, spec, fn);
         e->first_line_ = rec.line;
         e->setup(rec, held, held_text);
         engine = std::move(e);
@@ -260,12 +372,82 @@ int run_pose_stream(const CommonOptions& o, const Representation& from, const Re
     }
   }
   make_writer();
-  if (!engine)
+  if (!engine && spec.write_rows)
     for (const auto& t : held_text)
       writer->raw_line(t);
+  if (spec.summary) {
+    Pose pose;
+    std::string error;
+    if (!spec.summary(pose, error)) {
+      writer->finish();
+      throw io::ParseError(reader.input_name(), 0, "", error);
+    }
+    if (!engine) {
+      // No data row: the layout of a row of just the rotation.
+      engine = std::make_unique<Engine>(o, from, to, reader, *writer, ctx, spec, fn);
+    }
+    engine->summary_row(pose);
+  }
   if (engine) engine->finish();
   writer->finish();
   return status;
+}
+
+namespace {
+
+class GeneratedSource : public io::ByteSource {
+ public:
+  explicit GeneratedSource(std::function<bool(std::string&)> next) : next_(std::move(next)) {}
+  size_t read(char* buf, size_t n) override {
+    while (pos_ == pending_.size()) {
+      if (done_) return 0;
+      pending_.clear();
+      pos_ = 0;
+      std::string line;
+      if (!next_(line)) {
+        done_ = true;
+        return 0;
+      }
+      pending_ = std::move(line);
+      pending_ += '\n';
+    }
+    const size_t k = std::min(n, pending_.size() - pos_);
+    std::copy_n(pending_.data() + pos_, k, buf);
+    pos_ += k;
+    return k;
+  }
+
+ private:
+  std::function<bool(std::string&)> next_;
+  std::string pending_;
+  size_t pos_ = 0;
+  bool done_ = false;
+};
+
+}  // namespace
+
+std::unique_ptr<io::ByteSource> generated_source(std::function<bool(std::string& line)> next) {
+  return std::make_unique<GeneratedSource>(std::move(next));
+}
+
+int run_generated(const CommonOptions& o, const Representation& to, std::string name, Context& ctx,
+                  std::function<bool(std::string& line)> next) {
+  CommonOptions common = o;
+  common.columns.clear();
+  StreamInput in;
+  in.source = generated_source(std::move(next));
+  in.name = std::move(name);
+  in.from_arguments = true;
+  Representation pose;
+  pose.kind = RepKind::pose;
+  return run_pose_stream(common, pose, to, std::move(in), ctx, nullptr);
+}
+
+void append_pose_fields(std::string& line, const Pose& pose) {
+  const Vec3& t = pose.translation;
+  const Quat& q = pose.rotation;
+  fmt::format_to(std::back_inserter(line), "{},{},{},{},{},{},{}", t.x(), t.y(), t.z(), q.w(),
+                 q.x(), q.y(), q.z());
 }
 
 }  // namespace rotkit::cli

@@ -5,6 +5,7 @@
 /// and comments pass through; the header line's rotation names are replaced by the output's.
 #include <functional>
 #include <memory>
+#include <span>
 #include <string>
 
 #include "cli/common.hpp"
@@ -30,5 +31,57 @@ StreamInput open_stream_input(const CommonOptions& o, Context& ctx);
 /// that do not fit the input.
 int run_pose_stream(const CommonOptions& o, const Representation& from, const Representation& to,
                     StreamInput input, Context& ctx, const PoseFn& fn);
+
+/// What a RowFn sees of its row besides the pose.
+struct RowData {
+  size_t line = 0;  ///< 1-based input line
+  /// The numbers of the StreamSpec::extra_columns fields, in spec order; written back to those
+  /// fields when StreamSpec::write_extra.
+  std::span<double> extra;
+  bool emit = true;  ///< set to false: this input row gives no output row
+};
+
+/// Per-row operation with access to the row; returns false with `error` set to reject the row.
+using RowFn = std::function<bool(Pose& pose, RowData& row, std::string& error)>;
+
+/// The layout of run_row_stream's rows; the defaults are run_pose_stream's (one rotation per row,
+/// written with --to in place of its fields).
+struct StreamSpec {
+  bool read_rotation = true;   ///< false: rows hold no rotation; the pose is the identity
+  bool write_rotation = true;  ///< false: the rotation fields pass through unchanged
+  int extra_count = 0;         ///< numbers read from extra_columns besides the rotation (0: none)
+  /// A --columns style spec of the extra fields; empty: the last extra_count fields (only
+  /// without read_rotation). With extra fields and no --columns, the rotation's default is the
+  /// last fields that are not extra fields.
+  std::string extra_columns;
+  std::string extra_option = "--columns";  ///< the option named in messages
+  bool write_extra = false;  ///< write RowData::extra back in place of the extra fields
+  /// No output per row (nor headers or comments): fn sees every row and `summary` gives the one
+  /// output row.
+  bool write_rows = true;
+  /// Called once at the end of the input when set: its pose is written as the only data row,
+  /// just the rotation fields encoded with --to (after a header line of their names when the
+  /// input had one). Returns false with `error` set for an error about the whole input (exit 1).
+  std::function<bool(Pose& pose, std::string& error)> summary;
+};
+
+/// run_pose_stream generalized by `spec` (extra fields, pass-through rotation, one summary row).
+/// Throws as run_pose_stream, and UsageError for extra columns that do not fit the input.
+int run_row_stream(const CommonOptions& o, const Representation& from, const Representation& to,
+                   StreamInput input, Context& ctx, const StreamSpec& spec, const RowFn& fn);
+
+/// A source of computed rows, produced on demand: `next` sets `line` (without the newline) and
+/// returns false at the end. It may throw io::ParseError, which the engine treats as a bad row.
+std::unique_ptr<io::ByteSource> generated_source(std::function<bool(std::string& line)> next);
+
+/// Appends "tx,ty,tz,qw,qx,qy,qz" of `pose`, each number the shortest text that reads back to
+/// the same double: a row that the `pose` representation decodes to exactly this pose.
+void append_pose_fields(std::string& line, const Pose& pose);
+
+/// Writes computed rows with the engine: each line from `next` is leading fields that pass
+/// through (e.g. a time) then append_pose_fields; the poses are written with `to` (format:
+/// --format, else CSV). `name` names the rows in messages.
+int run_generated(const CommonOptions& o, const Representation& to, std::string name, Context& ctx,
+                  std::function<bool(std::string& line)> next);
 
 }  // namespace rotkit::cli

@@ -1,0 +1,112 @@
+// rotkit compose: products of rotations and rigid motions, of arguments or of every row of a
+// stream (L R Rr, inverted, or relative to the previous row).
+#include <memory>
+#include <optional>
+
+#include <fmt/format.h>
+
+#include "cli/commands.hpp"
+#include "cli/literal.hpp"
+#include "cli/stream.hpp"
+
+namespace rotkit::cli {
+
+namespace {
+
+struct ComposeOptions {
+  CommonOptions common;
+  std::vector<std::string> rotations;
+  std::string left;
+  std::string right;
+  bool invert = false;
+  bool relative = false;
+};
+
+const char* const kComposeExamples = R"(
+Order: compose A B C prints A B C (matrix order): C acts first on a point, as T = T2 T1.
+Transforms and poses compose as rigid motions (SE(3)); a rotation counts as zero translation,
+and the output keeps the translation when --to is transform or pose.
+
+Examples:
+  rotkit compose -p 3 euler:ZYX:deg=90,0,0 euler:ZYX:deg=0,0,90
+      0.500,0.500,0.500,0.500        (yaw 90 after roll 90)
+  rotkit compose -p 3 euler:ZYX:deg=0,0,90 euler:ZYX:deg=90,0,0
+      0.500,0.500,-0.500,0.500       (roll 90 after yaw 90: the order matters)
+  rotkit compose -p 3 --to pose pose=1,2,3,1,0,0,0 euler:ZYX:deg=90,0,0 pose=1,0,0,1,0,0,0
+      1.000,3.000,3.000,0.707,0.000,0.000,0.707
+  rotkit compose --from pose:xyzw --to pose:xyzw --right pose=0.1,0,0,1,0,0,0 -i trajectory_tum.txt
+  rotkit compose --relative --from pose:xyzw --to pose:xyzw -i trajectory_tum.txt)";
+
+Pose literal_pose(const std::string& text, const Representation& from, const ComposeOptions& o,
+                  const std::string& what, Context& ctx) {
+  return parse_rotation_literal(text, from, o.common.degrees, what, ctx.diag, o.common.strict).pose;
+}
+
+int run(const ComposeOptions& o, Context& ctx) {
+  const Representation to = resolve_representation(o.common.to, o.common.degrees, "--to");
+  const Representation from = resolve_representation(o.common.from, o.common.degrees, "--from");
+  ctx.diag.set_quiet(o.common.quiet);
+  ctx.out.set_line_buffered(o.common.line_buffered || ctx.out.line_buffered());
+  if (!o.rotations.empty()) {
+    if (!o.left.empty() || !o.right.empty() || o.invert || o.relative)
+      throw UsageError(
+          "compose: --left, --right, --invert and --relative apply to rows read from the input; "
+          "with ROT arguments, write the product out: compose L A R");
+    if (o.rotations.size() < 2)
+      throw UsageError("compose: give two or more rotations (or none, to read rows)");
+    Pose product;
+    for (size_t i = 0; i < o.rotations.size(); ++i)
+      product =
+          product * literal_pose(o.rotations[i], from, o, fmt::format("rotation {}", i + 1), ctx);
+    bool done = false;
+    return run_generated(o.common, to, "<args>", ctx, [&](std::string& line) {
+      if (done) return false;
+      append_pose_fields(line, product);
+      done = true;
+      return true;
+    });
+  }
+  const Pose left = o.left.empty() ? Pose{} : literal_pose(o.left, from, o, "--left", ctx);
+  const Pose right = o.right.empty() ? Pose{} : literal_pose(o.right, from, o, "--right", ctx);
+  std::optional<Pose> previous;  // --relative: the previous row, after --invert
+  const PoseFn fn = [&](Pose& pose, std::string&) {
+    if (o.invert) pose = inverse(pose);
+    if (o.relative) {
+      const Pose current = pose;
+      pose = previous ? inverse(*previous) * current : Pose{};
+      previous = current;
+    }
+    pose = left * pose * right;
+    return true;
+  };
+  return run_pose_stream(o.common, from, to, open_stream_input(o.common, ctx), ctx, fn);
+}
+
+}  // namespace
+
+Runner setup_compose(CLI::App& app) {
+  auto o = std::make_shared<ComposeOptions>();
+  add_representation_options(app, o->common, "quat", "quat");
+  add_input_options(app, o->common);
+  add_output_options(app, o->common);
+  add_check_options(app, o->common);
+  app.add_option("--left", o->left,
+                 "Stream mode: multiply every row on the left by ROT ([REP=]NUMBERS, bare "
+                 "numbers read with --from): L R")
+      ->type_name("ROT");
+  app.add_option("--right", o->right, "Stream mode: multiply every row on the right by ROT: R Rr")
+      ->type_name("ROT");
+  app.add_flag("--invert", o->invert, "Stream mode: invert each row first (L R^-1 Rr)");
+  app.add_flag("--relative", o->relative,
+               "Stream mode: each row becomes R_{i-1}^-1 R_i, the increment from the previous "
+               "row (the first row gives the identity)");
+  app.add_option("rotations", o->rotations,
+                 "Rotations to multiply in written order, each [REP=]NUMBERS (e.g. "
+                 "euler:ZYX:deg=90,0,0, quat:inv=1,0,0,0) or bare numbers read with --from; "
+                 "without them, rows are read from --input or stdin")
+      ->type_name("ROT");
+  app.footer(std::string(kRepresentationHelp) + "\n" + kComposeExamples);
+  return [o](Context& ctx) { return run(*o, ctx); };
+}
+
+}  // namespace rotkit::cli
