@@ -301,21 +301,34 @@ bool RecordReader::next(Record& rec) {
   } else {
     if (!read_line(line)) return false;
     no = lines_.line_number();
-    check_text(line, no);
-    const std::string_view t = trim(line);
-    if (t.empty() || t.front() == '#') {
-      rec.kind = Record::Kind::comment;
-      rec.line = no;
-      rec.text = line;
-      rec.fields.clear();
-      return true;
-    }
+    classify_line(line, no, rec);
+    return true;
   }
   rec.kind = Record::Kind::data;
   rec.line = no;
   rec.text = line;
   split(line, rec.fields);
   return true;
+}
+
+void RecordReader::classify_line(std::string_view line, size_t no, Record& rec) const {
+  check_text(line, no);
+  rec.line = no;
+  rec.text = line;
+  const std::string_view t = trim(line);
+  if (t.empty() || t.front() == '#') {
+    rec.kind = Record::Kind::comment;
+    rec.fields.clear();
+    return;
+  }
+  rec.kind = Record::Kind::data;
+  split(line, rec.fields);
+}
+
+size_t RecordReader::read_chunk(std::string& out, size_t target_bytes, size_t& first_line) {
+  if (fatal_ || is_json() || first_data_pending_ || !held_.empty()) return 0;
+  first_line = lines_.line_number() + 1;
+  return lines_.read_chunk(out, target_bytes);
 }
 
 bool RecordReader::next_json(Record& rec) {
@@ -366,8 +379,9 @@ bool RecordReader::next_json_document_element(std::string& element, size_t& star
     } else {
       chunk = lines_.peek();
       if (chunk.empty()) {
+        // Named: the line where the unfinished row starts, else the last line with text.
         if (!json_done_)
-          fail_document(name_, json_pending_line_, "",
+          fail_document(name_, !element.empty() ? start_line : json_last_line_, "",
                         json_doc_started_ ? "unexpected end of JSON input (truncated document)"
                                           : "empty JSON input");
         return false;
@@ -383,6 +397,7 @@ bool RecordReader::next_json_document_element(std::string& element, size_t& star
           if (!element.empty()) element += c;
           continue;
         }
+        json_last_line_ = json_pending_line_;
         if (json_depth_ == 0) {
           if (json_done_)
             fail_document(name_, json_pending_line_, "", "unexpected text after the JSON array");

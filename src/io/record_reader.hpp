@@ -56,6 +56,16 @@ class RecordReader {
   size_t names_line() const { return names_line_; }
   const std::string& names_prefix() const { return names_prefix_; }
 
+  /// Block-parallel reading of text input after the first data row: appends whole lines to out
+  /// (at least target_bytes unless the input ends) and sets first_line to the number of the first
+  /// of them; returns the number of lines (0 at end). The lines are then classified with
+  /// classify_line(), which is thread-safe. Not for JSON input.
+  size_t read_chunk(std::string& out, size_t target_bytes, size_t& first_line);
+
+  /// What next() makes of a line after the headers (text formats only): a comment (blank or
+  /// '#') or a data row split into fields. Throws ParseError for binary data. Thread-safe.
+  void classify_line(std::string_view line, size_t line_no, Record& record) const;
+
   /// Splits a text line with this reader's delimiter (exposed for tests and the header rewrite).
   void split(std::string_view line, std::vector<std::string_view>& fields) const;
 
@@ -103,6 +113,7 @@ class RecordReader {
   std::string json_buf_;      // current JSON element / row text
   std::string json_pending_;  // JSON document bytes after the current element
   size_t json_pending_line_ = 1;
+  size_t json_last_line_ = 0;  // line of the last text outside rows (for end-of-input errors)
   std::vector<std::string_view> scratch_;
   std::vector<std::string_view> scratch_keys_;
 };

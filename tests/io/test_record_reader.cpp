@@ -541,6 +541,13 @@ TEST_CASE("truncated JSON documents are errors", "[record_reader][json]") {
     const ParseError e = error_of(text);
     CHECK(std::string(e.what()) == "unexpected end of JSON input (truncated document)");
   }
+  // The line named is where the unfinished row starts, else the last line with text.
+  CHECK(error_of("[[1,0,0,0],[0,1").line() == 1);
+  CHECK(error_of("[[1,0,0,0],[0,1\n").line() == 1);
+  CHECK(error_of("[\n[1,0,0,0],\n[0,\n1\n").line() == 3);
+  CHECK(error_of("[\n[1,0,0,0],\n\n").line() == 2);
+  CHECK(error_of("[\n").line() == 1);
+  CHECK(error_of("", InputFormat::json).line() == 0);
   // Rows before the truncation are read.
   RecordReader r(string_source("[[1,0,0,0],\n[0,1,0,0],\n[0,0"), "x");
   Record rec;
