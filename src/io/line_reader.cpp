@@ -112,6 +112,48 @@ bool LineReader::next(std::string_view& line) {
   }
 }
 
+size_t LineReader::read_chunk(std::string& out, size_t target_bytes) {
+  size_t lines = 0, appended = 0;
+  while (appended < target_bytes) {
+    const char* start = buf_.data() + begin_;
+    const size_t avail = end_ - begin_;
+    // The last newline among the buffered bytes: everything up to it is whole lines.
+    const char* last = nullptr;
+    for (const char* p = start + avail; p > start;) {
+      --p;
+      if (*p == '\n') {
+        last = p;
+        break;
+      }
+    }
+    if (last != nullptr) {
+      const size_t n = static_cast<size_t>(last - start) + 1;
+      out.append(start, n);
+      for (const char* p = start; p < start + n;) {
+        const void* nl = std::memchr(p, '\n', start + n - p);
+        ++lines;
+        p = static_cast<const char*>(nl) + 1;
+      }
+      begin_ += n;
+      scanned_ = 0;
+      appended += n;
+      continue;
+    }
+    if (eof_) {
+      if (avail > 0) {
+        out.append(start, avail);
+        out.push_back('\n');
+        ++lines;
+        begin_ = end_;
+      }
+      break;
+    }
+    fill();
+  }
+  line_number_ += lines;
+  return lines;
+}
+
 std::string_view LineReader::peek() {
   if (begin_ == end_) {
     begin_ = end_ = 0;
