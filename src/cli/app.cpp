@@ -18,6 +18,9 @@ namespace {
 const Command kCommands[] = {
     {"convert", "Convert rotations between representations", setup_convert},
     {"compose", "Multiply rotations and poses (A B C: C acts first), or every row", setup_compose},
+    {"integrate", "Integrate gyroscope rates (time, wx, wy, wz rows) to orientations",
+     setup_integrate},
+    {"diff", "Angle between two orientation streams, row by row or by time", setup_diff},
 };
 
 void print_error(std::string_view what) {

@@ -26,5 +26,7 @@ std::span<const Command> commands();
 // One function per subcommand file.
 Runner setup_convert(CLI::App& app);
 Runner setup_compose(CLI::App& app);
+Runner setup_integrate(CLI::App& app);
+Runner setup_diff(CLI::App& app);
 
 }  // namespace rotkit::cli

@@ -1,0 +1,435 @@
+// rotkit diff: the angle between the orientations of two streams, row by row or matched by time.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <numbers>
+#include <optional>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "cli/columns.hpp"
+#include "cli/commands.hpp"
+#include "cli/fields.hpp"
+#include "cli/timestamp.hpp"
+#include "core/quaternion.hpp"
+#include "core/slerp.hpp"
+#include "io/errors.hpp"
+#include "io/record_reader.hpp"
+
+namespace rotkit::cli {
+
+namespace {
+
+struct DiffOptions {
+  CommonOptions common;  ///< --from, --columns, --degrees, input, output and check options for A
+  std::string from_b;    ///< empty: --from
+  std::string columns_b;
+  bool by_time = false;
+  bool summary = false;
+  std::vector<std::string> files;
+};
+
+const char* const kDiffHelp = R"(
+For each row of A, the angle of the rotation between A's orientation and B's, |Log(qA^-1 qB)|
+in [0, pi] (translations are ignored). By default row k of A is compared with row k of B, and
+a different number of rows is an error naming the file and line. With --by-time, A's and B's
+times (their first fields, in the same unit, B's strictly increasing) match B to each row of A:
+B is interpolated by slerp between its two rows around A's time; rows of A outside B's time span
+are left out with a warning. A's rows must then be in time order too.
+
+Output: A's first field (the time) copied byte for byte unless it is a rotation field, then the
+angle (angle_rad, or angle_deg with --degrees), in A's format. --summary prints one row
+instead: count, mean, RMS and max of the angles.
+
+Examples:
+  rotkit integrate --time-unit ns -i imu.csv | rotkit diff --by-time --summary - groundtruth.csv
+  rotkit diff --from quat:xyzw --from-b quat --columns 5-8 --columns-b 5-8 a.txt b.csv
+  rotkit diff --degrees --by-time --columns-b 2-5 estimate.csv vicon.csv)";
+
+/// One input of diff: rows with a rotation (decoded with its --from) and, in the first field, a
+/// time. Headers before the first data row are held; comments go to `on_comment`.
+class RotationRows {
+ public:
+  RotationRows(std::unique_ptr<io::ByteSource> source, const std::string& path,
+               const CommonOptions& o, const Representation& from, std::string columns,
+               std::string columns_option, Context& ctx)
+      : reader_(std::move(source), Context::display_name(path), input_format_option(o),
+                o.header_lines),
+        o_(o),
+        from_(from),
+        columns_(std::move(columns)),
+        columns_option_(std::move(columns_option)),
+        ctx_(ctx) {}
+
+  /// Called with the text of each comment line after the first data row.
+  std::function<void(std::string_view)> on_comment;
+  /// Called once, at the first data row, after the rotation fields are known.
+  std::function<void()> on_start;
+
+  /// Reads the next data row; false at the end of the input. Throws io::ParseError.
+  bool next() {
+    while (reader_.next(rec_)) {
+      if (rec_.kind != io::Record::Kind::data) {
+        if (started_ && on_comment) on_comment(rec_.text);
+        continue;
+      }
+      if (!started_) start();
+      decode_row();
+      ++rows_;
+      return true;
+    }
+    return false;
+  }
+
+  const io::RecordReader& reader() const { return reader_; }
+  const std::string& name() const { return reader_.input_name(); }
+  size_t line() const { return rec_.line; }
+  size_t rows() const { return rows_; }
+  const Quat& rotation() const { return q_; }
+  /// Whether the first field holds something else than the rotation (a time).
+  bool has_time_field() const { return time_field_; }
+  /// The first field as read (valid until the next call to next()).
+  std::string_view time_text() const { return rec_.fields[0]; }
+  /// The first field as a time. Throws io::ParseError.
+  Timestamp time() const {
+    Timestamp t;
+    const std::string_view text = unquote(rec_.fields[0]);
+    if (!parse_timestamp(text, t))
+      throw io::ParseError(name(), rec_.line, field_label(reader_, 0),
+                           text.empty() ? std::string("empty field, expected a time")
+                                        : fmt::format("'{}' is not a time", io::printable(text)));
+    return t;
+  }
+  /// The output name of the first field (empty when the input has no header that fits).
+  std::string time_name() const {
+    return names_fit_ && !reader_.field_names().empty() ? reader_.field_names()[0] : "";
+  }
+  bool names_fit() const { return names_fit_; }
+
+ private:
+  void start() {
+    started_ = true;
+    field_count_ = rec_.fields.size();
+    const size_t effective = effective_field_count(rec_);
+    std::vector<int> counts;
+    if (from_.kind == RepKind::transform && from_.transform_rows == TransformRows::automatic)
+      counts = {16, 12};
+    else
+      counts = {number_count(from_)};
+    const auto& names = reader_.field_names();
+    try {
+      cols_ = resolve_columns(columns_, names, columns_.empty() ? effective : field_count_, counts,
+                              columns_option_);
+    } catch (const ColumnError& e) {
+      throw UsageError(fmt::format("{} ({})", e.what(), name()));
+    }
+    if (cols_.empty())
+      throw io::ParseError(name(), rec_.line, "",
+                           fmt::format("expected {} numbers for {}, got {}", counts.back(),
+                                       to_string(from_), effective));
+    if (from_.kind == RepKind::transform && from_.transform_rows == TransformRows::automatic)
+      from_.transform_rows = cols_.size() == 12 ? TransformRows::three : TransformRows::four;
+    time_field_ = std::find(cols_.begin(), cols_.end(), 0) == cols_.end();
+    names_fit_ = !names.empty() && (names.size() == field_count_ || names.size() == effective);
+    if (on_start) on_start();
+  }
+
+  void decode_row() {
+    if (rec_.fields.size() != field_count_)
+      throw io::ParseError(name(), rec_.line, "",
+                           fmt::format("expected {} fields as in the first row, got {}",
+                                       field_count_, rec_.fields.size()));
+    std::array<double, 16> in{};
+    for (size_t k = 0; k < cols_.size(); ++k)
+      in[k] = field_number(reader_, rec_, cols_[k]);
+    Pose pose;
+    const DecodeResult d = decode(from_, std::span<const double>(in.data(), cols_.size()), pose);
+    if (d.check != Check::ok) {
+      const std::string what = describe(d, from_);
+      if (is_error(d.check) || o_.strict)
+        throw io::ParseError(name(), rec_.line, field_label(reader_, cols_[0]), what);
+      ctx_.diag.warn(fmt::format("{}:{}: {}", name(), rec_.line, what),
+                     fmt::format("{}: {}", name(), describe(DecodeResult{d.check, 0}, from_)));
+    }
+    q_ = pose.rotation.normalized();
+  }
+
+  io::RecordReader reader_;
+  const CommonOptions& o_;
+  Representation from_;
+  std::string columns_;
+  std::string columns_option_;
+  Context& ctx_;
+  io::Record rec_;
+  bool started_ = false;
+  size_t field_count_ = 0;
+  std::vector<size_t> cols_;
+  bool time_field_ = false;
+  bool names_fit_ = false;
+  size_t rows_ = 0;
+  Quat q_ = Quat::Identity();
+};
+
+/// Count, mean, RMS and max of the angles.
+struct Summary {
+  size_t count = 0;
+  double sum = 0.0;
+  double sum_sq = 0.0;
+  double max = 0.0;
+
+  void add(double angle) {
+    ++count;
+    sum += angle;
+    sum_sq += angle * angle;
+    max = std::max(max, angle);
+  }
+};
+
+class Diff {
+ public:
+  Diff(const DiffOptions& o, Context& ctx, RotationRows& a, RotationRows& b)
+      : o_(o), ctx_(ctx), a_(a), b_(b) {
+    scale_ = o.common.degrees ? 180.0 / std::numbers::pi : 1.0;
+    unit_ = o.common.degrees ? "deg" : "rad";
+    if (!o.summary) {
+      a_.on_start = [this] { start_rows(); };
+      a_.on_comment = [this](std::string_view text) { writer_->raw_line(text); };
+    }
+  }
+
+  int run() {
+    try {
+      if (o_.by_time)
+        by_time();
+      else
+        by_row();
+    } catch (const io::ParseError&) {
+      if (writer_) writer_->finish();
+      throw;
+    }
+    if (!writer_) make_writer();
+    if (o_.summary) write_summary();
+    writer_->finish();
+    return 0;
+  }
+
+ private:
+  void make_writer() {
+    writer_ =
+        std::make_unique<io::RecordWriter>(ctx_.out, output_options_like(o_.common, a_.reader()));
+  }
+
+  /// A's first data row: the output's header line.
+  void start_rows() {
+    make_writer();
+    std::vector<std::string> names;
+    if (a_.has_time_field()) names.push_back(a_.time_name());
+    names.push_back("angle_" + unit_);
+    if (!a_.names_fit()) return;
+    if (writer_->is_json())
+      writer_->set_names(names);
+    else if (a_.reader().names_line() > 0)
+      writer_->names_line(a_.reader().names_prefix(), names);
+  }
+
+  void emit(double angle_rad) {
+    const double angle = angle_rad * scale_;
+    summary_.add(angle);
+    if (o_.summary) return;
+    writer_->begin_row();
+    if (a_.has_time_field()) writer_->raw_field(a_.time_text(), a_.reader().is_json());
+    writer_->number_field(angle);
+    writer_->end_row();
+  }
+
+  void by_row() {
+    while (true) {
+      const bool has_a = a_.next();
+      const bool has_b = b_.next();
+      if (!has_a && !has_b) return;
+      if (!has_b)
+        throw io::ParseError(a_.name(), a_.line(), "",
+                             fmt::format("row {} has no match: {} ended after {} row{}", a_.rows(),
+                                         b_.name(), b_.rows(), b_.rows() == 1 ? "" : "s"));
+      if (!has_a)
+        throw io::ParseError(b_.name(), b_.line(), "",
+                             fmt::format("row {} has no match: {} ended after {} row{}", b_.rows(),
+                                         a_.name(), a_.rows(), a_.rows() == 1 ? "" : "s"));
+      emit(angle_between(a_.rotation(), b_.rotation()));
+    }
+  }
+
+  /// B's time relative to A's first time, in the files' unit.
+  double relative(const RotationRows& rows, const Timestamp& t) const {
+    double x;
+    if (!seconds_since(t, origin_, 1.0, x))
+      throw io::ParseError(
+          rows.name(), rows.line(), field_label(rows.reader(), 0),
+          fmt::format("time {} is too far from {}'s first time", rows.time_text(), a_.name()));
+    return x;
+  }
+
+  void require_time_field(const RotationRows& rows) const {
+    if (!rows.has_time_field())
+      throw UsageError(
+          fmt::format("--by-time: the first field of {} is a rotation field; it must hold the time",
+                      rows.name()));
+  }
+
+  bool advance_b() {
+    if (!b_.next()) {
+      b_done_ = true;
+      return false;
+    }
+    require_time_field(b_);
+    const double t = relative(b_, b_.time());
+    if (have1_ && !(t > t1_))
+      throw io::ParseError(
+          b_.name(), b_.line(), field_label(b_.reader(), 0),
+          fmt::format("time {} is not after the previous row's (line {})", b_.time_text(), line1_));
+    if (have1_) {
+      have0_ = true;
+      t0_ = t1_;
+      q0_ = q1_;
+    }
+    have1_ = true;
+    t1_ = t;
+    q1_ = b_.rotation();
+    line1_ = b_.line();
+    return true;
+  }
+
+  void outside(const char* where) {
+    const std::string what = fmt::format("time {} is {} the times of {}; row left out",
+                                         unquote(a_.time_text()), where, b_.name());
+    ctx_.diag.warn(fmt::format("{}:{}: {}", a_.name(), a_.line(), what),
+                   fmt::format("{}: rows outside the times of {}", a_.name(), b_.name()));
+  }
+
+  void by_time() {
+    double prev_a = 0.0;
+    size_t prev_line = 0;
+    while (a_.next()) {
+      require_time_field(a_);
+      const Timestamp ta_stamp = a_.time();
+      if (a_.rows() == 1) origin_ = ta_stamp;
+      const double ta = relative(a_, ta_stamp);
+      if (a_.rows() > 1 && !(ta > prev_a))
+        throw io::ParseError(a_.name(), a_.line(), field_label(a_.reader(), 0),
+                             fmt::format("time {} is not after the previous row's (line {})",
+                                         a_.time_text(), prev_line));
+      prev_a = ta;
+      prev_line = a_.line();
+      while (!b_done_ && (!have1_ || t1_ < ta))
+        advance_b();
+      if (!have1_ || t1_ < ta) {
+        outside("after");
+      } else if (t1_ == ta) {
+        emit(angle_between(a_.rotation(), q1_));
+      } else if (!have0_) {
+        outside("before");
+      } else {
+        const Quat qb = slerp(q0_, q1_, (ta - t0_) / (t1_ - t0_));
+        emit(angle_between(a_.rotation(), qb));
+      }
+    }
+  }
+
+  void write_summary() {
+    const std::vector<std::string> names = {"count", "mean_" + unit_, "rms_" + unit_,
+                                            "max_" + unit_};
+    if (writer_->is_json())
+      writer_->set_names(names);
+    else
+      writer_->names_line("", names);
+    const double n = static_cast<double>(summary_.count);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    writer_->begin_row();
+    writer_->number_field(n);
+    writer_->number_field(summary_.count ? summary_.sum / n : nan);
+    writer_->number_field(summary_.count ? std::sqrt(summary_.sum_sq / n) : nan);
+    writer_->number_field(summary_.count ? summary_.max : nan);
+    writer_->end_row();
+  }
+
+  const DiffOptions& o_;
+  Context& ctx_;
+  RotationRows& a_;
+  RotationRows& b_;
+  std::unique_ptr<io::RecordWriter> writer_;
+  double scale_ = 1.0;
+  std::string unit_;
+  Summary summary_;
+  // --by-time: A's first time, and B's two rows around A's time (t0 < tA <= t1).
+  Timestamp origin_;
+  bool b_done_ = false;
+  bool have0_ = false, have1_ = false;
+  double t0_ = 0.0, t1_ = 0.0;
+  Quat q0_ = Quat::Identity(), q1_ = Quat::Identity();
+  size_t line1_ = 0;
+};
+
+int run(const DiffOptions& o, Context& ctx) {
+  ctx.diag.set_quiet(o.common.quiet);
+  if (o.files.size() != 2) throw UsageError("diff: expected two inputs, A and B");
+  if (o.files[0] == "-" && o.files[1] == "-")
+    throw UsageError("diff: only one of A and B can be - (stdin)");
+  const Representation from_a = resolve_representation(o.common.from, o.common.degrees, "--from");
+  const Representation from_b = resolve_representation(o.from_b.empty() ? o.common.from : o.from_b,
+                                                       o.common.degrees, "--from-b");
+  ctx.out.set_line_buffered(o.common.line_buffered || ctx.out.line_buffered());
+  RotationRows a(ctx.open(o.files[0]), o.files[0], o.common, from_a, o.common.columns, "--columns",
+                 ctx);
+  RotationRows b(ctx.open(o.files[1]), o.files[1], o.common, from_b, o.columns_b, "--columns-b",
+                 ctx);
+  Diff diff(o, ctx, a, b);
+  return diff.run();
+}
+
+}  // namespace
+
+Runner setup_diff(CLI::App& app) {
+  auto o = std::make_shared<DiffOptions>();
+  o->common.from = "quat";
+  app.add_option("-f,--from", o->common.from, "Representation of A's rotations (see below)")
+      ->capture_default_str()
+      ->type_name("REP");
+  app.add_option("--from-b", o->from_b, "Representation of B's rotations (default: --from)")
+      ->type_name("REP");
+  app.add_option("-c,--columns", o->common.columns,
+                 "A's rotation fields: 1-based indices, ranges (2-5) or header names; default: "
+                 "the last fields of each row")
+      ->type_name("LIST");
+  app.add_option("--columns-b", o->columns_b, "B's rotation fields (default: its last fields)")
+      ->type_name("LIST");
+  app.add_flag("-d,--degrees", o->common.degrees,
+               "Angles in degrees: the output, and the angles of --from/--from-b unless they say "
+               ":rad");
+  app.add_flag("--by-time", o->by_time,
+               "Match B to A's times (the first fields) by slerp instead of row by row");
+  app.add_flag("--summary", o->summary, "Print only count, mean, RMS and max of the angles");
+  app.add_option("--input-format", o->common.input_format,
+                 "Input format of A and B: auto, csv, semicolon, tsv, ssv, json, jsonl")
+      ->capture_default_str()
+      ->type_name("FMT");
+  app.add_option("--header-lines", o->common.header_lines,
+                 "Exactly N leading lines of A and B are headers (default: detect)")
+      ->type_name("N")
+      ->check(CLI::NonNegativeNumber);
+  add_output_options(app, o->common);
+  app.add_flag("-q,--quiet", o->common.quiet, "No warnings on stderr");
+  app.add_flag("--strict", o->common.strict,
+               "Warnings about the data (a normalized quaternion, a projected matrix) are errors");
+  app.add_option("files", o->files, "A and B: two files, or one file and - (stdin)")
+      ->type_name("FILE")
+      ->expected(2)
+      ->required();
+  app.footer(std::string(kDiffHelp) + "\n\n" + kRepresentationHelp);
+  return [o](Context& ctx) { return run(*o, ctx); };
+}
+
+}  // namespace rotkit::cli

@@ -1,0 +1,571 @@
+// rotkit integrate: gyroscope logs (a time and three angular rates per row) to orientations.
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <memory>
+#include <numbers>
+#include <optional>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "cli/columns.hpp"
+#include "cli/commands.hpp"
+#include "cli/fields.hpp"
+#include "cli/literal.hpp"
+#include "cli/timestamp.hpp"
+#include "core/kinematics.hpp"
+#include "io/errors.hpp"
+#include "io/record_reader.hpp"
+
+namespace rotkit::cli {
+
+namespace {
+
+struct IntegrateOptions {
+  CommonOptions common;  ///< input, --columns, --to, --degrees, output and check options
+  double rate_hz = 0.0;  ///< > 0: no time field, sample k is at k / rate_hz
+  std::string time_unit = "s";
+  std::string gyro_unit = "rad/s";
+  std::string bias;
+  std::string frame = "body";
+  std::string initial;
+  int every = 1;
+  std::string method = "rk4";
+  std::string interp = "cubic";
+  double max_gap_s = 0.0;  ///< 0: no check
+  const CLI::Option* time_unit_option = nullptr;
+};
+
+const char* const kIntegrateHelp = R"(
+Input: rows with a time and three angular rates (x y z), by default the first four fields;
+--columns T,X,Y,Z picks them by 1-based index or header name, e.g. for EuRoC's imu0/data.csv
+--columns '#timestamp,w_RS_S_x,w_RS_S_y,w_RS_S_z' or --columns 1,2,3,4. With --rate HZ there is
+no time field (sample k is at k/HZ s, written as the output's time) and --columns names the three
+rate fields. Integer timestamps are read exactly (nanoseconds need no double): times are used
+relative to the first sample, subtracted in integer arithmetic before conversion to seconds.
+Headers, delimiters and formats (CSV, ';', TSV, whitespace, JSON, JSON Lines) as convert reads
+them.
+
+Model: q maps body to world (q_world_body); the rates are body-frame (gyroscope) rates,
+  dq/dt = 1/2 q (x) [0, w]          (--frame world: dq/dt = 1/2 [0, w] (x) q).
+--initial is the orientation at the first sample's time. --bias is subtracted from the rates
+before integration, in the --gyro-unit of the input; --bias mean:N subtracts the mean of the
+first N samples (for logs that start at rest; output starts after sample N).
+
+Output: one row per input sample (every N-th with --every N), the time field copied byte for
+byte, then the orientation in --to (field names replace the header's); the first row is the
+initial orientation.
+
+Methods (--method); w_k is the sample at t_k, dt = t_k+1 - t_k, f(q, w) = 1/2 q (x) [0, w];
+every step ends with a normalization:
+  euler     q+ = q + dt f(q, w_k)                                          1st order
+  midpoint  q' = q + dt/2 f(q, w_k), q+ = q + dt f(q', w_half)             2nd order
+  rk4       classical Runge-Kutta, stage rates w_k, w_half, w_half, w_k+1 4th order with the
+            cubic (the default); with --interp linear only 2nd order on sampled data, and
+            less accurate than midpoint (larger error constant)
+  exp       q+ = q (x) Exp(wbar dt), wbar = (w_k + w_k+1)/2: exact for a constant rate,
+            2nd order otherwise
+  exp2      exp plus the commutation (coning) term:
+            q+ = q (x) (Exp(wbar dt) + dt^2/24 [0, w_k x w_k+1])         2nd order
+            (Trawny & Roumeliotis 2005; Sola 2017, section 4.6); halves exp's coning drift
+Half-step rate w_half for midpoint and rk4 (--interp): cubic (default) interpolates the four
+neighbouring samples on their actual times (one-sided at the two ends), so a row is written
+when the next sample arrives (one sample of latency; `tail -f imu.csv | rotkit integrate
+--line-buffered` prints as samples arrive); linear is the textbook average (w_k + w_k+1)/2.
+
+Errors name the line and field: a missing field, a rate that is not a number, a time that is
+not after the previous one. A step longer than --max-gap S seconds is a warning.
+
+Examples:
+  rotkit integrate -i gyro.csv
+  rotkit integrate --time-unit ns --columns 1,2,3,4 --to euler:ZYX:deg -i imu0/data.csv
+  rotkit integrate --time-unit ns --bias mean:200 --every 10 -i samples/gyro_log.csv
+  rotkit integrate --rate 100 --columns 9-11 --gyro-unit deg/s -i log.csv
+  rotkit integrate --initial euler:ZYX:deg=90,0,0 --method exp --interp linear -i gyro.tsv
+  tail -f imu.csv | rotkit integrate --line-buffered)";
+
+/// What the options mean, checked before any input is read.
+struct Settings {
+  Representation to;
+  double units_per_second = 1.0;
+  bool time_unit_given = false;
+  double rad_per_gyro_unit = 1.0;
+  Vec3 bias = Vec3::Zero();  ///< in the input's gyro unit
+  size_t bias_mean_count = 0;
+  IntegratorOptions integrator;
+  size_t every = 1;
+  double max_gap_s = 0.0;
+  double rate_hz = 0.0;
+};
+
+IntegrationMethod parse_method(const std::string& name) {
+  if (name == "euler") return IntegrationMethod::euler;
+  if (name == "midpoint") return IntegrationMethod::midpoint;
+  if (name == "rk4") return IntegrationMethod::rk4;
+  if (name == "exp") return IntegrationMethod::exp;
+  if (name == "exp2") return IntegrationMethod::exp2;
+  throw UsageError(
+      fmt::format("--method: unknown method '{}' (euler, midpoint, rk4, exp, exp2)", name));
+}
+
+Settings make_settings(const IntegrateOptions& o, Context& ctx) {
+  Settings s;
+  s.to = resolve_representation(o.common.to, o.common.degrees, "--to");
+  if (!parse_time_unit(o.time_unit, s.units_per_second))
+    throw UsageError(fmt::format("--time-unit: unknown unit '{}' (s, ms, us, ns)", o.time_unit));
+  s.time_unit_given = o.time_unit_option && o.time_unit_option->count() > 0;
+  if (o.gyro_unit == "deg/s")
+    s.rad_per_gyro_unit = std::numbers::pi / 180.0;
+  else if (o.gyro_unit != "rad/s")
+    throw UsageError(fmt::format("--gyro-unit: unknown unit '{}' (rad/s, deg/s)", o.gyro_unit));
+  if (o.bias.starts_with("mean:")) {
+    const std::string n = o.bias.substr(5);
+    size_t count = 0;
+    const auto [p, ec] = std::from_chars(n.data(), n.data() + n.size(), count);
+    if (ec != std::errc() || p != n.data() + n.size() || count == 0)
+      throw UsageError(fmt::format("--bias: '{}' is not mean:N with a count N >= 1", o.bias));
+    s.bias_mean_count = count;
+  } else if (!o.bias.empty()) {
+    std::vector<double> v;
+    std::string bad;
+    if (!parse_number_list(o.bias, v, bad))
+      throw UsageError(fmt::format("--bias: '{}' is not a number", bad));
+    if (v.size() != 3)
+      throw UsageError(
+          fmt::format("--bias: expected X,Y,Z (3 numbers) or mean:N, got {} numbers", v.size()));
+    s.bias = Vec3(v[0], v[1], v[2]);
+  }
+  s.integrator.method = parse_method(o.method);
+  if (o.interp == "linear")
+    s.integrator.interp = RateInterpolation::linear;
+  else if (o.interp != "cubic")
+    throw UsageError(fmt::format("--interp: unknown interpolation '{}' (cubic, linear)", o.interp));
+  if (o.frame == "world")
+    s.integrator.world_frame = true;
+  else if (o.frame != "body")
+    throw UsageError(fmt::format("--frame: unknown frame '{}' (body, world)", o.frame));
+  if (!o.initial.empty()) {
+    const Representation quat = resolve_representation("quat", o.common.degrees, "--initial");
+    s.integrator.q_initial = parse_rotation_literal(o.initial, quat, o.common.degrees, "--initial",
+                                                    ctx.diag, o.common.strict)
+                                 .pose.rotation;
+  }
+  if (o.every < 1) throw UsageError("--every: N must be at least 1");
+  s.every = static_cast<size_t>(o.every);
+  s.max_gap_s = o.max_gap_s;
+  s.rate_hz = o.rate_hz;
+  return s;
+}
+
+/// An input line that waits for the orientation of a sample: a data row (its time field) or a
+/// comment between data rows, kept so that the output keeps the input's order.
+struct PendingLine {
+  bool data = false;
+  size_t line = 0;
+  size_t index = 0;  ///< sample index (data)
+  std::string text;  ///< data: the time field as read; comment: the whole line
+  double t_s = 0.0;
+  Vec3 rate = Vec3::Zero();  ///< data, while --bias mean:N waits: the rate in the gyro unit
+};
+
+/// FIFO of PendingLine whose slots are reused (their strings keep their capacity), so that a
+/// long run allocates nothing per row.
+class PendingQueue {
+ public:
+  bool empty() const { return size_ == 0; }
+  size_t size() const { return size_; }
+  PendingLine& at(size_t i) { return slots_[(head_ + i) % slots_.size()]; }
+  PendingLine& front() { return at(0); }
+  PendingLine& push() {
+    if (size_ == slots_.size()) grow();
+    ++size_;
+    return at(size_ - 1);
+  }
+  void pop() {
+    head_ = (head_ + 1) % slots_.size();
+    --size_;
+  }
+
+ private:
+  void grow() {
+    std::vector<PendingLine> bigger(std::max<size_t>(4, 2 * slots_.size()));
+    for (size_t i = 0; i < size_; ++i)
+      bigger[i] = std::move(at(i));
+    slots_ = std::move(bigger);
+    head_ = 0;
+  }
+
+  std::vector<PendingLine> slots_;
+  size_t head_ = 0;
+  size_t size_ = 0;
+};
+
+/// One run over one input: reads rows, feeds the integrator, writes each row when its
+/// orientation is final.
+class Integration {
+ public:
+  Integration(const IntegrateOptions& o, const Settings& s, Context& ctx)
+      : o_(o),
+        s_(s),
+        ctx_(ctx),
+        reader_(ctx.open(o.common.input), Context::display_name(o.common.input),
+                input_format_option(o.common), o.common.header_lines),
+        integrator_(s.integrator) {}
+
+  int run() {
+    int status = 0;
+    io::Record rec;
+    while (true) {
+      try {
+        if (!reader_.next(rec)) break;
+        if (!writer_ && rec.kind != io::Record::Kind::data) {
+          held_.push_back(Held{rec.kind, rec.line, std::string(rec.text)});
+          continue;
+        }
+        if (rec.kind != io::Record::Kind::data) {
+          comment(rec.text);
+          continue;
+        }
+        if (!writer_) start(rec);
+        data_row(rec);
+      } catch (const io::ParseError& e) {
+        if (!o_.common.skip_invalid || writing_) {
+          // Every row before the bad one gets its orientation (the stream ends there).
+          if (writer_ && !writing_) end_of_input(false);
+          if (writer_) writer_->finish();
+          throw;
+        }
+        ctx_.diag.error(e.located());
+        status = 1;
+      }
+    }
+    if (!writer_) {
+      writer_ =
+          std::make_unique<io::RecordWriter>(ctx_.out, output_options_like(o_.common, reader_));
+      for (const auto& h : held_)
+        writer_->raw_line(h.text);
+    }
+    end_of_input(true);
+    writer_->finish();
+    if (gimbal_rows_ > 0)
+      ctx_.diag.note(fmt::format("{}: {} row{} at gimbal lock for {}: third angle set to 0",
+                                 reader_.input_name(), gimbal_rows_, gimbal_rows_ == 1 ? "" : "s",
+                                 to_string(s_.to)));
+    return status;
+  }
+
+ private:
+  struct Held {
+    io::Record::Kind kind;
+    size_t line;
+    std::string text;
+  };
+
+  bool has_time() const { return s_.rate_hz <= 0.0; }
+
+  [[noreturn]] void fail(const io::Record& rec, size_t col, const std::string& what) const {
+    throw io::ParseError(reader_.input_name(), rec.line, field_label(reader_, col), what);
+  }
+
+  /// The first data row: decides the fields, writes the held headers (the names line rewritten).
+  void start(const io::Record& rec) {
+    const size_t field_count = rec.fields.size();
+    const size_t effective = effective_field_count(rec);
+    const size_t wanted = has_time() ? 4 : 3;
+    const auto& names = reader_.field_names();
+    if (o_.common.columns.empty()) {
+      if (effective < wanted)
+        throw io::ParseError(reader_.input_name(), rec.line, "",
+                             fmt::format("expected {} fields ({}three rates), got {}", wanted,
+                                         has_time() ? "a time and " : "", effective));
+      for (size_t i = 0; i < wanted; ++i)
+        cols_[i] = i;
+    } else {
+      std::vector<size_t> cols;
+      try {
+        cols = resolve_columns(o_.common.columns, names, field_count, {static_cast<int>(wanted)},
+                               "--columns");
+      } catch (const ColumnError& e) {
+        throw UsageError(fmt::format("{}{}", e.what(),
+                                     has_time() ? " (a time and three rates: T,X,Y,Z)"
+                                                : " (three rates with --rate: X,Y,Z)"));
+      }
+      for (size_t i = 0; i < wanted; ++i)
+        cols_[i] = cols[i];
+    }
+    if (!has_time()) {
+      cols_[3] = cols_[2];
+      cols_[2] = cols_[1];
+      cols_[1] = cols_[0];
+    }
+    const bool names_fit =
+        !names.empty() && (names.size() == field_count || names.size() == effective);
+    std::vector<std::string> out_names;
+    if (names_fit || !has_time()) {
+      out_names.push_back(has_time() ? names[cols_[0]] : std::string("t"));
+      for (auto& n : field_names(s_.to))
+        out_names.push_back(std::move(n));
+    }
+    writer_ = std::make_unique<io::RecordWriter>(ctx_.out, output_options_like(o_.common, reader_));
+    if (writer_->is_json() && names_fit) writer_->set_names(out_names);
+    for (const auto& h : held_) {
+      if (h.kind == io::Record::Kind::header && h.line == reader_.names_line() && names_fit &&
+          !reader_.is_json())
+        writer_->names_line(reader_.names_prefix(), out_names);
+      else
+        writer_->raw_line(h.text);
+    }
+    held_.clear();
+  }
+
+  void comment(std::string_view text) {
+    if (pending_.empty()) {
+      writer_->raw_line(text);
+      return;
+    }
+    PendingLine& p = pending_.push();
+    p.data = false;
+    p.line = 0;
+    p.text.assign(text);
+  }
+
+  void data_row(const io::Record& rec) {
+    const size_t row = data_rows_++;
+    const size_t index = samples_;
+    double t_s = 0.0;
+    Timestamp stamp;
+    std::string_view time_text;
+    if (has_time()) {
+      const size_t c = cols_[0];
+      if (c >= rec.fields.size())
+        fail(rec, c,
+             fmt::format("missing time field: the row has {} field{}", rec.fields.size(),
+                         rec.fields.size() == 1 ? "" : "s"));
+      time_text = unquote(rec.fields[c]);
+      if (!parse_timestamp(time_text, stamp))
+        fail(rec, c,
+             time_text.empty() ? std::string("empty field, expected a time")
+                               : fmt::format("'{}' is not a time", io::printable(time_text)));
+      if (!seconds_since(stamp, index == 0 ? stamp : origin_, s_.units_per_second, t_s))
+        fail(rec, c,
+             fmt::format("time {} is too far from the first sample's {}", time_text,
+                         first_time_text_));
+    } else {
+      t_s = static_cast<double>(row) / s_.rate_hz;
+    }
+    Vec3 rate;
+    for (int i = 0; i < 3; ++i)
+      rate[i] = field_number(reader_, rec, cols_[i + 1]);
+    if (index > 0) {
+      if (!(t_s > prev_t_s_))
+        fail(rec, cols_[0],
+             fmt::format("time {} is not after the previous sample's time {} (line {})", time_text,
+                         prev_time_text_, prev_line_));
+      const double dt_s = t_s - prev_t_s_;
+      if (s_.max_gap_s > 0.0 && dt_s > s_.max_gap_s) {
+        const std::string what =
+            fmt::format("step of {:.7g} s since line {} exceeds --max-gap {:.7g} s", dt_s,
+                        prev_line_, s_.max_gap_s);
+        if (o_.common.strict) fail(rec, cols_[0], what);
+        ctx_.diag.warn(fmt::format("{}:{}: {}", reader_.input_name(), rec.line, what),
+                       fmt::format("{}: step exceeds --max-gap", reader_.input_name()));
+      }
+    } else if (has_time()) {
+      origin_ = stamp;
+      first_time_text_.assign(time_text);
+      if (!s_.time_unit_given && stamp.frac == 0.0 && std::abs(stamp.whole) >= 1'000'000'000'000)
+        ctx_.diag.note(fmt::format(
+            "{}:{}: time {} read as seconds; it looks like ns (or us, ms): give --time-unit",
+            reader_.input_name(), rec.line, time_text));
+    }
+    prev_t_s_ = t_s;
+    prev_line_ = rec.line;
+    prev_time_text_.assign(time_text);
+    PendingLine& p = pending_.push();
+    p.data = true;
+    p.line = rec.line;
+    p.index = index;
+    if (has_time())
+      p.text.assign(rec.fields[cols_[0]]);
+    else
+      p.text.clear();
+    p.t_s = t_s;
+    p.rate = rate;
+    ++samples_;
+    if (s_.bias_mean_count > 0 && !bias_known_) {
+      bias_sum_ += rate;
+      if (samples_ < s_.bias_mean_count) return;
+      bias_ = bias_sum_ / static_cast<double>(s_.bias_mean_count);
+      bias_known_ = true;
+      for (size_t i = 0; i < pending_.size(); ++i) {
+        const PendingLine& q = pending_.at(i);
+        if (q.data) push_sample(q.t_s, q.rate);
+      }
+    } else {
+      push_sample(t_s, rate);
+    }
+    drain();
+  }
+
+  void push_sample(double t_s, const Vec3& rate) {
+    const Vec3 bias = s_.bias_mean_count > 0 ? bias_ : s_.bias;
+    integrator_.push(t_s, (rate - bias) * s_.rad_per_gyro_unit, ready_);
+  }
+
+  /// Writes the rows whose orientations are ready, with the comments before them.
+  void drain() {
+    writing_ = true;
+    for (const auto& out : ready_) {
+      while (!pending_.front().data) {
+        writer_->raw_line(pending_.front().text);
+        pending_.pop();
+      }
+      const PendingLine& p = pending_.front();
+      if (p.index % s_.every == 0) write_row(p, out.q_world_body);
+      pending_.pop();
+    }
+    ready_.clear();
+    while (!pending_.empty() && !pending_.front().data) {
+      writer_->raw_line(pending_.front().text);
+      pending_.pop();
+    }
+    writing_ = false;
+  }
+
+  void write_row(const PendingLine& p, const Quat& q) {
+    writer_->begin_row();
+    if (has_time())
+      writer_->raw_field(p.text, reader_.is_json());
+    else
+      writer_->number_field(p.t_s);
+    Pose pose;
+    pose.rotation = q;
+    std::array<double, 16> out;
+    const EncodeResult e = encode(s_.to, pose, out.data());
+    if (e.gimbal_lock) {
+      if (o_.common.strict)
+        throw io::ParseError(
+            reader_.input_name(), p.line, "",
+            fmt::format("gimbal lock in {}: the third angle is not determined", to_string(s_.to)));
+      ++gimbal_rows_;
+    }
+    for (int i = 0; i < e.count; ++i)
+      writer_->number_field(out[i]);
+    writer_->end_row();
+  }
+
+  /// The end of the stream (or of its valid part, before an error): the rows still waiting.
+  void end_of_input(bool at_end) {
+    if (s_.bias_mean_count > 0 && !bias_known_) {
+      if (at_end && samples_ > 0)
+        throw io::ParseError(reader_.input_name(), 0, "",
+                             fmt::format("--bias mean:{} needs {} samples, the input has {}",
+                                         s_.bias_mean_count, s_.bias_mean_count, samples_));
+      return;
+    }
+    integrator_.finish(ready_);
+    drain();
+  }
+
+  const IntegrateOptions& o_;
+  const Settings& s_;
+  Context& ctx_;
+  io::RecordReader reader_;
+  StreamingIntegrator integrator_;
+  std::unique_ptr<io::RecordWriter> writer_;
+  std::vector<Held> held_;
+  std::array<size_t, 4> cols_{};  ///< time (unused with --rate), x, y, z
+  PendingQueue pending_;
+  std::vector<StreamingIntegrator::Output> ready_;
+  size_t data_rows_ = 0;
+  size_t samples_ = 0;
+  Timestamp origin_;
+  std::string first_time_text_;
+  double prev_t_s_ = 0.0;
+  size_t prev_line_ = 0;
+  std::string prev_time_text_;
+  Vec3 bias_sum_ = Vec3::Zero();
+  Vec3 bias_ = Vec3::Zero();
+  bool bias_known_ = false;
+  bool writing_ = false;
+  size_t gimbal_rows_ = 0;
+};
+
+int run(const IntegrateOptions& o, Context& ctx) {
+  ctx.diag.set_quiet(o.common.quiet);
+  const Settings s = make_settings(o, ctx);
+  ctx.out.set_line_buffered(o.common.line_buffered || ctx.out.line_buffered());
+  Integration integration(o, s, ctx);
+  return integration.run();
+}
+
+}  // namespace
+
+Runner setup_integrate(CLI::App& app) {
+  auto o = std::make_shared<IntegrateOptions>();
+  o->common.to = "quat";
+  add_input_options(app, o->common);
+  app.get_option("--columns")
+      ->description(
+          "Fields T,X,Y,Z (time and three rates; X,Y,Z with --rate): 1-based indices, a range "
+          "or header names; default: the first four (three) fields");
+  app.add_option("-t,--to", o->common.to, "Representation of the output orientation (see below)")
+      ->capture_default_str()
+      ->type_name("REP");
+  app.add_flag("-d,--degrees", o->common.degrees,
+               "Angles of --to and --initial in degrees (unless they say :rad)");
+  auto* rate =
+      app.add_option("--rate", o->rate_hz, "Sampling rate in Hz when the rows have no time field")
+          ->type_name("HZ")
+          ->check(CLI::PositiveNumber);
+  o->time_unit_option = app.add_option("--time-unit", o->time_unit,
+                                       "Unit of the time field: s, ms, us, ns (EuRoC: ns)")
+                            ->capture_default_str()
+                            ->type_name("UNIT")
+                            ->check(CLI::IsMember({"s", "ms", "us", "ns"}));
+  rate->excludes(app.get_option("--time-unit"));
+  app.add_option("--gyro-unit", o->gyro_unit, "Unit of the rates: rad/s or deg/s")
+      ->capture_default_str()
+      ->type_name("UNIT")
+      ->check(CLI::IsMember({"rad/s", "deg/s"}));
+  app.add_option("--bias", o->bias,
+                 "Gyro bias to subtract, X,Y,Z in --gyro-unit, or mean:N for the mean of the "
+                 "first N samples (a log that starts at rest)")
+      ->type_name("X,Y,Z|mean:N");
+  app.add_option("--frame", o->frame,
+                 "Frame of the rates: body (gyroscope, q' = q w/2) or world (q' = w q/2)")
+      ->capture_default_str()
+      ->type_name("FRAME")
+      ->check(CLI::IsMember({"body", "world"}));
+  app.add_option("--initial", o->initial,
+                 "Orientation at the first sample, a rotation literal REP=NUMBERS (bare numbers: "
+                 "a quaternion w x y z); default identity")
+      ->type_name("ROT");
+  app.add_option("--method", o->method, "Integration method: euler, midpoint, rk4, exp, exp2")
+      ->capture_default_str()
+      ->type_name("METHOD")
+      ->check(CLI::IsMember({"euler", "midpoint", "rk4", "exp", "exp2"}));
+  app.add_option("--interp", o->interp,
+                 "Half-step rate for midpoint and rk4: cubic (4th-order rk4, one sample of "
+                 "latency) or linear (the textbook average; rk4 drops to 2nd order)")
+      ->capture_default_str()
+      ->type_name("INTERP")
+      ->check(CLI::IsMember({"cubic", "linear"}));
+  app.add_option("--every", o->every, "Write every N-th row only (the first is always written)")
+      ->type_name("N")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--max-gap", o->max_gap_s, "Warn about a step longer than S seconds")
+      ->type_name("S")
+      ->check(CLI::PositiveNumber);
+  add_output_options(app, o->common);
+  app.add_flag("-q,--quiet", o->common.quiet, "No warnings on stderr");
+  app.add_flag("--strict", o->common.strict,
+               "Warnings are errors (--max-gap, a normalized --initial, gimbal lock in --to)");
+  app.add_flag("--skip-invalid", o->common.skip_invalid,
+               "Report each bad row, leave it out and go on (the exit status is still 1)");
+  app.footer(std::string(kIntegrateHelp) + "\n\n" + kRepresentationHelp);
+  return [o](Context& ctx) { return run(*o, ctx); };
+}
+
+}  // namespace rotkit::cli

@@ -1,0 +1,91 @@
+#include "cli/timestamp.hpp"
+
+#include <charconv>
+#include <cmath>
+
+#include "io/number.hpp"
+
+namespace rotkit::cli {
+
+namespace {
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t'))
+    s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
+    s.remove_suffix(1);
+  return s;
+}
+
+bool all_digits(std::string_view s) {
+  for (char c : s)
+    if (c < '0' || c > '9') return false;
+  return true;
+}
+
+}  // namespace
+
+bool parse_timestamp(std::string_view text, Timestamp& out) {
+  text = trim(text);
+  std::string_view body = text;
+  bool negative = false;
+  if (!body.empty() && (body.front() == '+' || body.front() == '-')) {
+    negative = body.front() == '-';
+    body.remove_prefix(1);
+  }
+  const size_t dot = body.find('.');
+  const std::string_view int_part = body.substr(0, dot);
+  const std::string_view frac_part =
+      dot == std::string_view::npos ? std::string_view() : body.substr(dot);
+  if (!body.empty() && all_digits(int_part) &&
+      (frac_part.empty() || all_digits(frac_part.substr(1))) &&
+      (!int_part.empty() || frac_part.size() > 1)) {
+    std::int64_t whole = 0;
+    if (!int_part.empty()) {
+      const auto [p, ec] =
+          std::from_chars(int_part.data(), int_part.data() + int_part.size(), whole);
+      if (ec != std::errc() || p != int_part.data() + int_part.size()) whole = -1;
+    }
+    double frac = 0.0;
+    if (whole >= 0 && (frac_part.size() <= 1 || io::parse_double(frac_part, frac))) {
+      out.whole = negative ? -whole : whole;
+      out.frac = negative ? -frac : frac;
+      return true;
+    }
+    // An integer part beyond int64: read the whole text as a double below.
+  }
+  double x;
+  if (!io::parse_double(text, x) || !std::isfinite(x)) return false;
+  if (std::abs(x) < 9.0e18) {
+    const double whole = std::trunc(x);
+    out.whole = static_cast<std::int64_t>(whole);
+    out.frac = x - whole;  // exact: x and trunc(x) share their leading bits
+  } else {
+    return false;
+  }
+  return true;
+}
+
+bool seconds_since(const Timestamp& t, const Timestamp& origin, double units_per_second,
+                   double& out_s) {
+  std::int64_t d;
+  if (__builtin_sub_overflow(t.whole, origin.whole, &d)) return false;
+  out_s = (static_cast<double>(d) + (t.frac - origin.frac)) / units_per_second;
+  return true;
+}
+
+bool parse_time_unit(std::string_view name, double& units_per_second) {
+  if (name == "s")
+    units_per_second = 1.0;
+  else if (name == "ms")
+    units_per_second = 1e3;
+  else if (name == "us")
+    units_per_second = 1e6;
+  else if (name == "ns")
+    units_per_second = 1e9;
+  else
+    return false;
+  return true;
+}
+
+}  // namespace rotkit::cli

@@ -1,0 +1,35 @@
+#pragma once
+/// Timestamps read exactly. Sensor logs write times as large integers (EuRoC: nanoseconds since
+/// 1970, 19 digits) or as decimals (TUM: seconds with 6 or 9 decimals); a double holds neither
+/// exactly (above 2^53 ns its spacing is 256 ns). A Timestamp keeps the integer part of the
+/// number as written in an int64 and only the fraction in a double, and times are used relative
+/// to an origin (the first sample): the integer parts are subtracted in integer arithmetic before
+/// anything is converted to seconds, so nanosecond steps stay exact.
+#include <cstdint>
+#include <string_view>
+
+namespace rotkit::cli {
+
+/// A time in the input's unit: whole + frac, with whole an exact integer and |frac| < 1 of the
+/// same sign as the number (both 0 or the sign of the text).
+struct Timestamp {
+  std::int64_t whole = 0;
+  double frac = 0.0;
+};
+
+/// Parses `text` (surrounding spaces allowed): an integer ("1403636579758555648", read with
+/// std::from_chars into int64), a decimal without exponent ("1403636579.758555648": integer part
+/// exact, fraction as a double), or any other number io::parse_double reads ("1.5e3"; its
+/// integer part is split off exactly). False for text that is not a finite number.
+bool parse_timestamp(std::string_view text, Timestamp& out);
+
+/// `t - origin` converted to seconds, with `units_per_second` 1 (s), 1e3 (ms), 1e6 (us) or 1e9
+/// (ns): (double(t.whole - origin.whole) + (t.frac - origin.frac)) / units_per_second, the
+/// integer difference exact. False when that difference overflows int64.
+bool seconds_since(const Timestamp& t, const Timestamp& origin, double units_per_second,
+                   double& out_s);
+
+/// Units per second of a --time-unit name (s, ms, us, ns); false for an unknown name.
+bool parse_time_unit(std::string_view name, double& units_per_second);
+
+}  // namespace rotkit::cli
