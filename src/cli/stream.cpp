@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <array>
 #include <iterator>
+#include <optional>
 
 #include <fmt/format.h>
 
 #include "cli/columns.hpp"
+#include "cli/parallel.hpp"
 #include "io/errors.hpp"
 #include "io/number.hpp"
 #include "io/record_reader.hpp"
@@ -182,7 +184,9 @@ class Engine {
     return std::to_string(col + 1);
   }
 
-  void row(const io::Record& rec) {
+  /// One data row, written with `w`; in a worker thread (block set), warnings and gimbal-lock
+  /// counts go to the block's result instead of the run's diagnostics.
+  void row(const io::Record& rec, io::RecordWriter& w, BlockResult* block = nullptr) {
     const std::string& input = reader_.input_name();
     if (rec.fields.size() != field_count_)
       throw io::ParseError(input, rec.line, "",
@@ -202,8 +206,12 @@ class Engine {
       const std::string what = describe(d, from_);
       if (is_error(d.check) || o_.strict)
         throw io::ParseError(input, rec.line, field_label(cols_[0]), what);
-      ctx_.diag.warn(fmt::format("{}:{}: {}", input, rec.line, what),
-                     fmt::format("{}: {}", input, describe(DecodeResult{d.check, 0}, from_)));
+      std::string text = fmt::format("{}:{}: {}", input, rec.line, what);
+      std::string group = fmt::format("{}: {}", input, describe(DecodeResult{d.check, 0}, from_));
+      if (block)
+        block->events.push_back({false, std::move(text), std::move(group)});
+      else
+        ctx_.diag.warn(text, group);
     }
     RowData data;
     data.line = rec.line;
@@ -222,21 +230,56 @@ class Engine {
         throw io::ParseError(
             input, rec.line, "",
             fmt::format("gimbal lock in {}: the third angle is not determined", to_string(to_)));
-      ++gimbal_rows_;
+      ++(block ? block->gimbal_rows : gimbal_rows_);
     }
-    writer_.begin_row();
+    w.begin_row();
     for (int k : layout_) {
       if (k == -1) {
         for (int i = 0; i < e.count; ++i)
-          writer_.number_field(out[i]);
+          w.number_field(out[i]);
       } else if (k < -1) {
-        writer_.number_field(extra[-2 - k]);
+        w.number_field(extra[-2 - k]);
       } else {
-        writer_.raw_field(rec.fields[k], reader_.is_json());
+        w.raw_field(rec.fields[k], reader_.is_json());
       }
     }
-    writer_.end_row();
+    w.end_row();
   }
+
+  /// Transforms a block of whole lines after the first data row (block-parallel mode): the same
+  /// work as next() + row() on each line, into the block's own output.
+  /// Called from several worker threads at once: with a block, row() changes no member.
+  void process_block(const std::string& chunk, size_t first_line, BlockResult& r) {
+    io::OutputSink sink(&r.out);
+    io::RecordWriter w(sink, writer_.options());
+    w.set_names(writer_.names());
+    io::Record rec;
+    size_t line_no = first_line;
+    size_t start = 0;
+    while (start < chunk.size()) {
+      const size_t nl = chunk.find('\n', start);
+      std::string_view line(chunk.data() + start, nl - start);
+      start = nl + 1;
+      if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+      try {
+        reader_.classify_line(line, line_no, rec);
+        if (rec.kind == io::Record::Kind::data)
+          row(rec, w, &r);
+        else if (spec_.write_rows)
+          w.raw_line(rec.text);
+      } catch (const io::ParseError& e) {
+        if (!o_.skip_invalid) {
+          r.error = e;
+          break;
+        }
+        r.events.push_back({true, e.located(), {}});
+      }
+      ++line_no;
+    }
+    sink.flush();
+  }
+
+  void add_gimbal_rows(size_t n) { gimbal_rows_ += n; }
 
   /// Writes `pose` as the only row: the rotation fields with their names (StreamSpec::summary).
   void summary_row(const Pose& pose) {
@@ -317,6 +360,54 @@ int run_pose_stream(const CommonOptions& o, const Representation& from, const Re
   return run_row_stream(o, from, to, std::move(input), ctx, StreamSpec{}, row_fn);
 }
 
+namespace {
+
+// Block-parallel mode after the first data row: text input, rows independent of each other, an
+// output format without state across rows, and not line-buffered (which wants each row now).
+bool parallel_ok(const CommonOptions& o, const StreamSpec& spec, const RowFn& fn,
+                 const io::RecordReader& reader, const io::RecordWriter& writer,
+                 const Context& ctx) {
+  return resolve_threads(o.threads) > 1 && (spec.parallel || !fn) && spec.write_rows &&
+         !spec.summary && !reader.is_json() && writer.options().format != io::OutputFormat::json &&
+         !ctx.out.line_buffered();
+}
+
+int run_parallel(const CommonOptions& o, io::RecordReader& reader, Engine& engine, Context& ctx) {
+  int status = 0;
+  std::optional<io::ParseError> stop;
+  run_blocks(
+      resolve_threads(o.threads),
+      [&](std::string& chunk, size_t& first_line) {
+        return reader.read_chunk(chunk, 1 << 18, first_line) > 0;
+      },
+      [&](const std::string& chunk, size_t first_line, BlockResult& r) {
+        engine.process_block(chunk, first_line, r);
+      },
+      [&](BlockResult& r) {
+        auto& b = ctx.out.buffer();
+        b.append(r.out.data(), r.out.data() + r.out.size());
+        ctx.out.row_done();
+        for (const auto& ev : r.events) {
+          if (ev.is_error) {
+            ctx.diag.error(ev.text);
+            status = 1;
+          } else {
+            ctx.diag.warn(ev.text, ev.group);
+          }
+        }
+        engine.add_gimbal_rows(r.gimbal_rows);
+        if (r.error) {
+          stop = r.error;
+          return false;
+        }
+        return true;
+      });
+  if (stop) throw *stop;
+  return status;
+}
+
+}  // namespace
+
 int run_row_stream(const CommonOptions& o, const Representation& from, const Representation& to,
                    StreamInput input, Context& ctx, const StreamSpec& spec, const RowFn& fn) {
   io::InputFormat format = io::InputFormat::automatic;
@@ -359,7 +450,11 @@ int run_row_stream(const CommonOptions& o, const Representation& from, const Rep
         e->setup(rec, held, held_text);
         engine = std::move(e);
       }
-      engine->row(rec);
+      engine->row(rec, *writer);
+      if (parallel_ok(o, spec, fn, reader, *writer, ctx)) {
+        status = std::max(status, run_parallel(o, reader, *engine, ctx));
+        break;
+      }
     } catch (const io::ParseError& e) {
       if (!o.skip_invalid) {
         if (engine) engine->finish();

@@ -63,6 +63,9 @@ struct StreamSpec {
   /// just the rotation fields encoded with --to (after a header line of their names when the
   /// input had one). Returns false with `error` set for an error about the whole input (exit 1).
   std::function<bool(Pose& pose, std::string& error)> summary;
+  /// fn keeps no state across rows and may run on several threads at once: the rows are
+  /// transformed block-parallel with --threads (run_pose_stream with no fn always is).
+  bool parallel = false;
 };
 
 /// run_pose_stream generalized by `spec` (extra fields, pass-through rotation, one summary row).
