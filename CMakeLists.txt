@@ -28,6 +28,8 @@ if(ROTKIT_SANITIZE)
 endif()
 
 add_subdirectory(src)
+add_subdirectory(completions)
+add_subdirectory(man)
 add_subdirectory(bench)
 
 if(ROTKIT_BUILD_TESTS)
@@ -37,3 +39,4 @@ endif()
 
 include(GNUInstallDirs)
 install(TARGETS rotkit RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+include(cmake/Packaging.cmake)

@@ -31,3 +31,6 @@ endforeach()
 
 add_test(NAME "layering: core and io do not include upper layers"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.sh ${PROJECT_SOURCE_DIR}/src)
+
+# Completions, man page, install and package (tests/dist).
+add_subdirectory(dist)

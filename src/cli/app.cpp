@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "cli/commands.hpp"
+#include "cli/introspect.hpp"
 #include "io/errors.hpp"
 
 namespace rotkit::cli {
@@ -21,6 +22,9 @@ const Command kCommands[] = {
     {"integrate", "Integrate gyroscope rates (time, wx, wy, wz rows) to orientations",
      setup_integrate},
     {"diff", "Angle between two orientation streams, row by row or by time", setup_diff},
+    {"show", "Print one rotation in every representation at once", setup_show},
+    {"random", "Draw uniformly distributed random rotations, reproducibly", setup_random},
+    {"__commands", "List subcommands and options (for completions)", setup_commands_dump},
 };
 
 void print_error(std::string_view what) {
@@ -49,7 +53,7 @@ int main(int argc, char** argv) {
   }
   std::string help_topic;
   CLI::App* help = app.add_subcommand("help", "Show help for a subcommand");
-  help->add_option("command", help_topic, "Subcommand");
+  help->add_option("command", help_topic, "Subcommand")->type_name("CMD");
   app.footer("Run 'rotkit help CMD' or 'rotkit CMD --help' for a subcommand's options.");
   try {
     app.parse(argc, argv);
@@ -60,7 +64,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    print_error(e.what());
+    const std::string explained = explain_usage_error(app, e, argc, argv);
+    print_error(explained.empty() ? e.what() : explained);
     std::fputs("Run 'rotkit --help' for usage.\n", stderr);
     return 2;
   }
@@ -75,7 +80,8 @@ int main(int argc, char** argv) {
         return 0;
       }
     }
-    print_error(fmt::format("help: unknown subcommand '{}'", help_topic));
+    print_error(fmt::format("help: unknown subcommand '{}'{}", help_topic,
+                            did_you_mean(help_topic, subcommand_names(app))));
     return 2;
   }
   CLI::App* chosen = app.get_subcommands().front();

@@ -28,5 +28,9 @@ Runner setup_convert(CLI::App& app);
 Runner setup_compose(CLI::App& app);
 Runner setup_integrate(CLI::App& app);
 Runner setup_diff(CLI::App& app);
+Runner setup_show(CLI::App& app);
+Runner setup_random(CLI::App& app);
+/// The hidden `__commands` listing (cli/introspect.hpp).
+Runner setup_commands_dump(CLI::App& app);
 
 }  // namespace rotkit::cli

@@ -1,0 +1,195 @@
+#include "cli/introspect.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "cli/commands.hpp"
+#include "core/representation.hpp"
+
+namespace rotkit::cli {
+
+const std::vector<std::string>& output_format_names() {
+  static const std::vector<std::string> names = {"csv", "tsv", "ssv", "json", "jsonl", "text"};
+  return names;
+}
+
+const std::vector<std::string>& input_format_names() {
+  static const std::vector<std::string> names = {"auto", "csv",  "semicolon", "tsv",
+                                                 "ssv",  "json", "jsonl"};
+  return names;
+}
+
+const std::vector<std::string>& universal_modifiers() {
+  static const std::vector<std::string> names = {"deg", "rad", "passive", "inv"};
+  return names;
+}
+
+namespace {
+
+std::string one_line(std::string s) {
+  std::replace(s.begin(), s.end(), '\t', ' ');
+  std::replace(s.begin(), s.end(), '\n', ' ');
+  return s.empty() ? "-" : s;
+}
+
+std::vector<const CLI::App*> visible_subcommands(const CLI::App& app) {
+  return app.get_subcommands([](const CLI::App* sub) { return !sub->get_group().empty(); });
+}
+
+size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j)
+    prev[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j)
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] != b[j - 1])});
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+void list_options(const CLI::App& app, const std::string& cmd, std::string& out) {
+  for (const CLI::Option* opt : app.get_options()) {
+    const std::string kind = value_kind(*opt);
+    if (opt->nonpositional()) {
+      const auto& s = opt->get_snames();
+      const auto& l = opt->get_lnames();
+      out += fmt::format("option\t{}\t{}\t{}\t{}\t{}\n", cmd, s.empty() ? "-" : "-" + s[0],
+                         l.empty() ? "-" : "--" + l[0], kind, one_line(opt->get_description()));
+    } else {
+      out += fmt::format("positional\t{}\t{}\t{}\t{}\n", cmd, opt->get_name(), kind,
+                         one_line(opt->get_description()));
+    }
+  }
+}
+
+}  // namespace
+
+std::string value_kind(const CLI::Option& opt) {
+  if (opt.get_expected_max() == 0) return "flag";
+  const std::string type = opt.get_type_name();
+  const size_t brace = type.find(":{");
+  if (brace != std::string::npos) {
+    const size_t end = type.find('}', brace);
+    std::string set = type.substr(brace + 2, end == std::string::npos ? end : end - brace - 2);
+    set.erase(std::remove(set.begin(), set.end(), ' '), set.end());
+    return "choice:" + set;
+  }
+  const std::string base = type.substr(0, type.find(':'));
+  if (base == "REP") return "rep";
+  if (base == "ROT") return "literal";
+  if (base == "FILE") return "file";
+  if (base == "CMD") return "command";
+  const auto has_long = [&](const char* name) {
+    const auto& l = opt.get_lnames();
+    return std::find(l.begin(), l.end(), name) != l.end();
+  };
+  if (has_long("format")) return fmt::format("choice:{}", fmt::join(output_format_names(), ","));
+  if (has_long("input-format"))
+    return fmt::format("choice:{}", fmt::join(input_format_names(), ","));
+  return "any";
+}
+
+std::string command_listing(const CLI::App& app) {
+  std::string out;
+  for (const CLI::App* sub : visible_subcommands(app))
+    out += fmt::format("command\t{}\t{}\n", sub->get_name(), one_line(sub->get_description()));
+  list_options(app, "-", out);
+  for (const CLI::App* sub : visible_subcommands(app))
+    list_options(*sub, sub->get_name(), out);
+  out += fmt::format("values\trep\t{}\n", fmt::join(representation_spellings(), " "));
+  out += fmt::format("values\tmodifier\t{}\n", fmt::join(universal_modifiers(), " "));
+  out += fmt::format("values\tformat\t{}\n", fmt::join(output_format_names(), " "));
+  out += fmt::format("values\tinput-format\t{}\n", fmt::join(input_format_names(), " "));
+  return out;
+}
+
+std::vector<std::string> subcommand_names(const CLI::App& app) {
+  std::vector<std::string> names;
+  for (const CLI::App* sub : visible_subcommands(app))
+    names.push_back(sub->get_name());
+  return names;
+}
+
+std::string did_you_mean(std::string_view text, const std::vector<std::string>& candidates) {
+  std::string best;
+  size_t best_d = std::max<size_t>(2, text.size() / 3) + 1;
+  for (const auto& c : candidates) {
+    const size_t d = edit_distance(text, c);
+    if (d < best_d) {
+      best_d = d;
+      best = c;
+    }
+  }
+  if (best.empty()) {
+    // The start of exactly one candidate ("conv" for convert) is a suggestion too.
+    size_t matches = 0;
+    for (const auto& c : candidates)
+      if (!text.empty() && c.starts_with(text)) ++matches, best = c;
+    if (matches != 1) best.clear();
+  }
+  return best.empty() ? std::string() : fmt::format(" (did you mean {}?)", best);
+}
+
+std::string explain_usage_error(const CLI::App& app, const CLI::ParseError& error, int argc,
+                                const char* const* argv) {
+  if (dynamic_cast<const CLI::ExtrasError*>(&error) == nullptr) return {};
+  const std::vector<std::string> names = subcommand_names(app);
+  const auto long_names = [](const CLI::App& a) {
+    std::vector<std::string> v;
+    for (const CLI::Option* opt : a.get_options())
+      for (const auto& l : opt->get_lnames())
+        v.push_back("--" + l);
+    for (const CLI::Option* opt :
+         a.get_parent() ? a.get_parent()->get_options() : std::vector<const CLI::Option*>{})
+      for (const auto& l : opt->get_lnames())
+        v.push_back("--" + l);
+    return v;
+  };
+  const CLI::App* sub = nullptr;
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view arg = argv[i];
+    if (arg == "--") break;
+    const bool number = arg.size() > 1 && arg[0] == '-' &&
+                        (std::isdigit(static_cast<unsigned char>(arg[1])) || arg[1] == '.');
+    if (arg.starts_with("--")) {
+      const std::string name(arg.substr(0, arg.find('=')));
+      const auto known = long_names(sub ? *sub : app);
+      if (std::find(known.begin(), known.end(), name) != known.end()) continue;
+      if (!sub) {
+        for (const CLI::App* s : visible_subcommands(app)) {
+          const auto theirs = long_names(*s);
+          if (std::find(theirs.begin(), theirs.end(), name) != theirs.end())
+            return fmt::format(
+                "option '{}' belongs to a subcommand: write it after the subcommand's name "
+                "(rotkit {} {} ...)",
+                name, s->get_name(), name);
+        }
+        return fmt::format("unknown option '{}'{}", name, did_you_mean(name, known));
+      }
+      return fmt::format("{}: unknown option '{}'{}", sub->get_name(), name,
+                         did_you_mean(name, known));
+    }
+    if (arg.starts_with("-") || number || sub) continue;
+    if (std::find(names.begin(), names.end(), arg) == names.end())
+      return fmt::format("unknown subcommand '{}'{}", arg, did_you_mean(arg, names));
+    sub = app.get_subcommand(std::string(arg));
+  }
+  return {};
+}
+
+Runner setup_commands_dump(CLI::App& app) {
+  app.group("");  // hidden from --help, from the listing and from suggestions
+  const CLI::App* parent = app.get_parent();
+  return [parent](Context& ctx) {
+    const std::string text = command_listing(*parent);
+    ctx.out.buffer().append(text.data(), text.data() + text.size());
+    return 0;
+  };
+}
+
+}  // namespace rotkit::cli

@@ -1,0 +1,44 @@
+#pragma once
+/// What the app knows about itself, read from the CLI11 tree that the command table builds: the
+/// hidden `rotkit __commands` listing (the one source of the shell completions and of the man
+/// page check), and "did you mean" suggestions for mistyped subcommands and options.
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+namespace rotkit::cli {
+
+/// Output formats (--format) and input formats (--input-format), as the io layer names them.
+const std::vector<std::string>& output_format_names();
+const std::vector<std::string>& input_format_names();
+/// Modifiers that any representation takes (see core/representation.hpp).
+const std::vector<std::string>& universal_modifiers();
+
+/// How a shell completes an option's value or a positional argument: "flag" (no value), "rep"
+/// (a representation), "literal" (a rotation REP=NUMBERS), "file", "command" (a subcommand),
+/// "choice:a,b,c", or "any". Read from the option's type name (REP, ROT, FILE, CMD), its
+/// IsMember validator, or its name (--format, --input-format).
+std::string value_kind(const CLI::Option& opt);
+
+/// The command tree as tab-separated lines (fields that would be empty are "-"):
+///   command<TAB>NAME<TAB>SUMMARY
+///   option<TAB>CMD<TAB>SHORT<TAB>LONG<TAB>KIND<TAB>DESCRIPTION   (CMD "-": before any subcommand)
+///   positional<TAB>CMD<TAB>NAME<TAB>KIND<TAB>DESCRIPTION
+///   values<TAB>rep|modifier|format|input-format<TAB>WORD WORD ...
+/// Hidden subcommands (empty group) are left out.
+std::string command_listing(const CLI::App& app);
+
+/// " (did you mean X?)" for the candidate closest to `text` within a few edits, else "".
+std::string did_you_mean(std::string_view text, const std::vector<std::string>& candidates);
+
+/// For a CLI11 parse error caused by an unknown subcommand or option, a clearer message naming it
+/// with a suggestion ("unknown subcommand 'conver' (did you mean convert?)"); else "".
+std::string explain_usage_error(const CLI::App& app, const CLI::ParseError& error, int argc,
+                                const char* const* argv);
+
+/// The visible subcommand names, in table order.
+std::vector<std::string> subcommand_names(const CLI::App& app);
+
+}  // namespace rotkit::cli

@@ -1,0 +1,93 @@
+// rotkit random: uniformly distributed rotations, reproducible from a seed.
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <random>
+
+#include <fmt/format.h>
+
+#include "cli/commands.hpp"
+#include "core/random.hpp"
+
+namespace rotkit::cli {
+
+namespace {
+
+struct RandomOptions {
+  std::uint64_t count = 0;
+  std::uint64_t seed = 0;
+  bool seed_given = false;
+  std::string to = "quat";
+  bool degrees = false;
+  std::string format = "csv";
+  int precision = -1;
+  bool header = false;
+  bool line_buffered = false;
+};
+
+const char* const kRandomExamples = R"(
+Rotations are uniform on SO(3) (Haar measure): unit quaternions uniform on the 3-sphere by
+Marsaglia's method, from std::mt19937_64 seeded with --seed. A seed gives the same quaternions
+on every platform, bit for bit; other representations are computed from them with the
+platform's libm. Without --seed the seed is drawn from std::random_device.
+
+Examples:
+  rotkit random 3 --seed 42
+  rotkit random 1000 --seed 7 --to euler:ZYX:deg --format tsv --header
+  rotkit random 5 --seed 1 --to matrix --format json)";
+
+int run(const RandomOptions& o, Context& ctx) {
+  const Representation to = resolve_representation(o.to, o.degrees, "--to");
+  io::OutputOptions out_options;
+  out_options.precision = o.precision;
+  if (!io::parse_output_format(o.format, out_options.format))
+    throw UsageError(
+        fmt::format("--format: unknown format '{}' (csv, tsv, ssv, json, jsonl, text)", o.format));
+  ctx.out.set_line_buffered(o.line_buffered || ctx.out.line_buffered());
+  io::RecordWriter writer(ctx.out, out_options);
+  const auto names = field_names(to);
+  if (writer.is_json() || out_options.format == io::OutputFormat::text) writer.set_names(names);
+  if (o.header || out_options.format == io::OutputFormat::text) writer.names_line("", names);
+  const std::uint64_t seed = o.seed_given ? o.seed : std::random_device{}();
+  RotationSampler sampler(seed);
+  std::array<double, 16> values;
+  for (std::uint64_t i = 0; i < o.count; ++i) {
+    const EncodeResult e = encode(to, Pose{sampler.next(), Vec3::Zero()}, values.data());
+    writer.begin_row();
+    for (int k = 0; k < e.count; ++k)
+      writer.number_field(values[k]);
+    writer.end_row();
+  }
+  writer.finish();
+  return 0;
+}
+
+}  // namespace
+
+Runner setup_random(CLI::App& app) {
+  auto o = std::make_shared<RandomOptions>();
+  app.add_option("N", o->count, "How many rotations")->type_name("N")->required();
+  app.add_option("-s,--seed", o->seed, "Seed of the generator (default: a random one)")
+      ->type_name("S")
+      ->each([o](const std::string&) { o->seed_given = true; });
+  app.add_option("-t,--to", o->to, "Representation of the output (see convert --help)")
+      ->capture_default_str()
+      ->type_name("REP");
+  app.add_flag("-d,--degrees", o->degrees, "Angles in degrees (unless --to says :rad)");
+  app.add_option("-F,--format", o->format,
+                 "Output format: csv, tsv, ssv (space-separated), json, jsonl, text (aligned)")
+      ->capture_default_str()
+      ->type_name("FMT");
+  app.add_option("-p,--precision", o->precision,
+                 "Print N decimals (default: the shortest text that reads back to the same "
+                 "double)")
+      ->type_name("N")
+      ->check(CLI::Range(0, 17));
+  app.add_flag("--header", o->header, "Start csv, tsv and ssv output with a line of field names");
+  app.add_flag("--line-buffered", o->line_buffered,
+               "Flush after every row (the default when stdout is a terminal)");
+  app.footer(kRandomExamples);
+  return [o](Context& ctx) { return run(*o, ctx); };
+}
+
+}  // namespace rotkit::cli

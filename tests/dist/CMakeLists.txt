@@ -1,0 +1,25 @@
+# Distribution checks, against the built binary: the shell completions in their own shells,
+# the man page (clean rendering, every subcommand and option documented, examples as shown),
+# the install into a temporary prefix and the .deb. Tests needing a tool that is not installed
+# (zsh, fish, groff/mandoc, dpkg-deb) exit 77 and are reported as skipped.
+set(dist ${CMAKE_CURRENT_SOURCE_DIR})
+set(man ${PROJECT_SOURCE_DIR}/man/rotkit.1)
+foreach(shell bash zsh fish)
+  add_test(NAME "completions: ${shell}"
+    COMMAND bash ${dist}/check_${shell}.sh $<TARGET_FILE:rotkit> ${ROTKIT_COMPLETIONS_DIR})
+endforeach()
+add_test(NAME "man: renders without warnings" COMMAND bash ${dist}/check_man_lint.sh ${man})
+add_test(NAME "man: documents every subcommand, option and representation"
+  COMMAND bash ${dist}/check_man_coverage.sh $<TARGET_FILE:rotkit> ${man})
+add_test(NAME "man: examples print what the page shows"
+  COMMAND bash ${dist}/check_man_examples.sh $<TARGET_FILE:rotkit> ${man} ${PROJECT_SOURCE_DIR})
+add_test(NAME "install: into a temporary prefix"
+  COMMAND bash ${dist}/check_install.sh ${PROJECT_BINARY_DIR})
+add_test(NAME "package: the .deb installs the same files and runs"
+  COMMAND bash ${dist}/check_deb.sh ${PROJECT_BINARY_DIR})
+set_tests_properties("completions: bash" "completions: zsh" "completions: fish"
+  "man: renders without warnings" "package: the .deb installs the same files and runs"
+  PROPERTIES SKIP_RETURN_CODE 77)
+# Both read the install rules' outputs; run them one at a time.
+set_tests_properties("install: into a temporary prefix"
+  "package: the .deb installs the same files and runs" PROPERTIES RESOURCE_LOCK rotkit_install)
