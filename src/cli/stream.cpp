@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <iterator>
 #include <optional>
 
@@ -50,6 +51,20 @@ io::OutputOptions output_options(const CommonOptions& o, const io::RecordReader&
       break;
   }
   return out;
+}
+
+// A warning of the core without its row's detail: the text of the summary of repeats.
+const char* repeated_warning(Check c) {
+  switch (c) {
+    case Check::quat_normalized:
+      return "quaternion norm is not 1 (normalized)";
+    case Check::matrix_projected:
+      return "matrix is not orthonormal (projected to the nearest rotation)";
+    case Check::axis_normalized:
+      return "axis length is not 1 (normalized)";
+    default:
+      return "invalid rotation";
+  }
 }
 
 std::string_view unquote(std::string_view s) {
@@ -207,7 +222,7 @@ class Engine {
       if (is_error(d.check) || o_.strict)
         throw io::ParseError(input, rec.line, field_label(cols_[0]), what);
       std::string text = fmt::format("{}:{}: {}", input, rec.line, what);
-      std::string group = fmt::format("{}: {}", input, describe(DecodeResult{d.check, 0}, from_));
+      std::string group = fmt::format("{}: {}", input, repeated_warning(d.check));
       if (block)
         block->events.push_back({false, std::move(text), std::move(group)});
       else
@@ -313,6 +328,9 @@ class Engine {
       throw io::ParseError(reader_.input_name(), rec.line, field_label(col),
                            text.empty() ? std::string("empty field, expected a number")
                                         : fmt::format("'{}' is not a number", io::printable(text)));
+    if (!std::isfinite(x))  // named here, with its field (the core would only see a NaN)
+      throw io::ParseError(reader_.input_name(), rec.line, field_label(col),
+                           fmt::format("'{}' is not a finite number", io::printable(text)));
     return x;
   }
 
