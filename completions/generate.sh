@@ -35,9 +35,9 @@ while IFS=$'\t' read -r type a b c d e; do
       descs["$a $b $c"]=$(short "$e")
       zsh_specs[$a]+="${zsh_specs[$a]:+$'\n'}$b"$'\t'"$c"$'\t'"$d"$'\t'"$(short "$e")"
       ;;
-    positional)  # a=cmd b=name c=kind
+    positional)  # a=cmd b=name c=kind d=count ("*": any number)
       positional[$a]=$c
-      zsh_specs[$a]+="${zsh_specs[$a]:+$'\n'}positional"$'\t'"$b"$'\t'"$c"$'\t'-
+      zsh_specs[$a]+="${zsh_specs[$a]:+$'\n'}positional"$'\t'"$b"$'\t'"$c"$'\t'"$d"
       ;;
     values)
       [[ $a == rep ]] && reps=$b
@@ -223,12 +223,24 @@ EOF
   echo "  _describe -t commands 'rotkit command' cmds"
   echo "}"
   zspecs() {  # the _arguments specs of command $1, one a line
-    local s l kind desc spec line
+    local s l kind desc spec line i last
     local -a names
+    # Only the last positional may take any number of words ('*:'); the others take their count.
+    last=$(grep -n '^positional' <<<"${zsh_specs[$1]-}" | tail -1 | cut -d: -f1 || true)
+    i=0
     while IFS=$'\t' read -r s l kind desc; do
       [[ -z $s ]] && continue
+      ((++i))
       if [[ $s == positional ]]; then
-        line="'*:$l:$(zq "$(zaction "$kind")")'"
+        line=''
+        if [[ $desc == '*' && $i == "$last" ]]; then
+          line="'*:$l:$(zq "$(zaction "$kind")")'"
+        else
+          [[ $desc == '*' ]] && desc=1
+          for ((k = 0; k < desc; k++)); do
+            line+="${line:+ }':$l:$(zq "$(zaction "$kind")")'"
+          done
+        fi
       else
         names=()
         [[ $s != - ]] && names+=("$s")

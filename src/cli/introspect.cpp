@@ -61,7 +61,9 @@ void list_options(const CLI::App& app, const std::string& cmd, std::string& out)
       out += fmt::format("option\t{}\t{}\t{}\t{}\t{}\n", cmd, s.empty() ? "-" : "-" + s[0],
                          l.empty() ? "-" : "--" + l[0], kind, one_line(opt->get_description()));
     } else {
-      out += fmt::format("positional\t{}\t{}\t{}\t{}\n", cmd, opt->get_name(), kind,
+      const int n = opt->get_items_expected_max();
+      out += fmt::format("positional\t{}\t{}\t{}\t{}\t{}\n", cmd, opt->get_name(), kind,
+                         n >= 1000 ? std::string("*") : std::to_string(n),
                          one_line(opt->get_description()));
     }
   }

@@ -25,7 +25,7 @@ std::string value_kind(const CLI::Option& opt);
 /// The command tree as tab-separated lines (fields that would be empty are "-"):
 ///   command<TAB>NAME<TAB>SUMMARY
 ///   option<TAB>CMD<TAB>SHORT<TAB>LONG<TAB>KIND<TAB>DESCRIPTION   (CMD "-": before any subcommand)
-///   positional<TAB>CMD<TAB>NAME<TAB>KIND<TAB>DESCRIPTION
+///   positional<TAB>CMD<TAB>NAME<TAB>KIND<TAB>COUNT<TAB>DESCRIPTION   (COUNT "*": any number)
 ///   values<TAB>rep|modifier|format|input-format<TAB>WORD WORD ...
 /// Hidden subcommands (empty group) are left out.
 std::string command_listing(const CLI::App& app);
