@@ -307,7 +307,7 @@ class Diff {
     const std::string what = fmt::format("time {} is {} the times of {}; row left out",
                                          unquote(a_.time_text()), where, b_.name());
     ctx_.diag.warn(fmt::format("{}:{}: {}", a_.name(), a_.line(), what),
-                   fmt::format("{}: rows outside the times of {}", a_.name(), b_.name()));
+                   fmt::format("{}: rows {} the times of {}", a_.name(), where, b_.name()));
   }
 
   void by_time() {
@@ -349,7 +349,7 @@ class Diff {
     const double n = static_cast<double>(summary_.count);
     const double nan = std::numeric_limits<double>::quiet_NaN();
     writer_->begin_row();
-    writer_->number_field(n);
+    writer_->raw_field(std::to_string(summary_.count), false);
     writer_->number_field(summary_.count ? summary_.sum / n : nan);
     writer_->number_field(summary_.count ? std::sqrt(summary_.sum_sq / n) : nan);
     writer_->number_field(summary_.count ? summary_.max : nan);

@@ -40,12 +40,12 @@ struct IntegrateOptions {
 const char* const kIntegrateHelp = R"(
 Input: rows with a time and three angular rates (x y z), by default the first four fields;
 --columns T,X,Y,Z picks them by 1-based index or header name, e.g. for EuRoC's imu0/data.csv
---columns '#timestamp,w_RS_S_x,w_RS_S_y,w_RS_S_z' or --columns 1,2,3,4. With --rate HZ there is
-no time field (sample k is at k/HZ s, written as the output's time) and --columns names the three
-rate fields. Integer timestamps are read exactly (nanoseconds need no double): times are used
-relative to the first sample, subtracted in integer arithmetic before conversion to seconds.
-Headers, delimiters and formats (CSV, ';', TSV, whitespace, JSON, JSON Lines) as convert reads
-them.
+--columns timestamp,w_RS_S_x,w_RS_S_y,w_RS_S_z (or #timestamp,...) or --columns 1-4. With
+--rate HZ there is no time field (sample k is at k/HZ s, written as the output's time) and
+--columns names the three rate fields. Integer timestamps are read exactly (nanoseconds need no
+double): times are used relative to the first sample, subtracted in integer arithmetic before
+conversion to seconds. Headers, delimiters and formats (CSV, ';', TSV, whitespace, JSON, JSON
+Lines) as convert reads them.
 
 Model: q maps body to world (q_world_body); the rates are body-frame (gyroscope) rates,
   dq/dt = 1/2 q (x) [0, w]          (--frame world: dq/dt = 1/2 [0, w] (x) q).
@@ -156,6 +156,18 @@ Settings make_settings(const IntegrateOptions& o, Context& ctx) {
   s.max_gap_s = o.max_gap_s;
   s.rate_hz = o.rate_hz;
   return s;
+}
+
+/// A --columns spec with the '#' of a header name dropped ("#timestamp" names the field
+/// "timestamp" of the header "#timestamp [ns],..."; the reader removes the header's '#').
+std::string without_hash(std::string_view spec) {
+  std::string out;
+  bool entry_start = true;
+  for (char c : spec) {
+    if (!(entry_start && c == '#')) out += c;
+    entry_start = c == ',' || (entry_start && c == ' ');
+  }
+  return out;
 }
 
 /// An input line that waits for the orientation of a sample: a data row (its time field) or a
@@ -284,8 +296,8 @@ class Integration {
     } else {
       std::vector<size_t> cols;
       try {
-        cols = resolve_columns(o_.common.columns, names, field_count, {static_cast<int>(wanted)},
-                               "--columns");
+        cols = resolve_columns(without_hash(o_.common.columns), names, field_count,
+                               {static_cast<int>(wanted)}, "--columns");
       } catch (const ColumnError& e) {
         throw UsageError(fmt::format("{}{}", e.what(),
                                      has_time() ? " (a time and three rates: T,X,Y,Z)"
