@@ -1,0 +1,120 @@
+// --threads: the block-parallel engine must give byte-identical stdout and stderr to one thread,
+// on inputs of many blocks with warnings, comments, gimbal lock and errors, with and without
+// --skip-invalid.
+#include <map>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <catch2/catch.hpp>
+
+#include <fmt/format.h>
+
+#include "cli/commands.hpp"
+#include "io/errors.hpp"
+
+using namespace rotkit::cli;
+
+namespace {
+
+struct Out {
+  int status = 0;
+  std::string out, err;
+  bool threw = false;
+};
+
+Out run(std::vector<std::string> args, const std::string& input) {
+  CLI::App app{"test", "rotkit"};
+  CLI::App* sub = app.add_subcommand(args.at(0), "");
+  const Runner runner = setup_convert(*sub);
+  std::vector<const char*> argv{"rotkit"};
+  for (const auto& a : args)
+    argv.push_back(a.c_str());
+  app.parse(static_cast<int>(argv.size()), argv.data());
+  Out r;
+  {
+    rotkit::io::OutputSink sink(&r.out);
+    Diagnostics diag(&r.err);
+    Context ctx{sink, diag};
+    ctx.open = [&](const std::string&) { return rotkit::io::string_source(input); };
+    try {
+      r.status = runner(ctx);
+    } catch (const rotkit::io::ParseError& e) {
+      r.threw = true;
+      sink.flush();
+      diag.finish();
+      r.err += e.located();
+      return r;
+    }
+    sink.flush();
+    diag.finish();
+  }
+  return r;
+}
+
+// ~80k rows (several 256 KiB blocks): quaternions, some not of unit norm (warnings), comments,
+// exact gimbal lock rows, and optionally bad rows.
+std::string make_input(bool with_errors) {
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> n(0, 1);
+  std::string s = "#t,qw,qx,qy,qz\n";
+  for (int i = 0; i < 80000; ++i) {
+    if (i % 9973 == 5) s += "# a comment line\n";
+    if (with_errors && (i == 31000 || i == 52000 || i == 52001)) {
+      s += i == 31000 ? "1,2,3\n" : "7,abc,0,0,0\n";
+      continue;
+    }
+    double q[4] = {n(rng), n(rng), n(rng), n(rng)};
+    if (i % 5000 == 17) q[0] = q[1] = 0.5, q[2] = -0.5, q[3] = 0.5;  // pitch +-90: gimbal lock
+    if (i % 7000 != 3) {
+      const double k = 1.0 / std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+      for (double& c : q)
+        c *= k;
+    }
+    s += fmt::format("{},{},{},{},{}\n", 1700000000000000000LL + i * 5000000LL, q[0], q[1], q[2],
+                     q[3]);
+  }
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("--threads N gives the same bytes as --threads 1", "[parallel]") {
+  for (const bool errors : {false, true}) {
+    const std::string input = make_input(errors);
+    for (const std::string to : {"euler:ZYX:deg", "quat:xyzw", "matrix"}) {
+      for (const std::vector<std::string> extra : {std::vector<std::string>{},
+                                                   {"--skip-invalid"},
+                                                   {"--format", "text"},
+                                                   {"--format", "jsonl"},
+                                                   {"--precision", "5"}}) {
+        std::vector<std::string> args = {"convert", "--to", to, "-i", "in.csv"};
+        args.insert(args.end(), extra.begin(), extra.end());
+        auto one = args;
+        one.insert(one.end(), {"--threads", "1"});
+        const Out serial = run(one, input);
+        for (const char* t : {"2", "3"}) {
+          auto many = args;
+          many.insert(many.end(), {"--threads", t});
+          const Out parallel = run(many, input);
+          INFO("errors " << errors << " to " << to << " threads " << t << " "
+                         << (extra.empty() ? "" : extra[0]));
+          CHECK(parallel.threw == serial.threw);
+          CHECK(parallel.status == serial.status);
+          CHECK(parallel.err == serial.err);
+          CHECK(parallel.out.size() == serial.out.size());
+          CHECK(parallel.out == serial.out);
+        }
+        if (errors) {
+          // The run really met the bad rows and the warnings.
+          INFO(serial.err.substr(0, 300));
+          CHECK(serial.err.find("in.csv:31006") != std::string::npos);
+          if (extra.empty()) CHECK(serial.threw);
+        } else {
+          CHECK(serial.err.find("quaternion norm") != std::string::npos);
+          if (to.rfind("euler", 0) == 0) CHECK(serial.err.find("gimbal lock") != std::string::npos);
+        }
+      }
+    }
+  }
+}
