@@ -128,10 +128,21 @@ void write_quat(const Representation& rep, const Quat& q_hamilton, double* out) 
   }
 }
 
+// Norm of v without overflow or underflow: scaled by its largest component first, so that
+// components near 1e200 or 1e-200 normalize to a unit vector too. v becomes v / |v| (when not 0).
+template <typename V>
+double normalize_scaled(V&& v) {
+  const double m = v.cwiseAbs().maxCoeff();
+  if (m == 0.0) return 0.0;
+  v /= m;
+  const double n = v.norm();
+  v /= n;
+  return m * n;  // may be inf: only reported
+}
+
 DecodeResult check_quat(Quat& q, const Tolerance& tol) {
-  const double n = q.norm();
+  const double n = normalize_scaled(q.coeffs());
   if (n == 0.0) return {Check::zero_quaternion, 0.0};
-  q.coeffs() /= n;
   if (std::abs(n - 1.0) > tol.quat_norm) return {Check::quat_normalized, n};
   return {};
 }
@@ -399,19 +410,21 @@ DecodeResult decode(const Representation& rep, std::span<const double> v, Pose& 
       if (!is_error(res.check)) out.rotation = quat_from_matrix(R);
       break;
     }
-    case RepKind::rotvec:
-      out.rotation = quat_from_rotvec(Vec3(v[0], v[1], v[2]) * angle_scale);
+    case RepKind::rotvec: {
+      const Vec3 r = Vec3(v[0], v[1], v[2]) * angle_scale;
+      if (!std::isfinite(r.stableNorm())) return {Check::not_finite, 0.0};  // angle overflows
+      out.rotation = quat_from_rotvec(r);
       break;
+    }
     case RepKind::axis_angle: {
       Vec3 axis(v[0], v[1], v[2]);
       const double angle = v[3] * angle_scale;
-      const double n = axis.norm();
+      const double n = normalize_scaled(axis);
       if (n == 0.0) {
         if (angle != 0.0) return {Check::zero_axis, 0.0};
         out.rotation = Quat::Identity();
         break;
       }
-      axis /= n;
       if (std::abs(n - 1.0) > tol.quat_norm) res = {Check::axis_normalized, n};
       out.rotation = quat_from_axis_angle(axis, angle);
       break;

@@ -7,7 +7,8 @@
 namespace rotkit {
 
 Quat quat_from_rotvec(const Vec3& rotvec) {
-  const double theta = rotvec.norm();
+  // stableNorm: no overflow for components above 1e154.
+  const double theta = rotvec.stableNorm();
   double k;  // sin(theta/2) / theta
   if (theta < 1e-4) {
     const double t2 = theta * theta;
