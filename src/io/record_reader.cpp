@@ -203,6 +203,7 @@ bool RecordReader::next(Record& rec) {
   const auto pop_held = [&] {
     Held h = std::move(held_.front());
     held_.pop_front();
+    if (h.binary) check_text(std::string_view("\0", 1), h.line);  // throws
     held_text_ = std::move(h.text);
     rec.kind = h.kind;
     rec.line = h.line;
@@ -218,7 +219,11 @@ bool RecordReader::next(Record& rec) {
     int count = 0;
     while (read_line(line)) {
       const size_t no = lines_.line_number();
-      check_text(line, no);
+      if (!line_is_text(line)) {
+        // Reported in its place, after the header lines before it, and the search goes on.
+        held_.push_back(Held{Record::Kind::comment, no, std::string(), true});
+        continue;
+      }
       const bool only_blank_held =
           std::all_of(held_.begin(), held_.end(), [](const Held& h) { return is_blank(h.text); });
       if (only_blank_held && format_ == InputFormat::automatic && header_lines_ < 0 &&
@@ -249,6 +254,12 @@ bool RecordReader::next(Record& rec) {
         return held_.empty() ? next_json(rec) : pop_held();
       }
       const bool header = header_lines_ >= 0 ? count < header_lines_ : !looks_numeric(line);
+      const std::string_view t = trim(line);
+      if (!header && (t.empty() || t.front() == '#')) {
+        // After --header-lines N headers, blank and '#' lines are comments, as later on.
+        held_.push_back(Held{Record::Kind::comment, no, std::string(line)});
+        continue;
+      }
       if (!header) {
         detect_from(line);
         first_data_.assign(line);

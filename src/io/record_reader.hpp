@@ -104,6 +104,7 @@ class RecordReader {
     Record::Kind kind;
     size_t line;
     std::string text;
+    bool binary = false;  // a binary line: next() throws for it in its place
   };
   std::deque<Held> held_;   // header lines held back until the first data row
   std::string held_text_;   // storage of the held record being returned
