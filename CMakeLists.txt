@@ -12,6 +12,7 @@ endif()
 option(ROTKIT_BUILD_TESTS "Build the test suite" ON)
 option(ROTKIT_WERROR "Treat warnings as errors" OFF)
 option(ROTKIT_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(ROTKIT_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; implies the sanitizers)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
@@ -24,6 +25,15 @@ if(ROTKIT_WERROR)
 endif()
 if(ROTKIT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(ROTKIT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "ROTKIT_FUZZ needs clang (CC=clang-14 CXX=clang++-14)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -29,6 +29,8 @@ foreach(case ${golden_cases})
   endif()
 endforeach()
 
+add_subdirectory(fuzz)
+
 add_test(NAME "layering: core and io do not include upper layers"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.sh ${PROJECT_SOURCE_DIR}/src)
 
