@@ -19,6 +19,8 @@ namespace {
 const Command kCommands[] = {
     {"convert", "Convert rotations between representations", setup_convert},
     {"compose", "Multiply rotations and poses (A B C: C acts first), or every row", setup_compose},
+    {"slerp", "Interpolate two rotations, or keyframes at query times", setup_slerp},
+    {"inverse", "Invert rotations and poses", setup_inverse},
     {"integrate", "Integrate gyroscope rates (time, wx, wy, wz rows) to orientations",
      setup_integrate},
     {"diff", "Angle between two orientation streams, row by row or by time", setup_diff},

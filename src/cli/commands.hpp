@@ -26,6 +26,8 @@ std::span<const Command> commands();
 // One function per subcommand file.
 Runner setup_convert(CLI::App& app);
 Runner setup_compose(CLI::App& app);
+Runner setup_slerp(CLI::App& app);
+Runner setup_inverse(CLI::App& app);
 Runner setup_integrate(CLI::App& app);
 Runner setup_diff(CLI::App& app);
 Runner setup_show(CLI::App& app);

@@ -544,16 +544,34 @@ std::unique_ptr<io::ByteSource> generated_source(std::function<bool(std::string&
 }
 
 int run_generated(const CommonOptions& o, const Representation& to, std::string name, Context& ctx,
-                  std::function<bool(std::string& line)> next) {
+                  std::function<bool(std::string& line)> next, const RowFn& fn) {
   CommonOptions common = o;
   common.columns.clear();
   StreamInput in;
-  in.source = generated_source(std::move(next));
+  Representation from;
+  if (to.has_translation()) {
+    from.kind = RepKind::pose;
+    in.source = generated_source(std::move(next));
+  } else {
+    // Rotations only: drop tx, ty, tz (the 7th to 5th fields from the end), so that nothing
+    // passes through in their place.
+    from.kind = RepKind::quat;
+    in.source = generated_source([next = std::move(next)](std::string& line) {
+      if (!next(line)) return false;
+      size_t end = line.size();
+      for (int k = 0; k < 4; ++k)
+        end = line.rfind(',', end - 1);
+      size_t begin = end;
+      for (int k = 0; k < 3; ++k)
+        begin = begin == 0 ? std::string::npos : line.rfind(',', begin - 1);
+      begin = begin == std::string::npos ? 0 : begin + 1;
+      line.erase(begin, end + 1 - begin);
+      return true;
+    });
+  }
   in.name = std::move(name);
   in.from_arguments = true;
-  Representation pose;
-  pose.kind = RepKind::pose;
-  return run_pose_stream(common, pose, to, std::move(in), ctx, nullptr);
+  return run_row_stream(common, from, to, std::move(in), ctx, StreamSpec{}, fn);
 }
 
 void append_pose_fields(std::string& line, const Pose& pose) {

@@ -84,7 +84,9 @@ void append_pose_fields(std::string& line, const Pose& pose);
 /// Writes computed rows with the engine: each line from `next` is leading fields that pass
 /// through (e.g. a time) then append_pose_fields; the poses are written with `to` (format:
 /// --format, else CSV). `name` names the rows in messages.
+/// `fn`, when given, sees each row (RowData::line counts the generated lines from 1); it may throw
+/// io::ParseError to reject a row in order, after the rows before it were written.
 int run_generated(const CommonOptions& o, const Representation& to, std::string name, Context& ctx,
-                  std::function<bool(std::string& line)> next);
+                  std::function<bool(std::string& line)> next, const RowFn& fn = nullptr);
 
 }  // namespace rotkit::cli

@@ -1,0 +1,68 @@
+// rotkit inverse: the inverse of a rotation or rigid motion, of an argument or of every row.
+#include <memory>
+
+#include "cli/commands.hpp"
+#include "cli/literal.hpp"
+#include "cli/stream.hpp"
+
+namespace rotkit::cli {
+
+namespace {
+
+struct InverseOptions {
+  CommonOptions common;
+  std::string rotation;
+};
+
+const char* const kInverseExamples = R"(
+The inverse of a rotation R is R^-1 = R^T (quaternion conjugate); of a rigid motion [R t],
+[R^T, -R^T t].
+
+Examples:
+  rotkit inverse -p 6 --to euler:ZYX:deg euler:ZYX:deg=30,0,0
+      -30.000000,0.000000,0.000000
+  rotkit inverse --to transform:3x4 pose=1,2,3,0,0,0,1
+      -1,0,0,1,0,-1,0,2,0,0,1,-3
+  rotkit inverse --from pose:xyzw --to pose:xyzw -i trajectory_tum.txt)";
+
+int run(const InverseOptions& o, Context& ctx) {
+  const Representation to = resolve_representation(o.common.to, o.common.degrees, "--to");
+  const Representation from = resolve_representation(o.common.from, o.common.degrees, "--from");
+  ctx.diag.set_quiet(o.common.quiet);
+  ctx.out.set_line_buffered(o.common.line_buffered || ctx.out.line_buffered());
+  if (!o.rotation.empty()) {
+    const Pose pose = parse_rotation_literal(o.rotation, from, o.common.degrees, "rotation",
+                                             ctx.diag, o.common.strict)
+                          .pose;
+    bool done = false;
+    return run_generated(o.common, to, "<args>", ctx, [&](std::string& line) {
+      if (done) return false;
+      append_pose_fields(line, inverse(pose));
+      done = true;
+      return true;
+    });
+  }
+  const PoseFn fn = [](Pose& pose, std::string&) {
+    pose = inverse(pose);
+    return true;
+  };
+  return run_pose_stream(o.common, from, to, open_stream_input(o.common, ctx), ctx, fn);
+}
+
+}  // namespace
+
+Runner setup_inverse(CLI::App& app) {
+  auto o = std::make_shared<InverseOptions>();
+  add_representation_options(app, o->common, "quat", "quat");
+  add_input_options(app, o->common);
+  add_output_options(app, o->common);
+  add_check_options(app, o->common);
+  app.add_option("rotation", o->rotation,
+                 "One rotation, [REP=]NUMBERS or bare numbers read with --from; without it, "
+                 "each row read from --input or stdin is inverted")
+      ->type_name("ROT");
+  app.footer(std::string(kRepresentationHelp) + "\n" + kInverseExamples);
+  return [o](Context& ctx) { return run(*o, ctx); };
+}
+
+}  // namespace rotkit::cli
