@@ -21,6 +21,8 @@ const Command kCommands[] = {
     {"compose", "Multiply rotations and poses (A B C: C acts first), or every row", setup_compose},
     {"slerp", "Interpolate two rotations, or keyframes at query times", setup_slerp},
     {"inverse", "Invert rotations and poses", setup_inverse},
+    {"apply", "Rotate (and translate) 3-vectors by one rotation or each row's", setup_apply},
+    {"mean", "Average rotations (chordal L2 mean), optionally weighted", setup_mean},
     {"integrate", "Integrate gyroscope rates (time, wx, wy, wz rows) to orientations",
      setup_integrate},
     {"diff", "Angle between two orientation streams, row by row or by time", setup_diff},

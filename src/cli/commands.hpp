@@ -28,6 +28,8 @@ Runner setup_convert(CLI::App& app);
 Runner setup_compose(CLI::App& app);
 Runner setup_slerp(CLI::App& app);
 Runner setup_inverse(CLI::App& app);
+Runner setup_apply(CLI::App& app);
+Runner setup_mean(CLI::App& app);
 Runner setup_integrate(CLI::App& app);
 Runner setup_diff(CLI::App& app);
 Runner setup_show(CLI::App& app);

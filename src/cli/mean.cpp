@@ -1,0 +1,88 @@
+// rotkit mean: the chordal L2 mean of every rotation of the input (and the mean translation of
+// poses), optionally weighted; one output row.
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "cli/commands.hpp"
+#include "cli/stream.hpp"
+#include "core/mean.hpp"
+
+namespace rotkit::cli {
+
+namespace {
+
+struct MeanOptions {
+  CommonOptions common;
+  std::string weights_column;
+};
+
+const char* const kMeanExamples = R"(
+The mean is the rotation R minimizing sum_i w_i |R - R_i|_F^2 (chordal L2 mean): the
+eigenvector of the largest eigenvalue of sum_i w_i q_i q_i^T (Markley et al. 2007); it does not
+depend on the quaternion signs. Poses and transforms also get the weighted mean translation.
+The output is one row: the mean, in --to (other fields of the rows do not pass through).
+
+Examples:
+  rotkit mean --from euler:ZYX:deg --to euler:ZYX:deg -p 6 -i headings.csv
+      20.000000,0.000000,0.000000
+  rotkit mean --from euler:ZYX:deg --to euler:ZYX:deg -p 6 --weights-column 4 -i headings_weighted.csv
+  rotkit mean --from pose:xyzw --columns 2-8 --to pose -i trajectory_tum.txt)";
+
+int run(const MeanOptions& o, Context& ctx) {
+  const Representation to = resolve_representation(o.common.to, o.common.degrees, "--to");
+  const Representation from = resolve_representation(o.common.from, o.common.degrees, "--from");
+  ctx.diag.set_quiet(o.common.quiet);
+  StreamSpec spec;
+  spec.write_rows = false;
+  if (!o.weights_column.empty()) {
+    spec.extra_count = 1;
+    spec.extra_columns = o.weights_column;
+    spec.extra_option = "--weights-column";
+  }
+  PoseMean mean;
+  size_t rows = 0;
+  const RowFn fn = [&](Pose& pose, RowData& row, std::string& error) {
+    const double weight = row.extra.empty() ? 1.0 : row.extra[0];
+    if (!mean.add(pose, weight)) {
+      error = fmt::format("weight {} is not a finite number >= 0", weight);
+      return false;
+    }
+    ++rows;
+    return true;
+  };
+  spec.summary = [&](Pose& pose, std::string& error) {
+    const std::optional<Pose> result = mean.result();
+    if (!result) {
+      error = rows == 0 ? "no rotations to average" : "the weights sum to zero";
+      return false;
+    }
+    pose = *result;
+    const double ratio = mean.rotation_mean().eigenvalue_ratio().value_or(0.0);
+    if (ratio > 1.0 - 1e-9)
+      ctx.diag.note(fmt::format(
+          "the mean is not unique (the two largest eigenvalues agree to {:.3g}): the rotations "
+          "are spread too evenly for one average",
+          1.0 - ratio));
+    return true;
+  };
+  return run_row_stream(o.common, from, to, open_stream_input(o.common, ctx), ctx, spec, fn);
+}
+
+}  // namespace
+
+Runner setup_mean(CLI::App& app) {
+  auto o = std::make_shared<MeanOptions>();
+  add_representation_options(app, o->common, "quat", "quat");
+  add_input_options(app, o->common);
+  add_output_options(app, o->common);
+  add_check_options(app, o->common);
+  app.add_option("-w,--weights-column", o->weights_column,
+                 "The field holding each row's weight (>= 0; 1-based index or header name); "
+                 "default: equal weights")
+      ->type_name("FIELD");
+  app.footer(std::string(kRepresentationHelp) + "\n" + kMeanExamples);
+  return [o](Context& ctx) { return run(*o, ctx); };
+}
+
+}  // namespace rotkit::cli
