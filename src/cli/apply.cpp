@@ -91,6 +91,7 @@ int run(const ApplyOptions& o, const std::vector<std::string>& values, Context& 
       row.extra[i] = out[i];
     return true;
   };
+  spec.parallel = true;  // fn only reads what it captured: rows can run on several threads
   return run_row_stream(common, from, to, std::move(input), ctx, spec, fn);
 }
 

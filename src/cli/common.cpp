@@ -94,8 +94,8 @@ void add_check_options(CLI::App& app, CommonOptions& o) {
 Representation resolve_representation(const std::string& text, bool degrees,
                                       const std::string& option) {
   if (io::printable(text, text.size() + 1) != text)
-    throw UsageError(fmt::format("{}: '{}' is not a representation name", option,
-                                 io::printable(text)));
+    throw UsageError(
+        fmt::format("{}: '{}' is not a representation name", option, io::printable(text)));
   auto parsed = parse_representation(text);
   if (!parsed.rep) throw UsageError(fmt::format("{}: {}", option, parsed.error));
   Representation rep = *parsed.rep;

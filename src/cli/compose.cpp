@@ -79,7 +79,9 @@ int run(const ComposeOptions& o, Context& ctx) {
     pose = left * pose * right;
     return true;
   };
-  return run_pose_stream(o.common, from, to, open_stream_input(o.common, ctx), ctx, fn);
+  // Rows are independent (block-parallel with --threads) unless --relative links them.
+  return run_pose_stream(o.common, from, to, open_stream_input(o.common, ctx), ctx, fn,
+                         !o.relative);
 }
 
 }  // namespace

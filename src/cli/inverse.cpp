@@ -46,7 +46,8 @@ int run(const InverseOptions& o, Context& ctx) {
     pose = inverse(pose);
     return true;
   };
-  return run_pose_stream(o.common, from, to, open_stream_input(o.common, ctx), ctx, fn);
+  return run_pose_stream(o.common, from, to, open_stream_input(o.common, ctx), ctx, fn,
+                         /*parallel=*/true);
 }
 
 }  // namespace

@@ -372,10 +372,12 @@ StreamInput open_stream_input(const CommonOptions& o, Context& ctx) {
 }
 
 int run_pose_stream(const CommonOptions& o, const Representation& from, const Representation& to,
-                    StreamInput input, Context& ctx, const PoseFn& fn) {
+                    StreamInput input, Context& ctx, const PoseFn& fn, bool parallel) {
   RowFn row_fn;
   if (fn) row_fn = [&fn](Pose& pose, RowData&, std::string& error) { return fn(pose, error); };
-  return run_row_stream(o, from, to, std::move(input), ctx, StreamSpec{}, row_fn);
+  StreamSpec spec;
+  spec.parallel = parallel;
+  return run_row_stream(o, from, to, std::move(input), ctx, spec, row_fn);
 }
 
 namespace {

@@ -29,8 +29,10 @@ StreamInput open_stream_input(const CommonOptions& o, Context& ctx);
 /// Runs the engine. Returns the exit status (0, or 1 after --skip-invalid errors). Throws
 /// io::ParseError on the first bad row (rows before it are written), UsageError for --columns
 /// that do not fit the input.
+/// `parallel`: fn keeps no state across rows and may run on several threads (see
+/// StreamSpec::parallel).
 int run_pose_stream(const CommonOptions& o, const Representation& from, const Representation& to,
-                    StreamInput input, Context& ctx, const PoseFn& fn);
+                    StreamInput input, Context& ctx, const PoseFn& fn, bool parallel = false);
 
 /// What a RowFn sees of its row besides the pose.
 struct RowData {

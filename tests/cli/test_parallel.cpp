@@ -79,7 +79,7 @@ std::string make_input(bool with_errors) {
 
 }  // namespace
 
-TEST_CASE("--threads N gives the same bytes as --threads 1", "[parallel]") {
+TEST_CASE("threads: N workers give the same bytes as one (--threads)", "[parallel]") {
   for (const bool errors : {false, true}) {
     const std::string input = make_input(errors);
     for (const std::string to : {"euler:ZYX:deg", "quat:xyzw", "matrix"}) {

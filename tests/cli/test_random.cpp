@@ -14,7 +14,7 @@
 using rotkit::cli::testing::run_subcommand;
 using namespace rotkit;
 
-TEST_CASE("random: uniform01 is in [0, 1) with 53 random bits", "[random]") {
+TEST_CASE("random: uniform01 is in 0 (included) to 1 (excluded) with 53 random bits", "[random]") {
   std::mt19937_64 engine(5);
   double lo = 1, hi = 0;
   for (int i = 0; i < 10000; ++i) {

@@ -40,9 +40,18 @@ TEST_CASE("show: text lists every representation, labelled and aligned", "[show]
   CHECK(lines[0].starts_with("quat "));
   CHECK(lines[0].find("0.7071067811865476") != std::string::npos);
   CHECK(lines[0].ends_with("qw qx qy qz"));
-  const size_t first_number = lines[0].find_first_not_of(' ', 4);
-  for (const auto& l : lines)
-    CHECK(l.find_first_not_of(' ', l.find(' ')) == first_number);
+  // Numbers are aligned on the decimal point (or the end of an integer) in the first column.
+  const auto point = [](const std::string& l) {
+    const size_t start = l.find_first_not_of(' ', l.find(' '));
+    const size_t end = std::min(l.find(' ', start), l.size());
+    const size_t dot = l.find('.', start);
+    return dot < end ? dot : end;
+  };
+  const size_t first_point = point(lines[0]);
+  for (const auto& l : lines) {
+    INFO(l);
+    CHECK(point(l) == first_point);
+  }
   for (const auto& seq : all_euler_sequences()) {
     const std::string label = fmt::format("euler:{}:deg ", seq.name());
     CHECK(std::count_if(lines.begin(), lines.end(),

@@ -116,8 +116,12 @@ Mat4 mat4_of(const json& a) {
   return T;
 }
 
-double max_abs(const Mat3& a, const Mat3& b) { return (a - b).cwiseAbs().maxCoeff(); }
-double max_abs(const Vec3& a, const Vec3& b) { return (a - b).cwiseAbs().maxCoeff(); }
+double max_abs(const Mat3& a, const Mat3& b) {
+  return (a - b).cwiseAbs().maxCoeff();
+}
+double max_abs(const Vec3& a, const Vec3& b) {
+  return (a - b).cwiseAbs().maxCoeff();
+}
 
 // Components of two quaternions of the same rotation, up to sign.
 double quat_component_error(const Quat& a, const Quat& b) {
@@ -127,7 +131,9 @@ double quat_component_error(const Quat& a, const Quat& b) {
 }
 
 // Angle difference modulo 2 pi, in [0, pi].
-double angle_diff(double a, double b) { return std::abs(std::remainder(a - b, 2 * pi)); }
+double angle_diff(double a, double b) {
+  return std::abs(std::remainder(a - b, 2 * pi));
+}
 
 EulerSequence seq_of(const std::string& name) {
   const auto s = parse_euler_sequence(name);
@@ -160,8 +166,12 @@ std::vector<double> encode_values(const std::string& rep_text, const Quat& q,
   return std::vector<double>(out, out + r.count);
 }
 
-std::vector<double> values_of(const Quat& q) { return {q.w(), q.x(), q.y(), q.z()}; }
-std::vector<double> values_of(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+std::vector<double> values_of(const Quat& q) {
+  return {q.w(), q.x(), q.y(), q.z()};
+}
+std::vector<double> values_of(const Vec3& v) {
+  return {v.x(), v.y(), v.z()};
+}
 std::vector<double> values_of(const Mat3& R) {
   std::vector<double> v;
   for (int r = 0; r < 3; ++r)
@@ -169,7 +179,9 @@ std::vector<double> values_of(const Mat3& R) {
       v.push_back(R(r, c));
   return v;
 }
-Vec3 vec_of(const std::vector<double>& v) { return Vec3(v.at(0), v.at(1), v.at(2)); }
+Vec3 vec_of(const std::vector<double>& v) {
+  return Vec3(v.at(0), v.at(1), v.at(2));
+}
 
 constexpr double kDeg = pi / 180.0;
 
@@ -288,7 +300,8 @@ TEST_CASE("reference rotations: Euler angles in all 24 sequences", "[reference]"
       if (locked.count(sn)) {
         ++locked_checked;
         CHECK(a[2] == 0.0);
-        const double singular = seq.proper() ? (a[1] < 1.0 ? 0.0 : pi) : std::copysign(pi / 2, a[1]);
+        const double singular =
+            seq.proper() ? (a[1] < 1.0 ? 0.0 : pi) : std::copysign(pi / 2, a[1]);
         CHECK(a[1] == singular);
       }
       if (euler.contains(sn)) {
@@ -334,7 +347,9 @@ TEST_CASE("reference from_euler: quat_from_euler", "[reference]") {
     CHECK(angle_between(p.rotation, q) <= kQuatAngleTol);
     CHECK(p.translation == Vec3::Zero());
     // and with an explicit :rad, radians
-    if (!deg) CHECK(angle_between(decode_ok("euler:" + sn + ":rad", values_of(ang)).rotation, q) <= kQuatAngleTol);
+    if (!deg)
+      CHECK(angle_between(decode_ok("euler:" + sn + ":rad", values_of(ang)).rotation, q) <=
+            kQuatAngleTol);
     // encoded as a canonical quaternion, it is the reference one
     const auto qv = encode_values("quat", p.rotation);
     const double eq = (quat_of(json(qv)).coeffs() - q.coeffs()).cwiseAbs().maxCoeff();
@@ -470,8 +485,7 @@ TEST_CASE("reference rotations: representation encode and decode", "[reference]"
   }
 }
 
-TEST_CASE("reference operations: compose, inverse, apply, se3 with the core types",
-          "[reference]") {
+TEST_CASE("reference operations: compose, inverse, apply, se3 with the core types", "[reference]") {
   const json& ops = load("operations.json");
   for (const auto& c : ops.at("compose")) {
     // scipy's r1 * r2 * r3 is the written-order product R1 R2 R3: so is the Hamilton product.
