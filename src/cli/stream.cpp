@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "cli/columns.hpp"
+#include "cli/fields.hpp"
 #include "cli/parallel.hpp"
 #include "io/errors.hpp"
 #include "io/number.hpp"
@@ -20,37 +21,12 @@ namespace {
 
 io::OutputOptions output_options(const CommonOptions& o, const io::RecordReader& reader,
                                  bool from_arguments) {
-  io::OutputOptions out;
-  out.precision = o.precision;
-  if (!o.format.empty()) {
-    if (!io::parse_output_format(o.format, out.format))
-      throw UsageError(
-          fmt::format("--format: unknown format '{}' (csv, tsv, ssv, json, jsonl, "
-                      "text)",
-                      o.format));
+  if (from_arguments && o.format.empty()) {
+    io::OutputOptions out;  // values from the command line: CSV
+    out.precision = o.precision;
     return out;
   }
-  if (from_arguments) return out;
-  switch (reader.format()) {
-    case io::InputFormat::semicolon:
-      out.delimiter = ';';
-      break;
-    case io::InputFormat::tsv:
-      out.format = io::OutputFormat::tsv;
-      break;
-    case io::InputFormat::whitespace:
-      out.format = io::OutputFormat::ssv;
-      break;
-    case io::InputFormat::json:
-      out.format = io::OutputFormat::json;
-      break;
-    case io::InputFormat::jsonl:
-      out.format = io::OutputFormat::jsonl;
-      break;
-    default:
-      break;
-  }
-  return out;
+  return output_options_like(o, reader);
 }
 
 // A warning of the core without its row's detail: the text of the summary of repeats.
@@ -65,11 +41,6 @@ const char* repeated_warning(Check c) {
     default:
       return "invalid rotation";
   }
-}
-
-std::string_view unquote(std::string_view s) {
-  if (s.size() >= 2 && s.front() == '"' && s.back() == '"') return s.substr(1, s.size() - 2);
-  return s;
 }
 
 // The per-stream state: layout decided on the first data row.

@@ -13,6 +13,9 @@ namespace rotkit::io {
 /// reads as 0. Returns false when the text is not exactly one number.
 bool parse_double(std::string_view text, double& out);
 
+/// True when text is a number in JSON's grammar: -?(0|[1-9][0-9]*)(.[0-9]+)?([eE][+-]?[0-9]+)?
+bool is_json_number(std::string_view text);
+
 /// Appends x to out: shortest round-trip text when precision < 0, else fixed with `precision`
 /// decimals. -0 prints as 0.
 void append_number(fmt::memory_buffer& out, double x, int precision);
