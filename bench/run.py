@@ -2,6 +2,7 @@
 """rotkit benchmark: rows/s of rotkit against a floor program and against pandas + scipy.
 
   python3 bench/run.py [--build build] [--rows 1000000] [--repeat 5] [--jobs convert,...]
+                       [--stream-rows 10000000] [--no-python]
 
 Generates its inputs (in a temporary folder), then for each job runs the contenders
 alternately --repeat times and reports the median wall time as rows/s and MB/s, the ratio to
@@ -46,6 +47,30 @@ elif job == "euler2matrix":
 elif job == "quat2xyzw":
     q = df[cols[1:5]].to_numpy()
     out = pd.DataFrame({cols[0]: df[cols[0]], "qx": q[:, 1], "qy": q[:, 2], "qz": q[:, 3], "qw": q[:, 0]})
+elif job == "compose_left":
+    q = df[cols[1:5]].to_numpy()
+    left = R.from_euler("ZYX", [10, 20, 30], degrees=True)
+    r = (left * R.from_quat(q[:, [1, 2, 3, 0]])).as_quat()
+    out = pd.DataFrame({cols[0]: df[cols[0]], "qw": r[:, 3], "qx": r[:, 0], "qy": r[:, 1], "qz": r[:, 2]})
+elif job == "slerp":
+    from scipy.spatial.transform import Slerp
+    keys = pd.read_csv(sys.argv[5], header=None).to_numpy()
+    times = pd.read_csv(src, header=None)[0].to_numpy()
+    r = Slerp(keys[:, 0], R.from_quat(keys[:, [2, 3, 4, 1]]))(times).as_quat()
+    out = pd.DataFrame({"t": times, "qw": r[:, 3], "qx": r[:, 0], "qy": r[:, 1], "qz": r[:, 2]})
+elif job == "integrate_exp":
+    # scipy has no integrator: the step rotations are vectorized, their product is a loop.
+    t = df[cols[0]].to_numpy() * 1e-9
+    w = df[cols[1:4]].to_numpy()
+    steps = R.from_rotvec(w[:-1] * (t[1:] - t[:-1])[:, None]).as_quat()
+    qw, qx, qy, qz = 1.0, 0.0, 0.0, 0.0
+    rows = [(qw, qx, qy, qz)]
+    for x, y, z, s in steps.tolist():
+        qw, qx, qy, qz = (qw * s - qx * x - qy * y - qz * z, qw * x + qx * s + qy * z - qz * y,
+                          qw * y - qx * z + qy * s + qz * x, qw * z + qx * y - qy * x + qz * s)
+        rows.append((qw, qx, qy, qz))
+    out = pd.DataFrame(rows, columns=["qw", "qx", "qy", "qz"])
+    out.insert(0, cols[0], df[cols[0]])
 if kind == "jsonl":
     out.to_json(dst, orient="records", lines=True)
 else:
@@ -117,16 +142,29 @@ def write_inputs(d, rows, rng):
     return paths
 
 
-def run_once(argv, stdin_path, stdout_path):
+TIME = "/usr/bin/time" if os.path.exists("/usr/bin/time") else None
+
+
+def run_once(argv, stdin_path, stdout_path, measure_rss=True):
+    """Runs argv once; returns (wall seconds, peak RSS in MiB).
+
+    The RSS comes from /usr/bin/time when it is installed: the rusage that wait4 reports for a
+    child of this Python process counts the forked copy of the interpreter before exec."""
+    rss_file = stdout_path + ".rss"
+    use_time = TIME and measure_rss
+    cmd = [TIME, "-f", "%M", "-o", rss_file] + argv if use_time else argv
     with open(stdin_path, "rb") as fin, open(stdout_path, "wb") as fout:
         start = time.perf_counter()
-        proc = subprocess.Popen(argv, stdin=fin, stdout=fout, stderr=subprocess.PIPE)
+        proc = subprocess.Popen(cmd, stdin=fin, stdout=fout, stderr=subprocess.PIPE)
         _, status, usage = os.wait4(proc.pid, 0)
         elapsed = time.perf_counter() - start
         err = proc.stderr.read().decode(errors="replace")
         proc.stderr.close()
     if status != 0:
         raise RuntimeError(f"{' '.join(argv)} failed ({status}): {err[:300]}")
+    if use_time:
+        with open(rss_file) as f:
+            return elapsed, int(f.read().split()[-1]) / 1024.0
     return elapsed, usage.ru_maxrss / 1024.0  # MiB
 
 
@@ -142,6 +180,8 @@ def main():
     ap.add_argument("--repeat", type=int, default=5)
     ap.add_argument("--jobs", default="")
     ap.add_argument("--no-python", action="store_true")
+    ap.add_argument("--stream-rows", type=int, default=10_000_000,
+                    help="rows piped through rotkit for the constant-memory check (0: skip)")
     args = ap.parse_args()
     rotkit = os.path.abspath(os.path.join(args.build, "src", "rotkit"))
     floor = os.path.abspath(os.path.join(args.build, "bench", "rotkit_floor"))
@@ -158,22 +198,26 @@ def main():
             f.write(PY_CONVERT)
         out = os.path.join(tmp, "out")
         # job: (label, input, rotkit argv, floor IN OUT, python job or None, required subcommand)
+        one = ["--threads", "1"]
         jobs = [
-            ("convert quat→euler:ZYX (CSV)", "quat.csv", ["convert", "--to", "euler:ZYX"], (4, 3), ("csv", "quat2euler"), "convert"),
-            ("convert quat→euler:ZYX (JSONL)", "quat.jsonl", ["convert", "--to", "euler:ZYX"], (4, 3), ("jsonl", "quat2euler"), "convert"),
-            ("convert matrix→quat (CSV)", "matrix.csv", ["convert", "--from", "matrix"], (9, 4), ("csv", "matrix2quat"), "convert"),
-            ("convert euler:ZYX:deg→matrix (CSV)", "euler.csv", ["convert", "--from", "euler:ZYX:deg", "--to", "matrix"], (3, 9), ("csv", "euler2matrix"), "convert"),
-            ("convert quat→quat:xyzw (CSV)", "quat.csv", ["convert", "--to", "quat:xyzw"], (4, 4), ("csv", "quat2xyzw"), "convert"),
-            ("convert quat→euler:ZYX (CSV, 1 thread)", "quat.csv", ["convert", "--to", "euler:ZYX", "--threads", "1"], (4, 3), None, "convert"),
-            ("compose --left (CSV)", "quat.csv", ["compose", "--left", "euler:ZYX:deg=10,20,30"], (4, 4), None, "compose"),
-            ("slerp --keyframes at times", "times.txt", ["slerp", "--keyframes", p["keys.csv"], "--at", "-"], (1, 5), None, "slerp"),
+            ("convert quat→euler:ZYX (CSV)", "quat.csv", ["convert", "--to", "euler:ZYX"] + one, (4, 3), ("csv", "quat2euler"), "convert"),
+            ("convert quat→euler:ZYX (JSONL)", "quat.jsonl", ["convert", "--to", "euler:ZYX"] + one, (4, 3), ("jsonl", "quat2euler"), "convert"),
+            ("convert matrix→quat (CSV)", "matrix.csv", ["convert", "--from", "matrix"] + one, (9, 4), ("csv", "matrix2quat"), "convert"),
+            ("convert euler:ZYX:deg→matrix (CSV)", "euler.csv", ["convert", "--from", "euler:ZYX:deg", "--to", "matrix"] + one, (3, 9), ("csv", "euler2matrix"), "convert"),
+            ("convert quat→quat:xyzw (CSV)", "quat.csv", ["convert", "--to", "quat:xyzw"] + one, (4, 4), ("csv", "quat2xyzw"), "convert"),
+            ("compose --left (CSV)", "quat.csv", ["compose", "--left", "euler:ZYX:deg=10,20,30"] + one, (4, 4), ("csv", "compose_left"), "compose"),
+            ("slerp --keyframes at times", "times.txt", ["slerp", "--keyframes", p["keys.csv"], "--at", "-"], (1, 5), ("csv", "slerp", p["keys.csv"]), "slerp"),
             ("integrate --method rk4 (CSV)", "gyro.csv", ["integrate", "--time-unit", "ns", "--method", "rk4"], (3, 4), None, "integrate"),
-            ("integrate --method exp (CSV)", "gyro.csv", ["integrate", "--time-unit", "ns", "--method", "exp"], (3, 4), None, "integrate"),
+            ("integrate --method exp (CSV)", "gyro.csv", ["integrate", "--time-unit", "ns", "--method", "exp"], (3, 4), ("csv", "integrate_exp"), "integrate"),
+            # Multi-core: the same conversion on every core; "vs floor" is here the speedup
+            # over the single-threaded run of the first job.
+            (f"convert quat→euler:ZYX (CSV, {os.cpu_count()} threads)", "quat.csv", ["convert", "--to", "euler:ZYX"], (4, 3), None, "convert"),
         ]
         if args.jobs:
             keep = args.jobs.split(",")
             jobs = [j for j in jobs if any(k in j[0] for k in keep)]
         rows_out = []
+        speedup = None
         for label, inp, argv, (n_in, n_out), py, sub in jobs:
             if not has_subcommand(rotkit, sub):
                 print(f"skip {label}: no subcommand {sub}", file=sys.stderr)
@@ -183,6 +227,9 @@ def main():
             contenders = {"rotkit": [rotkit] + argv, "floor": [floor, str(n_in), str(n_out)]}
             if py and have_py:
                 contenders["python"] = None
+            multi = "threads)" in label
+            if multi:
+                contenders["rotkit1"] = [rotkit] + argv + ["--threads", "1"]
             times = {k: [] for k in contenders}
             rss = {k: 0.0 for k in contenders}
             try:
@@ -192,7 +239,7 @@ def main():
                             ext = py[0]
                             dst = out + "." + ext
                             start = time.perf_counter()
-                            pr = subprocess.run([python, py_script, path, dst, ext, py[1]],
+                            pr = subprocess.run([python, py_script, path, dst, ext, *py[1:]],
                                                 capture_output=True)
                             if pr.returncode != 0:
                                 raise RuntimeError(pr.stderr.decode()[:300])
@@ -205,6 +252,8 @@ def main():
                 print(f"skip {label}: {e}", file=sys.stderr)
                 continue
             med = {k: statistics.median(v) for k, v in times.items()}
+            if multi:
+                speedup = med["rotkit1"] / med["rotkit"]
             rows_out.append((label, args.rows / med["rotkit"], size_mb / med["rotkit"],
                              med["floor"] / med["rotkit"],
                              (med["python"] / med["rotkit"]) if "python" in med else None,
@@ -215,12 +264,23 @@ def main():
         open(empty, "w").close()
         starts = {"rotkit": [], "floor": []}
         for _ in range(100):
-            t, _ = run_once([rotkit, "convert", "--from", "euler:ZYX:deg", "90", "0", "0"], empty, out)
+            t, _ = run_once([rotkit, "convert", "--from", "euler:ZYX:deg", "90", "0", "0"], empty, out, False)
             starts["rotkit"].append(t)
-            t, _ = run_once([floor, "4", "4"], empty, out)
+            t, _ = run_once([floor, "4", "4"], empty, out, False)
             starts["floor"].append(t)
         s_rot = statistics.median(starts["rotkit"]) * 1e3
         s_floor = statistics.median(starts["floor"]) * 1e3
+        # Constant memory: a long stream through a pipe, rotkit random | rotkit convert.
+        stream_rss = None
+        if args.stream_rows:
+            pipe = f"{rotkit} random {args.stream_rows} --seed 1 | {rotkit} convert --to euler:ZYX"
+            if TIME:
+                pipe = (f"{rotkit} random {args.stream_rows} --seed 1 | {TIME} -f %M -o {out}.rss "
+                        f"{rotkit} convert --to euler:ZYX")
+            status = subprocess.run(["bash", "-o", "pipefail", "-c", pipe + " > /dev/null"]).returncode
+            if status == 0 and TIME:
+                with open(out + ".rss") as f:
+                    stream_rss = int(f.read().split()[-1]) / 1024.0
         print(f"\nrotkit benchmark, {time.strftime('%Y-%m-%d')}, {os.cpu_count()} cores, "
               f"{args.rows} rows, median of {args.repeat} runs\n")
         print("| job | rows/s | MB/s | vs floor | vs pandas+scipy | peak RSS |")
@@ -228,6 +288,17 @@ def main():
         for label, rps, mbs, vf, vp, m in rows_out:
             vps = f"{vp:.1f}×" if vp else "–"
             print(f"| {label} | {rps / 1e6:.2f} M | {mbs:.0f} | {vf:.0%} | {vps} | {m:.1f} MiB |")
+        by_label = {r[0]: r for r in rows_out}
+        csv_job, jsonl_job = "convert quat→euler:ZYX (CSV)", "convert quat→euler:ZYX (JSONL)"
+        if csv_job in by_label and jsonl_job in by_label:
+            print(f"\nJSON Lines: {by_label[jsonl_job][1] / by_label[csv_job][1]:.0%} of the CSV "
+                  "rows/s for the same conversion.")
+        if speedup is not None:
+            print(f"\n{os.cpu_count()} threads: {speedup:.2f}× the rows/s of --threads 1 (same job, "
+                  "alternated runs).")
+        if stream_rss is not None:
+            print(f"\n{args.stream_rows} rows through `rotkit random | rotkit convert`: peak RSS "
+                  f"{stream_rss:.1f} MiB.")
         print(f"\nStart-up (one conversion from arguments): {s_rot:.2f} ms; floor on empty input: "
               f"{s_floor:.2f} ms; ratio {s_rot / s_floor:.2f}.")
     finally:

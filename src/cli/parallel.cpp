@@ -23,8 +23,11 @@ struct Job {
 
 int resolve_threads(int requested) {
   if (requested > 0) return requested;
-  const unsigned n = std::thread::hardware_concurrency();
-  return n == 0 ? 1 : static_cast<int>(n);
+  static const int cores = [] {  // glibc reads /sys for each call: once per process
+    const unsigned n = std::thread::hardware_concurrency();
+    return n == 0 ? 1 : static_cast<int>(n);
+  }();
+  return cores;
 }
 
 void run_blocks(int threads, const ChunkSource& source, const BlockFn& fn, const BlockSink& sink) {

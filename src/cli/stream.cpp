@@ -416,6 +416,7 @@ int run_row_stream(const CommonOptions& o, const Representation& from, const Rep
   std::vector<io::Record> held;
   std::vector<std::string> held_text;
   int status = 0;
+  bool parallel_decided = false;
   io::Record rec;
   const auto make_writer = [&] {
     if (!writer)
@@ -442,9 +443,13 @@ int run_row_stream(const CommonOptions& o, const Representation& from, const Rep
         engine = std::move(e);
       }
       engine->row(rec, *writer);
-      if (parallel_ok(o, spec, fn, reader, *writer, ctx)) {
-        status = std::max(status, run_parallel(o, reader, *engine, ctx));
-        break;
+      // Decided once, after the first good data row: nothing it depends on changes later.
+      if (!parallel_decided) {
+        parallel_decided = true;
+        if (parallel_ok(o, spec, fn, reader, *writer, ctx)) {
+          status = std::max(status, run_parallel(o, reader, *engine, ctx));
+          break;
+        }
       }
     } catch (const io::ParseError& e) {
       if (!o.skip_invalid) {

@@ -1,6 +1,5 @@
 #include "cli/timestamp.hpp"
 
-#include <charconv>
 #include <cmath>
 
 #include "io/number.hpp"
@@ -23,6 +22,20 @@ bool all_digits(std::string_view s) {
   return true;
 }
 
+/// Reads a run of decimal digits in one pass: false if `s` holds a non-digit; `out` is -1 when
+/// the digits do not fit an int64 (the caller then reads the text as a double).
+bool read_digits(std::string_view s, std::int64_t& out) {
+  std::int64_t v = 0;
+  bool fits = true;
+  for (char c : s) {
+    if (c < '0' || c > '9') return false;
+    if (fits && (__builtin_mul_overflow(v, 10, &v) || __builtin_add_overflow(v, c - '0', &v)))
+      fits = false;
+  }
+  out = fits ? v : -1;
+  return true;
+}
+
 }  // namespace
 
 bool parse_timestamp(std::string_view text, Timestamp& out) {
@@ -37,15 +50,10 @@ bool parse_timestamp(std::string_view text, Timestamp& out) {
   const std::string_view int_part = body.substr(0, dot);
   const std::string_view frac_part =
       dot == std::string_view::npos ? std::string_view() : body.substr(dot);
-  if (!body.empty() && all_digits(int_part) &&
+  std::int64_t whole = 0;
+  if (!body.empty() && read_digits(int_part, whole) &&
       (frac_part.empty() || all_digits(frac_part.substr(1))) &&
       (!int_part.empty() || frac_part.size() > 1)) {
-    std::int64_t whole = 0;
-    if (!int_part.empty()) {
-      const auto [p, ec] =
-          std::from_chars(int_part.data(), int_part.data() + int_part.size(), whole);
-      if (ec != std::errc() || p != int_part.data() + int_part.size()) whole = -1;
-    }
     double frac = 0.0;
     if (whole >= 0 && (frac_part.size() <= 1 || io::parse_double(frac_part, frac))) {
       out.whole = negative ? -whole : whole;

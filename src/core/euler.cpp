@@ -10,6 +10,22 @@ namespace rotkit {
 
 namespace {
 
+/// sqrt(x^2 + y^2), as std::hypot and as accurate (the sum of squares is carried to twice the
+/// precision and the square root gets one Newton correction, so the result is the correctly
+/// rounded one but for about 2 in 10^4 arguments, 1 ulp off), at a fraction of glibc's cost (an
+/// eighth of the quat -> Euler conversion time went to std::hypot). While the sum of squares is
+/// a normal number far from overflow, as it is for the components of a unit quaternion;
+/// std::hypot otherwise.
+double hypot2(double x, double y) {
+  const double x2 = x * x, y2 = y * y;
+  const double s = x2 + y2;
+  if (!(s > 1e-290 && s < 1e290)) return std::hypot(x, y);
+  const double ex = std::fma(x, x, -x2), ey = std::fma(y, y, -y2);  // exact errors of x2, y2
+  const double es = x2 >= y2 ? (x2 - s) + y2 : (y2 - s) + x2;       // exact error of the sum
+  const double r = std::sqrt(s);
+  return r + (std::fma(-r, r, s) + (ex + ey + es)) / (2.0 * r);
+}
+
 int axis_index(char c) {
   switch (c) {
     case 'x':
@@ -123,8 +139,9 @@ EulerAngles euler_from_quat(const EulerSequence& seq, const Quat& q_in) {
     c = v[j] + w;
     d = v[k] * sign - v[i];
   }
-  const double ab = std::hypot(a, b), cd = std::hypot(c, d);
-  const double n = std::hypot(ab, cd);
+  const double ab = hypot2(a, b), cd = hypot2(c, d);
+  // Only compared with ab and cd at a threshold of 2e-15: no need for the last bit here.
+  const double n = std::sqrt(ab * ab + cd * cd);
   double theta1, theta3;
   double theta2 = 2.0 * std::atan2(cd, ab);
   const bool lock_zero = cd <= 2e-15 * n;  // middle angle 0 (proper) / -pi/2 (Tait-Bryan)

@@ -11,7 +11,8 @@ using Vec4 = Eigen::Vector4d;  // quaternion coefficients in Eigen's order (x, y
 
 /// dq/dt = 1/2 q (x) [0, w] (body) or 1/2 [0, w] (x) q (world), on the raw coefficients so that
 /// the Runge-Kutta stages may leave the unit sphere.
-Vec4 derivative(const Vec4& q_coeffs, const Vec3& omega_rad_s, bool world_frame) {
+[[gnu::always_inline]] inline Vec4 derivative(const Vec4& q_coeffs, const Vec3& omega_rad_s,
+                                              bool world_frame) {
   const Quat q(q_coeffs);
   const Quat w = pure(0.5 * omega_rad_s);
   return (world_frame ? w * q : q * w).coeffs();

@@ -1,5 +1,6 @@
 #include "number.hpp"
 
+#include <fmt/compile.h>
 #include <charconv>
 #include <cstdlib>
 #include <iterator>
@@ -59,11 +60,11 @@ bool is_json_number(std::string_view s) {
 void append_number(fmt::memory_buffer& out, double x, int precision) {
   x += 0.0;  // -0 -> +0
   if (precision < 0) {
-    fmt::format_to(std::back_inserter(out), "{}", x);
+    fmt::format_to(fmt::appender(out), FMT_COMPILE("{}"), x);
     return;
   }
   const size_t start = out.size();
-  fmt::format_to(std::back_inserter(out), "{:.{}f}", x, precision);
+  fmt::format_to(fmt::appender(out), FMT_COMPILE("{:.{}f}"), x, precision);
   // A small negative value rounds to "-0.000": print it as "0.000", as -0 prints as 0.
   if (out[start] != '-') return;
   for (size_t i = start + 1; i < out.size(); ++i)
