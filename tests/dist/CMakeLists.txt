@@ -1,6 +1,7 @@
 # Distribution checks, against the built binary: the shell completions in their own shells,
 # the man page (clean rendering, every subcommand and option documented, examples as shown),
-# the examples of every subcommand's --help (fixtures in help_examples/<subcommand>/),
+# the examples of every subcommand's --help (fixtures in help_examples/<subcommand>/) and of
+# README.md,
 # the install into a temporary prefix and the .deb. Tests needing a tool that is not installed
 # (zsh, fish, groff/mandoc, dpkg-deb) exit 77 and are reported as skipped.
 set(dist ${CMAKE_CURRENT_SOURCE_DIR})
@@ -17,6 +18,9 @@ add_test(NAME "man: examples print what the page shows"
 add_test(NAME "help: the examples of every subcommand --help print what it shows"
   COMMAND bash ${dist}/check_help_examples.sh $<TARGET_FILE:rotkit> ${dist}/help_examples
     ${PROJECT_SOURCE_DIR}/samples)
+add_test(NAME "readme: every example prints what README.md shows"
+  COMMAND bash ${dist}/check_readme_examples.sh $<TARGET_FILE:rotkit> ${PROJECT_SOURCE_DIR}/README.md
+    ${PROJECT_SOURCE_DIR})
 add_test(NAME "install: into a temporary prefix"
   COMMAND bash ${dist}/check_install.sh ${PROJECT_BINARY_DIR})
 add_test(NAME "package: the .deb installs the same files and runs"
