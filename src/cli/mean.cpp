@@ -1,5 +1,6 @@
 // rotkit mean: the chordal L2 mean of every rotation of the input (and the mean translation of
 // poses), optionally weighted; one output row.
+#include <cmath>
 #include <memory>
 
 #include <fmt/format.h>
@@ -44,6 +45,11 @@ int run(const MeanOptions& o, Context& ctx) {
   size_t rows = 0;
   const RowFn fn = [&](Pose& pose, RowData& row, std::string& error) {
     const double weight = row.extra.empty() ? 1.0 : row.extra[0];
+    if (!row.extra.empty()) row.error_extra = 0;  // an error is about the weight's field
+    if (!std::isfinite(mean.rotation_mean().total_weight() + weight) && weight >= 0.0) {
+      error = fmt::format("weight {} makes the sum of the weights overflow", weight);
+      return false;
+    }
     if (!mean.add(pose, weight)) {
       error = fmt::format("weight {} is not a finite number >= 0", weight);
       return false;

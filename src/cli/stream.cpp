@@ -43,6 +43,12 @@ const char* repeated_warning(Check c) {
   }
 }
 
+const char* const kOverflow = "the result is not finite (it overflows the range of a double)";
+
+bool finite(const Pose& pose) {
+  return pose.translation.allFinite() && pose.rotation.coeffs().allFinite();
+}
+
 // The per-stream state: layout decided on the first data row.
 class Engine {
  public:
@@ -204,8 +210,22 @@ class Engine {
     data.extra = std::span<double>(extra.data(), extra_cols_.size());
     if (fn_) {
       std::string error;
-      if (!fn_(pose, data, error)) throw io::ParseError(input, rec.line, "", error);
+      if (!fn_(pose, data, error))
+        throw io::ParseError(
+            input, rec.line,
+            data.error_extra >= 0 ? field_label(extra_cols_[data.error_extra]) : std::string(),
+            error);
     }
+    // A product or a rotated vector can overflow (translations near 1e308): an error, not inf.
+    bool extra_finite = true;
+    for (double x : data.extra)
+      extra_finite = extra_finite && std::isfinite(x);
+    if (!extra_finite || !finite(pose))
+      throw io::ParseError(input, rec.line,
+                           !extra_finite && spec_.write_extra ? field_label(extra_cols_[0])
+                           : spec_.read_rotation              ? field_label(cols_[0])
+                                                              : std::string(),
+                           kOverflow);
     if (!data.emit || !spec_.write_rows) return;
     std::array<double, 16> out;
     const EncodeResult e = spec_.read_rotation && spec_.write_rotation
@@ -276,6 +296,7 @@ class Engine {
       else if (reader_.names_line() > 0)
         writer_.names_line(reader_.names_prefix(), rot_names);
     }
+    if (!finite(pose)) throw io::ParseError(reader_.input_name(), 0, "", kOverflow);
     std::array<double, 16> out;
     const EncodeResult e = encode(to_, pose, out.data());
     if (e.gimbal_lock) {
@@ -454,7 +475,8 @@ int run_row_stream(const CommonOptions& o, const Representation& from, const Rep
     } catch (const io::ParseError& e) {
       if (!o.skip_invalid) {
         if (engine) engine->finish();
-        if (writer) writer->finish();
+        // A summary (mean) writes nothing before its row: no empty JSON document either.
+        if (writer && !spec.summary) writer->finish();
         throw;
       }
       // The reader stops by itself after an error it cannot read past (a truncated document).
@@ -469,10 +491,7 @@ int run_row_stream(const CommonOptions& o, const Representation& from, const Rep
   if (spec.summary) {
     Pose pose;
     std::string error;
-    if (!spec.summary(pose, error)) {
-      writer->finish();
-      throw io::ParseError(reader.input_name(), 0, "", error);
-    }
+    if (!spec.summary(pose, error)) throw io::ParseError(reader.input_name(), 0, "", error);
     if (!engine) {
       // No data row: the layout of a row of just the rotation.
       engine = std::make_unique<Engine>(o, from, to, reader, *writer, ctx, spec, fn);

@@ -41,6 +41,8 @@ struct RowData {
   /// fields when StreamSpec::write_extra.
   std::span<double> extra;
   bool emit = true;  ///< set to false: this input row gives no output row
+  /// With an error: the index in `extra` of the field it is about (-1: the whole row).
+  int error_extra = -1;
 };
 
 /// Per-row operation with access to the row; returns false with `error` set to reject the row.
