@@ -70,6 +70,7 @@ int run(const ApplyOptions& o, const std::vector<std::string>& values, Context& 
   }
   if (!values.empty()) {
     // A vector on the command line.
+    reject_input_with_arguments(o.common, "apply", "a VECTOR");
     std::string joined;
     for (const auto& v : values)
       joined += (joined.empty() ? "" : ",") + v;

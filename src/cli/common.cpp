@@ -1,8 +1,11 @@
 #include "cli/common.hpp"
 
+#include <cmath>
+
 #include <fmt/format.h>
 
 #include "io/errors.hpp"
+#include "io/number.hpp"
 #include "io/record_reader.hpp"
 
 namespace rotkit::cli {
@@ -89,6 +92,22 @@ void add_check_options(CLI::App& app, CommonOptions& o) {
                  "Worker threads for row-independent work (default: one per core)")
       ->type_name("N")
       ->check(CLI::NonNegativeNumber);
+}
+
+CLI::Validator positive_number() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double x;
+        if (io::parse_double(text, x) && std::isfinite(x) && x > 0.0) return {};
+        return fmt::format("'{}' is not a number > 0", io::printable(text));
+      },
+      "POSITIVE");
+}
+
+void reject_input_with_arguments(const CommonOptions& o, const std::string& command,
+                                 const std::string& what) {
+  if (o.input != "-")
+    throw UsageError(fmt::format("{}: give either {} or -i/--input, not both", command, what));
 }
 
 Representation resolve_representation(const std::string& text, bool degrees,

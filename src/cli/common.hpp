@@ -48,6 +48,15 @@ void add_output_options(CLI::App& app, CommonOptions& o);
 /// --quiet, --strict, --skip-invalid.
 void add_check_options(CLI::App& app, CommonOptions& o);
 
+/// A CLI11 check (named POSITIVE) for a finite number > 0, with a message that says so:
+/// CLI::PositiveNumber's "Value 0 not in range 0.000000 to 1797...(309 digits)" does not.
+CLI::Validator positive_number();
+
+/// Throws UsageError "<command>: give either <what> or -i/--input, not both" when -i names an
+/// input although `what` (rotations or values on the command line) replaces the input.
+void reject_input_with_arguments(const CommonOptions& o, const std::string& command,
+                                 const std::string& what);
+
 /// Parses a representation given to `option`, applying --degrees unless the text says :deg or
 /// :rad. Throws UsageError with a "did you mean" suggestion.
 Representation resolve_representation(const std::string& text, bool degrees,

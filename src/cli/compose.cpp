@@ -52,6 +52,7 @@ int run(const ComposeOptions& o, Context& ctx) {
       throw UsageError(
           "compose: --left, --right, --invert and --relative apply to rows read from the input; "
           "with ROT arguments, write the product out: compose L A R");
+    reject_input_with_arguments(o.common, "compose", "ROT arguments");
     if (o.rotations.size() < 2)
       throw UsageError("compose: give two or more rotations (or none, to read rows)");
     Pose product;

@@ -33,6 +33,7 @@ int run(const ConvertOptions& o, Context& ctx) {
   if (o.values.empty())
     return run_pose_stream(o.common, from, to, open_stream_input(o.common, ctx), ctx, nullptr);
   // Values on the command line: a literal REP=NUMBERS, or bare numbers read with --from.
+  reject_input_with_arguments(o.common, "convert", "VALUES");
   std::string joined;
   for (const auto& v : o.values) {
     if (!joined.empty()) joined += ',';

@@ -31,6 +31,7 @@ int run(const InverseOptions& o, Context& ctx) {
   ctx.diag.set_quiet(o.common.quiet);
   ctx.out.set_line_buffered(o.common.line_buffered || ctx.out.line_buffered());
   if (!o.rotation.empty()) {
+    reject_input_with_arguments(o.common, "inverse", "a ROT argument");
     const Pose pose = parse_rotation_literal(o.rotation, from, o.common.degrees, "rotation",
                                              ctx.diag, o.common.strict)
                           .pose;
