@@ -99,9 +99,7 @@ class RotationRows {
     Timestamp t;
     const std::string_view text = unquote(rec_.fields[0]);
     if (!parse_timestamp(text, t))
-      throw io::ParseError(name(), rec_.line, field_label(reader_, 0),
-                           text.empty() ? std::string("empty field, expected a time")
-                                        : fmt::format("'{}' is not a time", io::printable(text)));
+      throw io::ParseError(name(), rec_.line, field_label(reader_, 0), timestamp_error(text));
     return t;
   }
   /// The output name of the first field (empty when the input has no header that fits).
@@ -114,6 +112,7 @@ class RotationRows {
   void start() {
     started_ = true;
     field_count_ = rec_.fields.size();
+    first_line_ = rec_.line;
     const size_t effective = effective_field_count(rec_);
     std::vector<int> counts;
     if (from_.kind == RepKind::transform && from_.transform_rows == TransformRows::automatic)
@@ -141,8 +140,8 @@ class RotationRows {
   void decode_row() {
     if (rec_.fields.size() != field_count_)
       throw io::ParseError(name(), rec_.line, "",
-                           fmt::format("expected {} fields as in the first row, got {}",
-                                       field_count_, rec_.fields.size()));
+                           fmt::format("expected {} fields as in line {}, got {}", field_count_,
+                                       first_line_, rec_.fields.size()));
     std::array<double, 16> in{};
     for (size_t k = 0; k < cols_.size(); ++k)
       in[k] = field_number(reader_, rec_, cols_[k]);
@@ -167,6 +166,7 @@ class RotationRows {
   io::Record rec_;
   bool started_ = false;
   size_t field_count_ = 0;
+  size_t first_line_ = 0;
   std::vector<size_t> cols_;
   bool time_field_ = false;
   bool names_fit_ = false;
@@ -211,6 +211,11 @@ class Diff {
       if (writer_) writer_->finish();
       throw;
     }
+    if (o_.summary && summary_.count == 0)  // no mean, RMS or max to print (not nan)
+      throw io::ParseError(a_.name(), 0, "",
+                           fmt::format("--summary: no row was compared with {}, no angles to "
+                                       "summarize",
+                                       b_.name()));
     if (!writer_) make_writer();
     if (o_.summary) write_summary();
     writer_->finish();

@@ -355,10 +355,7 @@ class Integration {
              fmt::format("missing time field: the row has {} field{}", rec.fields.size(),
                          rec.fields.size() == 1 ? "" : "s"));
       time_text = unquote(rec.fields[c]);
-      if (!parse_timestamp(time_text, stamp))
-        fail(rec, c,
-             time_text.empty() ? std::string("empty field, expected a time")
-                               : fmt::format("'{}' is not a time", io::printable(time_text)));
+      if (!parse_timestamp(time_text, stamp)) fail(rec, c, timestamp_error(time_text));
       if (!seconds_since(stamp, index == 0 ? stamp : origin_, s_.units_per_second, t_s))
         fail(rec, c,
              fmt::format("time {} is too far from the first sample's {}", time_text,
@@ -446,22 +443,26 @@ class Integration {
   }
 
   void write_row(const PendingLine& p, const Quat& q) {
-    writer_->begin_row();
-    if (has_time())
-      writer_->raw_field(p.text, reader_.is_json());
-    else
-      writer_->number_field(p.t_s);
+    if (!q.coeffs().allFinite())  // rates times the step beyond the range of a double
+      throw io::ParseError(reader_.input_name(), p.line, "",
+                           "the orientation is not finite: the rates or the time step are too "
+                           "large (it overflows the range of a double)");
     Pose pose;
     pose.rotation = q;
     std::array<double, 16> out;
     const EncodeResult e = encode(s_.to, pose, out.data());
-    if (e.gimbal_lock) {
+    if (e.gimbal_lock) {  // checked before the row is begun: no half row before the error
       if (o_.common.strict)
         throw io::ParseError(
             reader_.input_name(), p.line, "",
             fmt::format("gimbal lock in {}: the third angle is not determined", to_string(s_.to)));
       ++gimbal_rows_;
     }
+    writer_->begin_row();
+    if (has_time())
+      writer_->raw_field(p.text, reader_.is_json());
+    else
+      writer_->number_field(p.t_s);
     for (int i = 0; i < e.count; ++i)
       writer_->number_field(out[i]);
     writer_->end_row();
@@ -530,7 +531,7 @@ Runner setup_integrate(CLI::App& app) {
   auto* rate =
       app.add_option("--rate", o->rate_hz, "Sampling rate in Hz when the rows have no time field")
           ->type_name("HZ")
-          ->check(CLI::PositiveNumber);
+          ->check(positive_number());
   o->time_unit_option = app.add_option("--time-unit", o->time_unit,
                                        "Unit of the time field: s, ms, us, ns (EuRoC: ns)")
                             ->capture_default_str()
@@ -566,10 +567,10 @@ Runner setup_integrate(CLI::App& app) {
       ->check(CLI::IsMember({"cubic", "linear"}));
   app.add_option("--every", o->every, "Write every N-th row only (the first is always written)")
       ->type_name("N")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   app.add_option("--max-gap", o->max_gap_s, "Warn about a step longer than S seconds")
       ->type_name("S")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   add_output_options(app, o->common);
   app.add_flag("-q,--quiet", o->common.quiet, "No warnings on stderr");
   app.add_flag("--strict", o->common.strict,

@@ -11,6 +11,7 @@
 
 #include "cli/columns.hpp"
 #include "cli/commands.hpp"
+#include "cli/fields.hpp"
 #include "cli/literal.hpp"
 #include "cli/stream.hpp"
 #include "core/slerp.hpp"
@@ -65,11 +66,6 @@ std::string format_time(double t, int precision) {
   fmt::memory_buffer b;
   io::append_number(b, t, precision);
   return fmt::to_string(b);
-}
-
-std::string_view unquote(std::string_view s) {
-  if (s.size() >= 2 && s.front() == '"' && s.back() == '"') return s.substr(1, s.size() - 2);
-  return s;
 }
 
 std::vector<double> parse_list(const std::vector<std::string>& items, const std::string& what) {
@@ -174,29 +170,17 @@ class KeyframeReader {
     first_line_ = rec.line;
   }
 
-  double number(const io::RecordReader& reader, const io::Record& rec, size_t col) const {
-    std::string_view text = rec.fields[col];
-    if (!reader.is_json()) text = unquote(text);
-    double x;
-    if (!io::parse_double(text, x))
-      throw io::ParseError(reader.input_name(), rec.line, label(reader, col),
-                           text.empty() ? std::string("empty field, expected a number")
-                                        : fmt::format("'{}' is not a number", io::printable(text)));
-    return x;
-  }
-
   void row(const io::RecordReader& reader, const io::Record& rec, Keyframe& k) {
     const std::string& input = reader.input_name();
     if (rec.fields.size() != field_count_)
       throw io::ParseError(input, rec.line, "",
                            fmt::format("expected {} fields as in line {}, got {}", field_count_,
                                        first_line_, rec.fields.size()));
-    k.time_s = number(reader, rec, time_col_);
-    if (!std::isfinite(k.time_s))
-      throw io::ParseError(input, rec.line, label(reader, time_col_), "time is not finite");
+    // Finite numbers, or an error naming the field (the core would only see a NaN).
+    k.time_s = field_number(reader, rec, time_col_);
     std::array<double, 16> values{};
     for (size_t i = 0; i < cols_.size(); ++i)
-      values[i] = number(reader, rec, cols_[i]);
+      values[i] = field_number(reader, rec, cols_[i]);
     const DecodeResult d =
         decode(from_, std::span<const double>(values.data(), cols_.size()), k.pose);
     if (d.check != Check::ok) {
@@ -425,7 +409,7 @@ Runner setup_slerp(CLI::App& app) {
                  "Keyframes: query times from the first keyframe's time every 1/HZ seconds "
                  "up to the last one")
       ->type_name("HZ")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   app.add_option("--extrapolate", o->extrapolate,
                  "Keyframes: a query time outside the keyframes' times is an error (none) or "
                  "gets the nearest end keyframe (hold)")

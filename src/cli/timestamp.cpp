@@ -2,6 +2,9 @@
 
 #include <cmath>
 
+#include <fmt/format.h>
+
+#include "io/errors.hpp"
 #include "io/number.hpp"
 
 namespace rotkit::cli {
@@ -72,6 +75,15 @@ bool parse_timestamp(std::string_view text, Timestamp& out) {
     return false;
   }
   return true;
+}
+
+std::string timestamp_error(std::string_view text) {
+  double x;
+  const std::string_view t = trim(text);
+  if (t.empty()) return "empty field, expected a time";
+  if (io::parse_double(t, x) && std::isfinite(x))
+    return fmt::format("time {} is out of range (|t| < 9e18)", io::printable(t));
+  return fmt::format("'{}' is not a time", io::printable(t));
 }
 
 bool seconds_since(const Timestamp& t, const Timestamp& origin, double units_per_second,

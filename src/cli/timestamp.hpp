@@ -6,6 +6,7 @@
 /// to an origin (the first sample): the integer parts are subtracted in integer arithmetic before
 /// anything is converted to seconds, so nanosecond steps stay exact.
 #include <cstdint>
+#include <string>
 #include <string_view>
 
 namespace rotkit::cli {
@@ -22,6 +23,10 @@ struct Timestamp {
 /// exact, fraction as a double), or any other number io::parse_double reads ("1.5e3"; its
 /// integer part is split off exactly). False for text that is not a finite number.
 bool parse_timestamp(std::string_view text, Timestamp& out);
+
+/// Why parse_timestamp rejects `text`, for a message: "empty field, expected a time", "time
+/// 1e300 is out of range (|t| < 9e18)" for a finite number too large, else "'abc' is not a time".
+std::string timestamp_error(std::string_view text);
 
 /// `t - origin` converted to seconds, with `units_per_second` 1 (s), 1e3 (ms), 1e6 (us) or 1e9
 /// (ns): (double(t.whole - origin.whole) + (t.frac - origin.frac)) / units_per_second, the
