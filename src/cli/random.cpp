@@ -1,22 +1,25 @@
 // rotkit random: uniformly distributed rotations, reproducible from a seed.
 #include <array>
+#include <charconv>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <random>
+#include <string>
 
 #include <fmt/format.h>
 
 #include "cli/commands.hpp"
 #include "core/random.hpp"
+#include "io/errors.hpp"
 
 namespace rotkit::cli {
 
 namespace {
 
 struct RandomOptions {
-  std::uint64_t count = 0;
-  std::uint64_t seed = 0;
-  bool seed_given = false;
+  std::string count;  ///< N, read by parse_whole (CLI11 would wrap -1 and clamp 1e30)
+  std::string seed;   ///< empty: a random seed
   std::string to = "quat";
   bool degrees = false;
   std::string format = "csv";
@@ -36,7 +39,22 @@ Examples:
   rotkit random 1000 --seed 7 --to euler:ZYX:deg --format tsv --header
   rotkit random 5 --seed 1 --to matrix --format json)";
 
+/// A whole number 0..2^64-1 written in decimal digits only; throws UsageError naming `what`.
+std::uint64_t parse_whole(const std::string& text, const char* what) {
+  std::uint64_t v = 0;
+  const char* end = text.data() + text.size();
+  const auto [p, ec] = std::from_chars(text.data(), end, v);
+  if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos ||
+      ec != std::errc() || p != end)
+    throw UsageError(fmt::format("{}: '{}' is not a whole number from 0 to {}", what,
+                                 io::printable(text), std::numeric_limits<std::uint64_t>::max()));
+  return v;
+}
+
 int run(const RandomOptions& o, Context& ctx) {
+  const std::uint64_t count = parse_whole(o.count, "N");
+  const bool seed_given = !o.seed.empty();
+  const std::uint64_t seed_value = seed_given ? parse_whole(o.seed, "--seed") : 0;
   const Representation to = resolve_representation(o.to, o.degrees, "--to");
   io::OutputOptions out_options;
   out_options.precision = o.precision;
@@ -48,10 +66,10 @@ int run(const RandomOptions& o, Context& ctx) {
   const auto names = field_names(to);
   if (writer.is_json() || out_options.format == io::OutputFormat::text) writer.set_names(names);
   if (o.header || out_options.format == io::OutputFormat::text) writer.names_line("", names);
-  const std::uint64_t seed = o.seed_given ? o.seed : std::random_device{}();
+  const std::uint64_t seed = seed_given ? seed_value : std::random_device{}();
   RotationSampler sampler(seed);
   std::array<double, 16> values;
-  for (std::uint64_t i = 0; i < o.count; ++i) {
+  for (std::uint64_t i = 0; i < count; ++i) {
     const EncodeResult e = encode(to, Pose{sampler.next(), Vec3::Zero()}, values.data());
     writer.begin_row();
     for (int k = 0; k < e.count; ++k)
@@ -68,8 +86,7 @@ Runner setup_random(CLI::App& app) {
   auto o = std::make_shared<RandomOptions>();
   app.add_option("N", o->count, "How many rotations")->type_name("N")->required();
   app.add_option("-s,--seed", o->seed, "Seed of the generator (default: a random one)")
-      ->type_name("S")
-      ->each([o](const std::string&) { o->seed_given = true; });
+      ->type_name("S");
   app.add_option("-t,--to", o->to, "Representation of the output (see convert --help)")
       ->capture_default_str()
       ->type_name("REP");
