@@ -32,7 +32,7 @@ const Command kCommands[] = {
 };
 
 void print_error(std::string_view what) {
-  const std::string line = fmt::format("rotkit: error: {}\n", what);
+  const std::string line = fmt::format("{}{}\n", message_prefix(true, stderr_in_colour()), what);
   std::fwrite(line.data(), 1, line.size(), stderr);
 }
 

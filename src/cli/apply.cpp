@@ -43,7 +43,7 @@ int run(const ApplyOptions& o, const std::vector<std::string>& values, Context& 
   const Representation to = resolve_representation(o.common.to, o.common.degrees, "--to");
   const Representation from = resolve_representation(o.common.from, o.common.degrees, "--from");
   ctx.diag.set_quiet(o.common.quiet);
-  ctx.out.set_line_buffered(o.common.line_buffered || ctx.out.line_buffered());
+  configure_output(o.common, ctx);
   StreamSpec spec;
   spec.extra_count = 3;
   spec.extra_columns = o.vector_columns;

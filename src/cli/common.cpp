@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "cli/parallel.hpp"
 #include "io/errors.hpp"
 #include "io/number.hpp"
 #include "io/record_reader.hpp"
@@ -80,6 +81,12 @@ void add_output_options(CLI::App& app, CommonOptions& o) {
       ->check(CLI::Range(0, 17));
   app.add_flag("--line-buffered", o.line_buffered,
                "Flush after every row (the default when stdout is a terminal)");
+  app.add_option("-j,--threads", o.threads,
+                 "Threads (default: one per core): row-independent subcommands transform blocks "
+                 "of rows in parallel; with 2 or more, a second thread formats and writes the "
+                 "output; 1 does everything on one thread. The output is the same")
+      ->type_name("N")
+      ->check(CLI::NonNegativeNumber);
 }
 
 void add_check_options(CLI::App& app, CommonOptions& o) {
@@ -88,10 +95,6 @@ void add_check_options(CLI::App& app, CommonOptions& o) {
                "Warnings about the data (normalized quaternion, projected matrix) are errors");
   app.add_flag("--skip-invalid", o.skip_invalid,
                "Report each bad row and go on (the exit status is still 1)");
-  app.add_option("-j,--threads", o.threads,
-                 "Worker threads for row-independent work (default: one per core)")
-      ->type_name("N")
-      ->check(CLI::NonNegativeNumber);
 }
 
 CLI::Validator positive_number() {
@@ -120,6 +123,11 @@ Representation resolve_representation(const std::string& text, bool degrees,
   Representation rep = *parsed.rep;
   if (degrees && !rep.unit_explicit) rep.degrees = true;
   return rep;
+}
+
+void configure_output(const CommonOptions& o, Context& ctx) {
+  ctx.out.set_line_buffered(o.line_buffered || ctx.out.line_buffered());
+  ctx.out.set_async(!ctx.out.line_buffered() && resolve_threads(o.threads) > 1);
 }
 
 }  // namespace rotkit::cli

@@ -74,6 +74,11 @@ struct Context {
   }
 };
 
+/// Sets up stdout for a run: line-buffered with --line-buffered or when it already is (a
+/// terminal); otherwise, with more than one thread (--threads, default one per core), numbers are
+/// formatted and written by a second thread (io::OutputSink::set_async), same bytes.
+void configure_output(const CommonOptions& o, Context& ctx);
+
 /// The help text shared by every subcommand that reads representations.
 extern const char* const kRepresentationHelp;
 

@@ -46,7 +46,7 @@ int run(const ComposeOptions& o, Context& ctx) {
   const Representation to = resolve_representation(o.common.to, o.common.degrees, "--to");
   const Representation from = resolve_representation(o.common.from, o.common.degrees, "--from");
   ctx.diag.set_quiet(o.common.quiet);
-  ctx.out.set_line_buffered(o.common.line_buffered || ctx.out.line_buffered());
+  configure_output(o.common, ctx);
   if (!o.rotations.empty()) {
     if (!o.left.empty() || !o.right.empty() || o.invert || o.relative)
       throw UsageError(

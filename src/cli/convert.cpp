@@ -28,7 +28,7 @@ Examples:
 int run(const ConvertOptions& o, Context& ctx) {
   const Representation to = resolve_representation(o.common.to, o.common.degrees, "--to");
   Representation from = resolve_representation(o.common.from, o.common.degrees, "--from");
-  ctx.out.set_line_buffered(o.common.line_buffered || ctx.out.line_buffered());
+  configure_output(o.common, ctx);
   ctx.diag.set_quiet(o.common.quiet);
   if (o.values.empty())
     return run_pose_stream(o.common, from, to, open_stream_input(o.common, ctx), ctx, nullptr);

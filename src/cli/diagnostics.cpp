@@ -1,10 +1,30 @@
 #include "cli/diagnostics.hpp"
 
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
+
+#include <unistd.h>
 
 #include <fmt/format.h>
 
 namespace rotkit::cli {
+
+bool stderr_in_colour() {
+  static const bool colour = [] {
+    const char* no_colour = std::getenv("NO_COLOR");
+    if (no_colour && *no_colour) return false;
+    const char* term = std::getenv("TERM");
+    if (!term || !*term || std::strcmp(term, "dumb") == 0) return false;
+    return isatty(2) == 1;
+  }();
+  return colour;
+}
+
+std::string message_prefix(bool error, bool colour) {
+  if (!colour) return error ? "rotkit: error: " : "rotkit: warning: ";
+  return error ? "rotkit: \033[1;31merror:\033[0m " : "rotkit: \033[1;35mwarning:\033[0m ";
+}
 
 void Diagnostics::emit(std::string_view line) {
   if (capture_) {
@@ -21,23 +41,25 @@ void Diagnostics::warn(std::string_view located_what, std::string_view kind) {
   ++warnings_;
   auto it = counts_.find(kind);
   if (it == counts_.end()) it = counts_.emplace(std::string(kind), 0).first;
-  if (++it->second <= kShown && !quiet_) emit(fmt::format("rotkit: warning: {}", located_what));
+  if (++it->second <= kShown && !quiet_)
+    emit(message_prefix(false, colour_) + std::string(located_what));
 }
 
 void Diagnostics::note(std::string_view what) {
   ++warnings_;
-  if (!quiet_) emit(fmt::format("rotkit: warning: {}", what));
+  if (!quiet_) emit(message_prefix(false, colour_) + std::string(what));
 }
 
 void Diagnostics::error(std::string_view located_what) {
   ++errors_;
-  emit(fmt::format("rotkit: error: {}", located_what));
+  emit(message_prefix(true, colour_) + std::string(located_what));
 }
 
 void Diagnostics::finish() {
   for (auto& [kind, n] : counts_) {
     if (n > kShown && !quiet_)
-      emit(fmt::format("rotkit: warning: {} more rows: {} ({} in all)", n - kShown, kind, n));
+      emit(message_prefix(false, colour_) +
+           fmt::format("{} more rows: {} ({} in all)", n - kShown, kind, n));
     n = 0;
   }
 }

@@ -2,16 +2,24 @@
 /// Warnings and non-fatal errors of a run, printed one line each on stderr as
 /// `rotkit: warning: <input>:<line>: <what>` / `rotkit: error: ...`. The same warning repeated
 /// on many rows is printed for the first few rows and then summarized with a count at the end.
+/// The words "error" and "warning" are coloured (bold red, bold magenta, as gcc does) only when
+/// stderr is a terminal, TERM is not "dumb" and NO_COLOR is unset or empty (no-color.org).
 #include <map>
 #include <string>
 #include <string_view>
 
 namespace rotkit::cli {
 
+/// Whether rotkit colours its messages on stderr (decided once per process, see above).
+bool stderr_in_colour();
+/// "rotkit: error: " or "rotkit: warning: ", coloured when `colour`.
+std::string message_prefix(bool error, bool colour);
+
 class Diagnostics {
  public:
-  /// capture: collect the text instead of writing to stderr (tests).
-  explicit Diagnostics(std::string* capture = nullptr) : capture_(capture) {}
+  /// capture: collect the text instead of writing to stderr (tests), never coloured.
+  explicit Diagnostics(std::string* capture = nullptr)
+      : capture_(capture), colour_(!capture && stderr_in_colour()) {}
 
   void set_quiet(bool quiet) { quiet_ = quiet; }
   /// A warning about one row; `kind` groups repeats (e.g. "quaternion normalized").
@@ -32,6 +40,7 @@ class Diagnostics {
   void emit(std::string_view line);
 
   std::string* capture_;
+  bool colour_;
   bool quiet_ = false;
   size_t errors_ = 0, warnings_ = 0;
   std::map<std::string, size_t, std::less<>> counts_;

@@ -386,7 +386,7 @@ int run(const DiffOptions& o, Context& ctx) {
   const Representation from_a = resolve_representation(o.common.from, o.common.degrees, "--from");
   const Representation from_b = resolve_representation(o.from_b.empty() ? o.common.from : o.from_b,
                                                        o.common.degrees, "--from-b");
-  ctx.out.set_line_buffered(o.common.line_buffered || ctx.out.line_buffered());
+  configure_output(o.common, ctx);
   RotationRows a(ctx.open(o.files[0]), o.files[0], o.common, from_a, o.common.columns, "--columns",
                  ctx);
   RotationRows b(ctx.open(o.files[1]), o.files[1], o.common, from_b, o.columns_b, "--columns-b",

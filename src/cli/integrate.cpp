@@ -508,7 +508,7 @@ class Integration {
 int run(const IntegrateOptions& o, Context& ctx) {
   ctx.diag.set_quiet(o.common.quiet);
   const Settings s = make_settings(o, ctx);
-  ctx.out.set_line_buffered(o.common.line_buffered || ctx.out.line_buffered());
+  configure_output(o.common, ctx);
   Integration integration(o, s, ctx);
   return integration.run();
 }

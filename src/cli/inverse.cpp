@@ -29,7 +29,7 @@ int run(const InverseOptions& o, Context& ctx) {
   const Representation to = resolve_representation(o.common.to, o.common.degrees, "--to");
   const Representation from = resolve_representation(o.common.from, o.common.degrees, "--from");
   ctx.diag.set_quiet(o.common.quiet);
-  ctx.out.set_line_buffered(o.common.line_buffered || ctx.out.line_buffered());
+  configure_output(o.common, ctx);
   if (!o.rotation.empty()) {
     reject_input_with_arguments(o.common, "inverse", "a ROT argument");
     const Pose pose = parse_rotation_literal(o.rotation, from, o.common.degrees, "rotation",

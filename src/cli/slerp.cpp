@@ -363,7 +363,7 @@ int run(const SlerpOptions& o, Context& ctx) {
   const Representation to = resolve_representation(o.common.to, o.common.degrees, "--to");
   const Representation from = resolve_representation(o.common.from, o.common.degrees, "--from");
   ctx.diag.set_quiet(o.common.quiet);
-  ctx.out.set_line_buffered(o.common.line_buffered || ctx.out.line_buffered());
+  configure_output(o.common, ctx);
   if (o.common.input != "-")
     throw UsageError("slerp: -i/--input is not used; give --keyframes FILE");
   if (!o.keyframes.empty()) {

@@ -2,8 +2,12 @@
 
 #include <cerrno>
 #include <cmath>
+#include <condition_variable>
 #include <cstring>
+#include <exception>
 #include <iterator>
+#include <mutex>
+#include <thread>
 
 #include <unistd.h>
 
@@ -38,6 +42,19 @@ void append_json_string(fmt::memory_buffer& b, std::string_view s) {
 
 }  // namespace
 
+/// The writer thread and the one block it may hold: the caller fills the next block meanwhile.
+struct OutputSink::Async {
+  std::thread thread;
+  std::mutex m;
+  std::condition_variable cv;
+  bool busy = false;  ///< a block is handed over and not yet written
+  bool stop = false;
+  fmt::memory_buffer text;
+  std::vector<Deferred> numbers;
+  fmt::memory_buffer out;    ///< the text with the numbers formatted in (thread only)
+  std::exception_ptr error;  ///< the thread's write error, kept: every later call rethrows it
+};
+
 OutputSink::OutputSink(int fd, bool line_buffered) : fd_(fd), line_buffered_(line_buffered) {}
 OutputSink::OutputSink(std::string* target) : target_(target) {}
 OutputSink::~OutputSink() {
@@ -46,28 +63,101 @@ OutputSink::~OutputSink() {
   } catch (...) {
     // Errors are reported by the explicit flush at the end of a run; a destructor stays quiet.
   }
+  if (async_) {
+    {
+      std::lock_guard<std::mutex> lock(async_->m);
+      async_->stop = true;
+    }
+    async_->cv.notify_all();
+    async_->thread.join();
+  }
 }
 
-void OutputSink::flush() {
-  if (target_) {
-    target_->append(buf_.data(), buf_.size());
+void OutputSink::append_now(double x, int precision) {
+  append_number(buf_, x, precision);
+}
+
+void OutputSink::set_async(bool on) {
+  if (!on || async_ || target_) return;
+  hand_over(true);
+  async_ = std::make_unique<Async>();
+  Async& a = *async_;
+  a.thread = std::thread([this, &a] {
+    std::unique_lock<std::mutex> lock(a.m);
+    while (true) {
+      a.cv.wait(lock, [&] { return a.busy || a.stop; });
+      if (!a.busy) return;
+      const bool failed = a.error != nullptr;
+      lock.unlock();
+      a.out.clear();
+      size_t pos = 0;
+      for (const Deferred& d : a.numbers) {
+        a.out.append(a.text.data() + pos, a.text.data() + d.offset);
+        append_number(a.out, d.x, d.precision);
+        pos = d.offset;
+      }
+      a.out.append(a.text.data() + pos, a.text.data() + a.text.size());
+      std::exception_ptr error;
+      try {
+        if (!failed) write_all(a.out.data(), a.out.size());
+      } catch (...) {
+        error = std::current_exception();
+      }
+      lock.lock();
+      if (error) a.error = error;
+      a.busy = false;
+      a.cv.notify_all();
+    }
+  });
+}
+
+void OutputSink::hand_over(bool wait) {
+  if (!async_) {
+    if (target_) {
+      target_->append(buf_.data(), buf_.size());
+    } else {
+      try {
+        write_all(buf_.data(), buf_.size());
+      } catch (...) {
+        buf_.clear();  // after a write error nothing is written twice
+        throw;
+      }
+    }
     buf_.clear();
     return;
   }
-  const char* p = buf_.data();
-  size_t n = buf_.size();
+  Async& a = *async_;
+  std::unique_lock<std::mutex> lock(a.m);
+  a.cv.wait(lock, [&] { return !a.busy; });
+  if (a.error) {
+    buf_.clear();
+    numbers_.clear();
+    std::rethrow_exception(a.error);
+  }
+  if (buf_.size() > 0) {
+    std::swap(a.text, buf_);
+    std::swap(a.numbers, numbers_);
+    buf_.clear();
+    numbers_.clear();
+    a.busy = true;
+    a.cv.notify_all();
+  }
+  if (!wait) return;
+  a.cv.wait(lock, [&] { return !a.busy; });
+  if (a.error) std::rethrow_exception(a.error);
+}
+
+void OutputSink::write_all(const char* p, size_t n) {
   while (n > 0) {
     const ssize_t w = ::write(fd_, p, n);
     if (w < 0) {
       if (errno == EINTR) continue;
-      buf_.clear();
       if (errno == EPIPE) throw BrokenPipe();
       throw WriteError(std::string("write error: ") + std::strerror(errno));
     }
     p += w;
     n -= static_cast<size_t>(w);
   }
-  buf_.clear();
 }
 
 bool parse_output_format(std::string_view n, OutputFormat& out) {
@@ -191,8 +281,10 @@ void RecordWriter::number_field(double x) {
   auto& b = sink_.buffer();
   if (is_json() && !std::isfinite(x)) {
     append(b, "null");
+  } else if (options_.format == OutputFormat::text) {
+    append_number(b, x, options_.precision);  // pad_to_column needs its width now
   } else {
-    append_number(b, x, options_.precision);
+    sink_.number(x, options_.precision);
   }
   pad_to_column(field_start_);
   ++field_index_;

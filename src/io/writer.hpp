@@ -1,5 +1,6 @@
 #pragma once
 /// Buffered output and the row writer for every output format.
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -10,6 +11,12 @@ namespace rotkit::io {
 
 /// Buffered output to a file descriptor or a string. Flushes when the buffer is full, after each
 /// row when line-buffered, and at the end. Throws BrokenPipe on EPIPE and WriteError otherwise.
+///
+/// Asynchronous mode (set_async, file descriptors only): numbers given to number() are kept as
+/// binary values with their place in the text, and a second thread formats them into the text
+/// and writes the blocks, in order, while the caller goes on with the next rows. The bytes
+/// written are the same as in the synchronous mode. flush() returns when everything handed over
+/// is written; a write error of the thread is thrown by the next row_done() or flush().
 class OutputSink {
  public:
   /// To a file descriptor (not owned).
@@ -17,22 +24,52 @@ class OutputSink {
   /// To a string (tests).
   explicit OutputSink(std::string* target);
   ~OutputSink();
+  OutputSink(const OutputSink&) = delete;
+  OutputSink& operator=(const OutputSink&) = delete;
 
   fmt::memory_buffer& buffer() { return buf_; }
+  /// Appends x as append_number(buffer(), x, precision) does, now or on the writer thread.
+  void number(double x, int precision) {
+    if (async_)
+      numbers_.push_back(Deferred{buf_.size(), x, precision});
+    else
+      append_now(x, precision);
+  }
   /// Called after each row: flushes when the buffer is large or the sink is line-buffered.
   void row_done() {
-    if (line_buffered_ || buf_.size() >= kFlushAt) flush();
+    if (line_buffered_)
+      flush();
+    else if (buf_.size() + numbers_.size() * kBytesPerNumber >= kFlushAt)
+      hand_over(false);
   }
-  void flush();
+  void flush() { hand_over(true); }
   bool line_buffered() const { return line_buffered_; }
   void set_line_buffered(bool on) { line_buffered_ = on; }
+  /// Formats and writes on a second thread from now on (ignored for a string target). Call it
+  /// before the first number.
+  void set_async(bool on);
+  bool async() const { return async_ != nullptr; }
 
  private:
+  struct Deferred {
+    size_t offset;  ///< where in the text the number goes
+    double x;
+    int precision;
+  };
+  struct Async;
   static constexpr size_t kFlushAt = 1 << 16;
+  static constexpr size_t kBytesPerNumber = 20;
+  void append_now(double x, int precision);
+  /// Writes (synchronous) or hands the block to the writer thread; `wait`: until it is written.
+  void hand_over(bool wait);
+  void write_all(const char* p, size_t n);
+
   int fd_ = -1;
   std::string* target_ = nullptr;
   bool line_buffered_ = false;
   fmt::memory_buffer buf_;
+  std::vector<Deferred> numbers_;
+  std::unique_ptr<Async> async_;
 };
 
 enum class OutputFormat { csv, tsv, ssv, json, jsonl, text };

@@ -83,11 +83,11 @@ TEST_CASE("threads: N workers give the same bytes as one (--threads)", "[paralle
   for (const bool errors : {false, true}) {
     const std::string input = make_input(errors);
     for (const std::string to : {"euler:ZYX:deg", "quat:xyzw", "matrix"}) {
-      for (const std::vector<std::string> extra : {std::vector<std::string>{},
-                                                   {"--skip-invalid"},
-                                                   {"--format", "text"},
-                                                   {"--format", "jsonl"},
-                                                   {"--precision", "5"}}) {
+      for (const std::vector<std::string>& extra : {std::vector<std::string>{},
+                                                    {"--skip-invalid"},
+                                                    {"--format", "text"},
+                                                    {"--format", "jsonl"},
+                                                    {"--precision", "5"}}) {
         std::vector<std::string> args = {"convert", "--to", to, "-i", "in.csv"};
         args.insert(args.end(), extra.begin(), extra.end());
         auto one = args;

@@ -368,3 +368,109 @@ TEST_CASE("OutputSink: a closed pipe is BrokenPipe, a full disk a WriteError", "
     ::close(full);
   }
 }
+
+namespace {
+
+/// Everything written to a temporary file through `write`, read back.
+template <typename Write>
+std::string through_file(bool async, const Write& write) {
+  char path[] = "/tmp/rotkit-writer-XXXXXX";
+  const int fd = ::mkstemp(path);
+  REQUIRE(fd >= 0);
+  ::unlink(path);
+  {
+    OutputSink sink(fd);
+    sink.set_async(async);
+    CHECK(sink.async() == async);
+    write(sink);
+    sink.flush();
+  }
+  std::string out;
+  ::lseek(fd, 0, SEEK_SET);
+  char buf[1 << 16];
+  ssize_t n;
+  while ((n = ::read(fd, buf, sizeof buf)) > 0)
+    out.append(buf, static_cast<size_t>(n));
+  ::close(fd);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("OutputSink async: the same bytes as synchronous, in every format", "[writer]") {
+  for (const auto f : {OutputFormat::csv, OutputFormat::tsv, OutputFormat::ssv, OutputFormat::json,
+                       OutputFormat::jsonl, OutputFormat::text}) {
+    for (const int precision : {-1, 3}) {
+      // 200000 rows: many blocks handed to the writer thread, numbers at block edges.
+      const auto rows = [&](OutputSink& sink) {
+        RecordWriter w(sink, opts(f, precision));
+        w.set_names({"t", "a", "b", "c"});
+        w.names_line("#", {"t", "a", "b", "c"});
+        for (int i = 0; i < 200000; ++i) {
+          w.begin_row();
+          w.raw_field(std::to_string(i), false);
+          w.number_field(std::sin(i) * 1e-3);
+          w.number_field(-0.0001 * (i % 7));  // "-0.000" at 3 decimals prints as "0.000"
+          w.number_field(i % 1000 == 0 ? std::numeric_limits<double>::quiet_NaN() : 1.0 / (i + 1));
+          w.end_row();
+          if (i % 50000 == 0) w.raw_line("# comment");
+        }
+        w.finish();
+      };
+      const std::string sync = through_file(false, rows);
+      const std::string async = through_file(true, rows);
+      CHECK(sync.size() > 1000000);
+      CHECK(async == sync);
+    }
+  }
+}
+
+TEST_CASE("OutputSink async: the writer thread's errors reach the caller", "[writer]") {
+  struct sigaction sa {
+  }, old{};
+  sa.sa_handler = SIG_IGN;
+  ::sigaction(SIGPIPE, &sa, &old);
+  int fds[2];
+  REQUIRE(::pipe(fds) == 0);
+  ::close(fds[0]);
+  {
+    OutputSink sink(fds[1]);
+    sink.set_async(true);
+    sink.buffer().push_back('x');
+    sink.number(1.5, -1);
+    CHECK_THROWS_AS(sink.flush(), rotkit::io::BrokenPipe);
+    CHECK_THROWS_AS(sink.flush(), rotkit::io::BrokenPipe);  // and again: nothing is lost quietly
+  }                                                         // the destructor does not throw
+  ::sigaction(SIGPIPE, &old, nullptr);
+  ::close(fds[1]);
+  const int full = ::open("/dev/full", O_WRONLY);
+  if (full >= 0) {
+    OutputSink sink(full);
+    sink.set_async(true);
+    // Rows until a block is handed over: its error shows up at a later row_done or the flush.
+    bool thrown = false;
+    try {
+      for (int i = 0; i < 100000; ++i) {
+        sink.number(i, -1);
+        sink.buffer().push_back('\n');
+        sink.row_done();
+      }
+      sink.flush();
+    } catch (const rotkit::io::WriteError& e) {
+      thrown = true;
+      CHECK(std::string(e.what()) == "write error: No space left on device");
+    }
+    CHECK(thrown);
+    ::close(full);
+  }
+}
+
+TEST_CASE("OutputSink async is ignored for a string target", "[writer]") {
+  std::string out;
+  OutputSink sink(&out);
+  sink.set_async(true);
+  CHECK_FALSE(sink.async());
+  sink.number(0.25, -1);
+  sink.flush();
+  CHECK(out == "0.25");
+}
