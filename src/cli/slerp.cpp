@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <deque>
 #include <memory>
 #include <optional>
 
@@ -14,10 +13,12 @@
 #include "cli/fields.hpp"
 #include "cli/literal.hpp"
 #include "cli/stream.hpp"
+#include "cli/timestamp.hpp"
 #include "core/slerp.hpp"
 #include "io/errors.hpp"
 #include "io/number.hpp"
 #include "io/record_reader.hpp"
+#include "io/writer.hpp"
 
 namespace rotkit::cli {
 
@@ -36,7 +37,13 @@ struct SlerpOptions {
   std::string extrapolate = "none";
   std::string method = "slerp";
   std::string time_column;
+  std::string time_unit = "s";
+  const CLI::Option* time_unit_option = nullptr;
 };
+
+bool time_unit_given(const SlerpOptions& o) {
+  return o.time_unit_option && o.time_unit_option->count() > 0;
+}
 
 const char* const kSlerpExamples = R"(
 Two rotations: q(t) = q0 (q0^-1 q1)^t along the shorter arc (--long-path: the other one), one
@@ -45,7 +52,10 @@ interpolate their translation linearly.
 Keyframes (--keyframes FILE): rows of a time (the first field, or --time-column) then a rotation
 (--columns, default: the fields after the time), times strictly increasing; each query time gets
 the interpolation between its two neighbouring keyframes, written as the query time then the
-rotation. A query outside the keyframes' times is an error unless --extrapolate hold.
+rotation. A query outside the keyframes' times is an error unless --extrapolate hold. Keyframe
+and query times are read exactly (nanosecond timestamps lose no digit) and used relative to the
+first keyframe's; --time-unit gives their unit, for --rate in hertz. The output has the
+keyframes' format and delimiter (unless --format) and their header, naming --to's fields.
 
 Examples:
   rotkit slerp --steps 3 --to euler:ZYX:deg euler:ZYX:deg=0,0,0 euler:ZYX:deg=90,0,0
@@ -60,7 +70,8 @@ Examples:
       0.500,45.000,0.000,0.000
       1.500,90.000,0.000,45.000
   rotkit slerp -k keyframes.csv --from euler:ZYX:deg --to euler:ZYX:deg --rate 2 --method squad -p 3
-  rotkit slerp -k trajectory_tum.txt --from pose:xyzw --to pose:xyzw --at camera_times.txt)";
+  rotkit slerp -k trajectory_tum.txt --from pose:xyzw --to pose:xyzw --at camera_times.txt
+  rotkit slerp -k trajectory.csv --from pose --to pose --time-unit ns --rate 20)";
 
 std::string format_time(double t, int precision) {
   fmt::memory_buffer b;
@@ -83,11 +94,21 @@ std::vector<double> parse_list(const std::vector<std::string>& items, const std:
   return out;
 }
 
-/// Reads the keyframe file: one keyframe per data row, time then rotation.
+/// A --time-unit of keyframe mode: the unit of the keyframe and query times.
+double units_per_second_of(const SlerpOptions& o) {
+  double ups = 1.0;
+  if (!parse_time_unit(o.time_unit, ups))
+    throw UsageError(fmt::format("--time-unit: unknown unit '{}' (s, ms, us, ns)", o.time_unit));
+  return ups;
+}
+
+/// Reads the keyframe file: one keyframe per data row, time then rotation. Times are read
+/// exactly (parse_timestamp) and kept as seconds since the first keyframe's time.
 class KeyframeReader {
  public:
-  KeyframeReader(const SlerpOptions& o, const Representation& from, Context& ctx)
-      : o_(o), from_(from), ctx_(ctx) {}
+  KeyframeReader(const SlerpOptions& o, const Representation& from, double units_per_second,
+                 Context& ctx)
+      : o_(o), from_(from), units_per_second_(units_per_second), ctx_(ctx) {}
 
   /// The keyframes; bad rows throw io::ParseError, or are reported with --skip-invalid
   /// (status becomes 1).
@@ -95,8 +116,10 @@ class KeyframeReader {
     io::InputFormat format;
     if (!io::parse_input_format(o_.common.input_format, format))
       throw UsageError(fmt::format("--input-format: unknown format '{}'", o_.common.input_format));
-    io::RecordReader reader(ctx_.open(o_.keyframes), Context::display_name(o_.keyframes), format,
-                            o_.common.header_lines);
+    reader_ = std::make_unique<io::RecordReader>(ctx_.open(o_.keyframes),
+                                                 Context::display_name(o_.keyframes), format,
+                                                 o_.common.header_lines);
+    io::RecordReader& reader = *reader_;
     std::vector<Keyframe> keyframes;
     io::Record rec;
     while (true) {
@@ -105,13 +128,18 @@ class KeyframeReader {
         if (rec.kind != io::Record::Kind::data) continue;
         if (field_count_ == 0) setup(reader, rec);
         Keyframe k;
-        row(reader, rec, k);
+        Timestamp stamp;
+        std::string_view time_text;
+        row(reader, rec, keyframes.empty(), k, stamp, time_text);
         if (!keyframes.empty() && !(k.time_s > keyframes.back().time_s))
-          throw io::ParseError(reader.input_name(), rec.line, label(reader, time_col_),
-                               fmt::format("time {} is not after the previous keyframe's time {} "
-                                           "(line {}): keyframe times must be strictly increasing",
-                                           k.time_s, keyframes.back().time_s, last_line_));
+          throw io::ParseError(
+              reader.input_name(), rec.line, label(reader, time_col_),
+              fmt::format("time {} is not after the previous keyframe's time {} "
+                          "(line {}): keyframe times must be strictly increasing",
+                          io::printable(time_text), io::printable(last_text_), last_line_));
         keyframes.push_back(k);
+        last_ = stamp;
+        last_text_.assign(time_text);
         last_line_ = rec.line;
       } catch (const io::ParseError& e) {
         if (!o_.common.skip_invalid || field_count_ == 0) throw;
@@ -124,7 +152,20 @@ class KeyframeReader {
     return keyframes;
   }
 
-  Representation from() const { return from_; }
+  const io::RecordReader& reader() const { return *reader_; }
+  /// The first keyframe's time: the origin of the keyframes' seconds.
+  const Timestamp& origin() const { return first_; }
+  const Timestamp& last() const { return last_; }
+  /// The output's field names (the time field's name, then `to`'s), empty when the keyframes
+  /// have no header that names their fields.
+  std::vector<std::string> output_names(const Representation& to) const {
+    std::vector<std::string> names;
+    if (!names_fit_) return names;
+    names.push_back(reader_->field_names()[time_col_]);
+    for (auto& n : field_names(to))
+      names.push_back(std::move(n));
+    return names;
+  }
 
  private:
   std::string label(const io::RecordReader& reader, size_t col) const {
@@ -168,16 +209,35 @@ class KeyframeReader {
       from_.transform_rows = cols_.size() == 12 ? TransformRows::three : TransformRows::four;
     field_count_ = rec.fields.size();
     first_line_ = rec.line;
+    names_fit_ = !names.empty() && (names.size() == field_count_ || names.size() == effective);
   }
 
-  void row(const io::RecordReader& reader, const io::Record& rec, Keyframe& k) {
+  /// One keyframe; `first`: the first one, whose time becomes the origin.
+  void row(const io::RecordReader& reader, const io::Record& rec, bool first, Keyframe& k,
+           Timestamp& stamp, std::string_view& time_text) {
     const std::string& input = reader.input_name();
     if (rec.fields.size() != field_count_)
       throw io::ParseError(input, rec.line, "",
                            fmt::format("expected {} fields as in line {}, got {}", field_count_,
                                        first_line_, rec.fields.size()));
     // Finite numbers, or an error naming the field (the core would only see a NaN).
-    k.time_s = field_number(reader, rec, time_col_);
+    field_number(reader, rec, time_col_);
+    time_text = unquote(rec.fields[time_col_]);
+    if (!parse_timestamp(time_text, stamp))
+      throw io::ParseError(input, rec.line, label(reader, time_col_), timestamp_error(time_text));
+    if (first) {
+      first_ = stamp;
+      first_text_.assign(time_text);
+      if (o_.rate_hz > 0.0 && !time_unit_given(o_) && stamp.frac == 0.0 &&
+          std::abs(stamp.whole) >= 1'000'000'000'000)
+        ctx_.diag.note(fmt::format(
+            "{}:{}: time {} read as seconds; it looks like ns (or us, ms): give --time-unit", input,
+            rec.line, io::printable(time_text)));
+    }
+    if (!seconds_since(stamp, first_, units_per_second_, k.time_s))
+      throw io::ParseError(input, rec.line, label(reader, time_col_),
+                           fmt::format("time {} is too far from the first keyframe's time {}",
+                                       io::printable(time_text), io::printable(first_text_)));
     std::array<double, 16> values{};
     for (size_t i = 0; i < cols_.size(); ++i)
       values[i] = field_number(reader, rec, cols_[i]);
@@ -194,46 +254,99 @@ class KeyframeReader {
 
   const SlerpOptions& o_;
   Representation from_;
+  double units_per_second_;
   Context& ctx_;
+  std::unique_ptr<io::RecordReader> reader_;
   size_t field_count_ = 0;
   size_t first_line_ = 0;
   size_t last_line_ = 0;
   size_t time_col_ = 0;
+  bool names_fit_ = false;
   std::vector<size_t> cols_;
+  Timestamp first_, last_;
+  std::string first_text_, last_text_;
 };
 
-/// The query times of keyframe mode, one at a time, with the text to print for each.
+/// The query times of --times, read exactly: "0.5,1.5" (also space-separated).
+std::vector<Timestamp> parse_times(const std::vector<std::string>& items) {
+  std::vector<Timestamp> out;
+  for (const auto& item : items) {
+    size_t i = 0;
+    while (i <= item.size()) {
+      size_t j = item.find_first_of(", \t", i);
+      if (j == std::string::npos) j = item.size();
+      const std::string_view token(item.data() + i, j - i);
+      i = j + 1;
+      if (token.empty()) continue;
+      double x;
+      if (!io::parse_double(token, x))
+        throw UsageError(fmt::format("--times: '{}' is not a number", io::printable(token)));
+      if (!std::isfinite(x)) throw UsageError(fmt::format("--times: {} is not finite", x));
+      Timestamp t;
+      if (!parse_timestamp(token, t))
+        throw UsageError(fmt::format("--times: {}", timestamp_error(token)));
+      out.push_back(t);
+    }
+  }
+  if (out.empty()) throw UsageError("--times: no values");
+  return out;
+}
+
+/// The query times of keyframe mode, one at a time, as seconds since the first keyframe's time,
+/// with the text to print for each: --at's field as written; --times and --rate in the keyframes'
+/// unit, every digit kept (whole nanoseconds with --time-unit ns).
 class QuerySource {
  public:
-  QuerySource(const SlerpOptions& o, const KeyframeInterpolator& interp, Context& ctx)
-      : o_(o), interp_(interp) {
+  QuerySource(const SlerpOptions& o, const KeyframeInterpolator& interp,
+              const KeyframeReader& keyframes, double units_per_second, Context& ctx)
+      : o_(o), interp_(interp), keyframes_(keyframes), units_per_second_(units_per_second) {
     if (!o.at.empty()) {
       reader_ = std::make_unique<io::RecordReader>(ctx.open(o.at), Context::display_name(o.at));
       name_ = reader_->input_name();
     } else if (!o.times.empty()) {
-      list_ = parse_list(o.times, "--times");
+      list_ = parse_times(o.times);
       name_ = "--times";
     } else {
       name_ = "--rate";
+      // A --rate that would write more rows than anyone wants is a usage error, not a hang: the
+      // likely cause is a time unit (ns read as seconds).
+      const double count = std::floor(interp.end_time_s() * o.rate_hz) + 1.0;
+      if (count > kMaxRateRows)
+        throw UsageError(fmt::format(
+            "--rate {} would give {:.0f} query times over the keyframes' {:.6g} {} ({} to {}); "
+            "more than 1e9 is refused: give --time-unit if the times are not in {}, or a lower "
+            "--rate",
+            o.rate_hz, count, interp.end_time_s() * units_per_second,
+            time_unit_name(units_per_second), format_timestamp(keyframes.origin()),
+            format_timestamp(keyframes.last()), time_unit_name(units_per_second)));
     }
   }
 
-  /// Next query: false at the end. `line` is the input line (0 for --times and --rate).
-  bool next(double& t, std::string& text, size_t& line) {
+  /// Next query: false at the end. `line` is the input line (0 for --times and --rate); `json`:
+  /// `text` is JSON text (a field of a JSON --at file).
+  bool next(double& t, std::string& text, bool& json, size_t& line) {
+    json = false;
+    Timestamp stamp;
     if (reader_) {
       io::Record rec;
       while (reader_->next(rec)) {
         if (rec.kind != io::Record::Kind::data) continue;
         line = rec.line;
-        std::string_view field = rec.fields.empty() ? std::string_view() : rec.fields[0];
-        if (!reader_->is_json()) field = unquote(field);
-        if (!io::parse_double(field, t) || !std::isfinite(t))
-          throw io::ParseError(
-              name_, rec.line, reader_->json_objects() ? reader_->field_names()[0] : "1",
-              field.empty()
-                  ? std::string("empty field, expected a time")
-                  : fmt::format("time '{}' is not a finite number", io::printable(field)));
-        text = std::string(field);
+        const std::string_view raw =
+            rec.fields.empty() ? std::string_view() : std::string_view(rec.fields[0]);
+        const std::string_view field = unquote(raw);
+        const std::string label = reader_->json_objects() ? reader_->field_names()[0] : "1";
+        double x;
+        if (!io::parse_double(field, x) || !std::isfinite(x))
+          throw io::ParseError(name_, rec.line, label,
+                               field.empty() ? std::string("empty field, expected a time")
+                                             : fmt::format("time '{}' is not a finite number",
+                                                           io::printable(field)));
+        if (!parse_timestamp(field, stamp))
+          throw io::ParseError(name_, rec.line, label, timestamp_error(field));
+        json = reader_->is_json();
+        text = json ? std::string(raw) : std::string(field);
+        relative(stamp, field, line, t);
         return true;
       }
       return false;
@@ -241,22 +354,61 @@ class QuerySource {
     line = 0;
     if (!list_.empty()) {
       if (index_ >= list_.size()) return false;
-      t = list_[index_++];
-    } else {
-      t = interp_.start_time_s() + static_cast<double>(index_++) / o_.rate_hz;
-      if (t > interp_.end_time_s()) return false;
+      stamp = list_[index_++];
+      text = format(stamp);
+      relative(stamp, text, 0, t);
+      return true;
     }
-    text = format_time(t, o_.common.precision);
+    // --rate: the k-th time is the first keyframe's plus k / HZ seconds, in the keyframes' unit.
+    const bool ns = units_per_second_ == 1e9;
+    double offset = static_cast<double>(index_++) * units_per_second_ / o_.rate_hz;
+    if (ns) offset = std::round(offset);
+    t = offset / units_per_second_;
+    if (t > interp_.end_time_s()) return false;
+    const double whole = std::trunc(offset);
+    stamp = keyframes_.origin();
+    stamp.whole += static_cast<std::int64_t>(whole);
+    stamp.frac += offset - whole;
+    // Back to |frac| < 1 with the sign of the number.
+    if (stamp.frac >= 1.0) {
+      stamp.whole += 1;
+      stamp.frac -= 1.0;
+    }
+    if (stamp.whole > 0 && stamp.frac < 0.0) {
+      stamp.whole -= 1;
+      stamp.frac += 1.0;
+    } else if (stamp.whole < 0 && stamp.frac > 0.0) {
+      stamp.whole += 1;
+      stamp.frac -= 1.0;
+    }
+    text = format(stamp);
     return true;
   }
 
   const std::string& name() const { return name_; }
 
  private:
+  static constexpr double kMaxRateRows = 1e9;
+
+  /// A computed time: -p decimals, but whole nanoseconds stay integers.
+  std::string format(const Timestamp& t) const {
+    if (units_per_second_ == 1e9 && t.frac == 0.0) return format_timestamp(t);
+    return format_timestamp(t, o_.common.precision);
+  }
+
+  void relative(const Timestamp& stamp, std::string_view text, size_t line, double& t) const {
+    if (!seconds_since(stamp, keyframes_.origin(), units_per_second_, t))
+      throw io::ParseError(name_, line, "",
+                           fmt::format("query time {} is too far from the first keyframe's time {}",
+                                       io::printable(text), format_timestamp(keyframes_.origin())));
+  }
+
   const SlerpOptions& o_;
   const KeyframeInterpolator& interp_;
+  const KeyframeReader& keyframes_;
+  double units_per_second_;
   std::unique_ptr<io::RecordReader> reader_;
-  std::vector<double> list_;
+  std::vector<Timestamp> list_;
   size_t index_ = 0;
   std::string name_;
 };
@@ -270,8 +422,9 @@ int run_keyframes(const SlerpOptions& o, const Representation& from, const Repre
     throw UsageError("slerp: --t, --steps and --long-path are for two rotations, not --keyframes");
   if (o.at == "-" && o.keyframes == "-")
     throw UsageError("slerp: --keyframes and --at cannot both read stdin");
+  const double units_per_second = units_per_second_of(o);
   int status = 0;
-  KeyframeReader reader(o, from, ctx);
+  KeyframeReader reader(o, from, units_per_second, ctx);
   std::vector<Keyframe> keyframes = reader.read(status);
   const auto interp = KeyframeInterpolator::create(
       std::move(keyframes),
@@ -279,46 +432,62 @@ int run_keyframes(const SlerpOptions& o, const Representation& from, const Repre
       o.extrapolate == "hold" ? Extrapolation::hold : Extrapolation::none);
   if (!interp)  // the reader checked times and rotations; kept as a guard
     throw io::ParseError(Context::display_name(o.keyframes), 0, "", "invalid keyframes");
-  QuerySource queries(o, *interp, ctx);
+  QuerySource queries(o, *interp, reader, units_per_second, ctx);
+  // The output: the keyframes' format and delimiter (unless --format), and their header line with
+  // the time field's name then --to's names.
+  io::RecordWriter writer(ctx.out, output_options_like(o.common, reader.reader()));
+  const std::vector<std::string> names = reader.output_names(to);
+  if (!names.empty()) {
+    if (writer.is_json())
+      writer.set_names(names);
+    else if (reader.reader().names_line() > 0)
+      writer.names_line(reader.reader().names_prefix(), names);
+  }
   size_t cursor = 0;
-  // A bad query becomes a placeholder row and its error is raised when the engine reaches that
-  // row, so that every row before it is written first.
-  size_t generated = 0;
-  std::deque<std::pair<size_t, io::ParseError>> errors;
-  const auto next = [&](std::string& line) {
-    double t;
-    std::string text;
-    size_t input_line = 0;
-    std::optional<Pose> pose;
+  size_t gimbal_rows = 0;
+  std::string text;
+  while (true) {
     try {
-      if (!queries.next(t, text, input_line)) return false;
-      pose = interp->at(t, cursor);
+      double t;
+      bool json = false;
+      size_t line = 0;
+      if (!queries.next(t, text, json, line)) break;
+      const std::optional<Pose> pose = interp->at(t, cursor);
       if (!pose)
-        throw io::ParseError(queries.name(), input_line, "",
+        throw io::ParseError(queries.name(), line, "",
                              fmt::format("query time {} is outside the keyframes' times [{}, {}] "
                                          "(--extrapolate hold uses the end keyframes)",
-                                         text, interp->start_time_s(), interp->end_time_s()));
+                                         io::printable(text), format_timestamp(reader.origin()),
+                                         format_timestamp(reader.last())));
+      std::array<double, 16> out;
+      const EncodeResult e = encode(to, *pose, out.data());
+      if (e.gimbal_lock) {  // checked before the row is begun: no half row before the error
+        if (o.common.strict)
+          throw io::ParseError(
+              queries.name(), line, "",
+              fmt::format("gimbal lock in {}: the third angle is not determined", to_string(to)));
+        ++gimbal_rows;
+      }
+      writer.begin_row();
+      writer.raw_field(text, json);
+      for (int i = 0; i < e.count; ++i)
+        writer.number_field(out[i]);
+      writer.end_row();
     } catch (const io::ParseError& e) {
-      errors.emplace_back(generated + 1, e);
-      text = "0";
-      pose = Pose{};
+      if (!o.common.skip_invalid) {
+        writer.finish();
+        throw;
+      }
+      ctx.diag.error(e.located());
+      status = 1;
     }
-    ++generated;
-    line = text;
-    line += ',';
-    append_pose_fields(line, *pose);
-    return true;
-  };
-  const RowFn check = [&](Pose&, RowData& row, std::string&) {
-    if (!errors.empty() && errors.front().first == row.line) {
-      const io::ParseError e = errors.front().second;
-      errors.pop_front();
-      throw e;
-    }
-    return true;
-  };
-  const int s = run_generated(o.common, to, Context::display_name(o.keyframes), ctx, next, check);
-  return std::max(status, s);
+  }
+  writer.finish();
+  if (gimbal_rows > 0)
+    ctx.diag.note(fmt::format("{}: {} row{} at gimbal lock for {}: third angle set to 0",
+                              Context::display_name(o.keyframes), gimbal_rows,
+                              gimbal_rows == 1 ? "" : "s", to_string(to)));
+  return status;
 }
 
 int run_pair(const SlerpOptions& o, const Representation& from, const Representation& to,
@@ -329,10 +498,10 @@ int run_pair(const SlerpOptions& o, const Representation& from, const Representa
   if (o.t.empty() == (o.steps == 0))
     throw UsageError("slerp: give either --t T[,T...] or --steps N");
   if (!o.at.empty() || !o.times.empty() || o.rate_hz > 0.0 || o.extrapolate != "none" ||
-      o.method != "slerp" || !o.time_column.empty())
+      o.method != "slerp" || !o.time_column.empty() || time_unit_given(o))
     throw UsageError(
-        "slerp: --at, --times, --rate, --extrapolate, --method and --time-column are for "
-        "--keyframes");
+        "slerp: --at, --times, --rate, --extrapolate, --method, --time-column and --time-unit are "
+        "for --keyframes");
   const Pose a = parse_rotation_literal(o.rotations[0], from, o.common.degrees, "rotation 1",
                                         ctx.diag, o.common.strict)
                      .pose;
@@ -399,15 +568,15 @@ Runner setup_slerp(CLI::App& app) {
       ->type_name("FILE");
   app.add_option("--at", o->at,
                  "Keyframes: query times from FILE, the first field of each row (it passes "
-                 "through to the output)")
+                 "through to the output as written)")
       ->type_name("FILE");
-  app.add_option("--times", o->times, "Keyframes: query times, e.g. 0.5,1.5")
+  app.add_option("--times", o->times, "Keyframes: query times in the keyframes' unit, e.g. 0.5,1.5")
       ->type_name("T[,T...]")
       ->delimiter(',')
       ->allow_extra_args(false);
   app.add_option("--rate", o->rate_hz,
                  "Keyframes: query times from the first keyframe's time every 1/HZ seconds "
-                 "up to the last one")
+                 "(see --time-unit) up to the last one; more than 1e9 is an error")
       ->type_name("HZ")
       ->check(positive_number());
   app.add_option("--extrapolate", o->extrapolate,
@@ -424,6 +593,13 @@ Runner setup_slerp(CLI::App& app) {
                  "Keyframes: the field holding the time (1-based index or header name; default "
                  "1)")
       ->type_name("FIELD");
+  o->time_unit_option =
+      app.add_option("--time-unit", o->time_unit,
+                     "Keyframes: unit of the keyframe and query times: s, ms, us, ns (EuRoC: ns); "
+                     "--rate is in hertz whatever the unit")
+          ->capture_default_str()
+          ->type_name("UNIT")
+          ->check(CLI::IsMember({"s", "ms", "us", "ns"}));
   app.add_option("rotations", o->rotations,
                  "Two rotations q0 q1, each [REP=]NUMBERS or bare numbers read with --from")
       ->type_name("ROT");

@@ -108,4 +108,74 @@ bool parse_time_unit(std::string_view name, double& units_per_second) {
   return true;
 }
 
+const char* time_unit_name(double units_per_second) {
+  if (units_per_second == 1e3) return "ms";
+  if (units_per_second == 1e6) return "us";
+  if (units_per_second == 1e9) return "ns";
+  return "s";
+}
+
+bool convert_time_unit(const Timestamp& t, double from_units_per_second, double to_units_per_second,
+                       Timestamp& out) {
+  if (from_units_per_second == to_units_per_second) {
+    out = t;
+    return true;
+  }
+  if (to_units_per_second > from_units_per_second) {
+    // A coarser unit to a finer one: multiply, the fraction's part above 1 moved to `whole`.
+    const auto factor = static_cast<std::int64_t>(to_units_per_second / from_units_per_second);
+    std::int64_t whole;
+    if (__builtin_mul_overflow(t.whole, factor, &whole)) return false;
+    const double scaled = t.frac * static_cast<double>(factor);
+    const double extra = std::trunc(scaled);
+    if (__builtin_add_overflow(whole, static_cast<std::int64_t>(extra), &out.whole)) return false;
+    out.frac = scaled - extra;
+  } else {
+    // A finer unit to a coarser one: divide the integer part exactly, the remainder to `frac`.
+    const auto factor = static_cast<std::int64_t>(from_units_per_second / to_units_per_second);
+    out.whole = t.whole / factor;
+    out.frac = (static_cast<double>(t.whole % factor) + t.frac) / static_cast<double>(factor);
+  }
+  return true;
+}
+
+namespace {
+
+/// The digits after the point of `frac` in [0, 1), shortest round trip, in fixed notation.
+std::string fraction_digits(double frac) {
+  const std::string s = fmt::format("{}", frac);
+  const size_t e = s.find('e');
+  if (e == std::string::npos) return s.size() > 2 ? s.substr(2) : std::string();
+  // d.ddde-XX: XX-1 zeros, then the mantissa's digits.
+  std::string mantissa;
+  for (size_t i = 0; i < e; ++i)
+    if (s[i] != '.') mantissa += s[i];
+  const int exponent = std::stoi(s.substr(e + 1));
+  return std::string(static_cast<size_t>(-exponent - 1), '0') + mantissa;
+}
+
+}  // namespace
+
+std::string format_timestamp(const Timestamp& t, int precision) {
+  const bool negative = t.whole < 0 || t.frac < 0;
+  std::uint64_t whole =
+      negative ? 0 - static_cast<std::uint64_t>(t.whole) : static_cast<std::uint64_t>(t.whole);
+  const double frac = std::abs(t.frac);
+  std::string digits;
+  if (precision >= 0) {
+    const std::string s = fmt::format("{:.{}f}", frac, precision);  // "0.ddd", or "1.000"
+    if (s[0] == '1') ++whole;
+    if (s.size() > 2) digits = s.substr(2);
+  } else if (frac > 0.0) {
+    digits = fraction_digits(frac);
+  }
+  std::string out = negative ? "-" : "";
+  out += std::to_string(whole);
+  if (!digits.empty()) {
+    out += '.';
+    out += digits;
+  }
+  return out;
+}
+
 }  // namespace rotkit::cli

@@ -37,4 +37,19 @@ bool seconds_since(const Timestamp& t, const Timestamp& origin, double units_per
 /// Units per second of a --time-unit name (s, ms, us, ns); false for an unknown name.
 bool parse_time_unit(std::string_view name, double& units_per_second);
 
+/// The --time-unit name of `units_per_second` (1, 1e3, 1e6, 1e9): "s", "ms", "us" or "ns".
+const char* time_unit_name(double units_per_second);
+
+/// `t` in a unit of `from_units_per_second` converted to a unit of `to_units_per_second` (both
+/// s, ms, us or ns), the integer part exact as far as the new unit allows: ns to s divides the
+/// integer part exactly (whole seconds and a fraction), s to ns multiplies it. False when the
+/// result does not fit an int64. The same unit returns `t` unchanged.
+bool convert_time_unit(const Timestamp& t, double from_units_per_second, double to_units_per_second,
+                       Timestamp& out);
+
+/// `t` as text without losing digits: the integer part exactly, then the fraction, in fixed
+/// notation: its shortest round-trip digits ("1700000000.025", "1403636579758555648", "0.5"),
+/// or `precision` >= 0 decimals ("0.500", rounded, carrying into the integer part).
+std::string format_timestamp(const Timestamp& t, int precision = -1);
+
 }  // namespace rotkit::cli

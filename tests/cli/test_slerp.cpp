@@ -126,8 +126,9 @@ TEST_CASE("slerp: keyframe mode --rate, --at, --extrapolate, squad", "[slerp][ke
                       {"slerp", "-k", "kf.txt", "--from", "euler:ZYX:deg", "--to", "euler:ZYX:deg",
                        "--at", "at.txt"},
                       files);
-    CHECK(r.out.rfind("0.5,", 0) == 0);
-    CHECK(r.out.find("\n1.0,90,0,0\n") != std::string::npos);
+    // Space-separated keyframes with a header: the output too, the header naming --to's fields.
+    CHECK(r.out.rfind("# t Z1 Y2 X3\n0.5 ", 0) == 0);
+    CHECK(r.out.find("\n1.0 90 0 0\n") != std::string::npos);
   }
   SECTION("out of range: error naming the time, or hold") {
     try {
@@ -180,4 +181,121 @@ TEST_CASE("slerp: keyframe errors name the line", "[slerp][keyframes][errors]") 
                   cli::UsageError);
   CHECK_THROWS_AS(run(cli::setup_slerp, {"slerp", "-k", "kf.csv"}, {{"kf.csv", "0,1,0,0,0\n"}}),
                   cli::UsageError);
+}
+
+TEST_CASE("slerp: nanosecond keyframe times are read exactly", "[slerp][keyframes][time]") {
+  // tz moves 1 per nanosecond: a double holding the absolute time (spacing 256 ns at 1.7e18)
+  // cannot tell these query times apart.
+  const std::string kf =
+      "1700000000000000000,0,0,0,1,0,0,0\n1700000000000001000,0,0,1000,1,0,0,0\n";
+  const Run r = run(cli::setup_slerp,
+                    {"slerp", "-k", "kf.csv", "--from", "pose", "--to", "pose", "--times",
+                     "1700000000000000001,1700000000000000002,1700000000000000999"},
+                    {{"kf.csv", kf}});
+  CHECK(r.out ==
+        "1700000000000000001,0,0,1,1,0,0,0\n"
+        "1700000000000000002,0,0,2,1,0,0,0\n"
+        "1700000000000000999,0,0,999,1,0,0,0\n");
+  SECTION("--at passes its field through as written") {
+    const Run a = run(
+        cli::setup_slerp,
+        {"slerp", "-k", "kf.csv", "--from", "pose", "--to", "pose", "--at", "at.csv", "-p", "1"},
+        {{"kf.csv", kf}, {"at.csv", "1700000000000000500\n\"1700000000000000250\"\n"}});
+    CHECK(a.out ==
+          "1700000000000000500,0.0,0.0,500.0,1.0,0.0,0.0,0.0\n"
+          "1700000000000000250,0.0,0.0,250.0,1.0,0.0,0.0,0.0\n");
+  }
+}
+
+TEST_CASE("slerp: decimal seconds keep their precision", "[slerp][keyframes][time]") {
+  // TUM: 1700000000.033 s between keyframes 0.05 s apart; the fraction 0.66 exactly.
+  const std::string kf = "1700000000.000000 0 0 0 0 0 0 1\n1700000000.050000 0 0 0.005 0 0 0 1\n";
+  const Run r = run(cli::setup_slerp,
+                    {"slerp", "-k", "kf.txt", "--from", "pose:xyzw", "--to", "pose:xyzw", "--times",
+                     "1700000000.033", "-p", "9"},
+                    {{"kf.txt", kf}});
+  CHECK(r.out ==
+        "1700000000.033000000 0.000000000 0.000000000 0.003300000 0.000000000 "
+        "0.000000000 0.000000000 1.000000000\n");
+  const auto rows = rows_of(run(cli::setup_slerp,
+                                {"slerp", "-k", "kf.txt", "--from", "pose:xyzw", "--to",
+                                 "pose:xyzw", "--times", "1700000000.033"},
+                                {{"kf.txt", kf}})
+                                .out);
+  REQUIRE(rows.size() == 1);
+  CHECK(std::abs(rows[0][3] - 0.0033) < 1e-17);
+}
+
+TEST_CASE("slerp: --time-unit makes --rate hertz", "[slerp][keyframes][time]") {
+  const std::string kf = "1700000000000000000,1,0,0,0\n1700000001000000000,0,0,0,1\n";
+  const std::map<std::string, std::string> files = {{"kf.csv", kf}};
+  const Run r =
+      run(cli::setup_slerp,
+          {"slerp", "-k", "kf.csv", "--time-unit", "ns", "--rate", "4", "-p", "3"}, files);
+  CHECK(r.out ==
+        "1700000000000000000,1.000,0.000,0.000,0.000\n"
+        "1700000000250000000,0.924,0.000,0.000,0.383\n"
+        "1700000000500000000,0.707,0.000,0.000,0.707\n"
+        "1700000000750000000,0.383,0.000,0.000,0.924\n"
+        "1700000001000000000,0.000,0.000,0.000,1.000\n");
+  CHECK(r.err.empty());
+  SECTION("3 Hz: whole nanoseconds") {
+    const Run r3 =
+        run(cli::setup_slerp, {"slerp", "-k", "kf.csv", "--time-unit", "ns", "--rate", "3"}, files);
+    const auto lines = rows_of(r3.out);
+    REQUIRE(lines.size() == 4);
+    CHECK(r3.out.rfind("1700000000000000000,", 0) == 0);
+    CHECK(r3.out.find("\n1700000000333333333,") != std::string::npos);
+    CHECK(r3.out.find("\n1700000000666666667,") != std::string::npos);
+  }
+  SECTION("ms keyframes") {
+    const Run ms =
+        run(cli::setup_slerp, {"slerp", "-k", "kf.csv", "--time-unit", "ms", "--rate", "2"},
+            {{"kf.csv", "1000,1,0,0,0\n2000,0,0,0,1\n"}});
+    CHECK(rows_of(ms.out).size() == 3);
+    CHECK(ms.out.find("\n1500,") != std::string::npos);
+  }
+  SECTION("ns read as seconds: a note, and a usage error instead of 1e9 rows") {
+    std::string what;
+    try {
+      run(cli::setup_slerp, {"slerp", "-k", "kf.csv", "--rate", "5"}, files);
+    } catch (const cli::UsageError& e) {
+      what = e.what();
+    }
+    CHECK(what ==
+          "--rate 5 would give 5000000001 query times over the keyframes' 1e+09 s "
+          "(1700000000000000000 to 1700000001000000000); more than 1e9 is refused: give "
+          "--time-unit if the times are not in s, or a lower --rate");
+  }
+  SECTION("the note on ns read as seconds") {
+    const Run s = run(cli::setup_slerp, {"slerp", "-k", "kf.csv", "--rate", "1e-9"}, files);
+    CHECK(rows_of(s.out).size() == 2);
+    CHECK(s.err.find("kf.csv:1: time 1700000000000000000 read as seconds; it looks like ns (or "
+                     "us, ms): give --time-unit") != std::string::npos);
+  }
+  SECTION("--time-unit is for --keyframes") {
+    CHECK_THROWS_AS(run(cli::setup_slerp, {"slerp", "--t", "0.5", "--time-unit", "ns",
+                                           "quat=1,0,0,0", "quat=0,0,0,1"}),
+                    cli::UsageError);
+  }
+}
+
+TEST_CASE("slerp: the output has the keyframes' format and header", "[slerp][keyframes][format]") {
+  const auto out = [](const std::string& kf, std::vector<std::string> extra = {}) {
+    std::vector<std::string> args = {"slerp", "-k", "kf", "--times", "0.5", "-p", "3"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return run(cli::setup_slerp, args, {{"kf", kf}}).out;
+  };
+  CHECK(out("# t w x y z\n0 1 0 0 0\n1 0 0 0 1\n") ==
+        "# t qw qx qy qz\n0.500 0.707 0.000 0.000 0.707\n");
+  CHECK(out("0\t1\t0\t0\t0\n1\t0\t0\t0\t1\n") == "0.500\t0.707\t0.000\t0.000\t0.707\n");
+  CHECK(out("0;1;0;0;0\n1;0;0;0;1\n") == "0.500;0.707;0.000;0.000;0.707\n");
+  CHECK(out("t,w,x,y,z\n0,1,0,0,0\n1,0,0,0,1\n") ==
+        "t,qw,qx,qy,qz\n0.500,0.707,0.000,0.000,0.707\n");
+  CHECK(out("[0,1,0,0,0]\n[1,0,0,0,1]\n") == "[0.500,0.707,0.000,0.000,0.707]\n");
+  CHECK(out("{\"t\":0,\"w\":1,\"x\":0,\"y\":0,\"z\":0}\n{\"t\":1,\"w\":0,\"x\":0,\"y\":0,\"z\":1}"
+            "\n") == "{\"t\":0.500,\"qw\":0.707,\"qx\":0.000,\"qy\":0.000,\"qz\":0.707}\n");
+  // --format still wins.
+  CHECK(out("# t w x y z\n0 1 0 0 0\n1 0 0 0 1\n", {"-F", "csv"}) ==
+        "# t,qw,qx,qy,qz\n0.500,0.707,0.000,0.000,0.707\n");
 }
