@@ -51,7 +51,8 @@ Model: q maps body to world (q_world_body); the rates are body-frame (gyroscope)
   dq/dt = 1/2 q (x) [0, w]          (--frame world: dq/dt = 1/2 [0, w] (x) q).
 --initial is the orientation at the first sample's time. --bias is subtracted from the rates
 before integration, in the --gyro-unit of the input; --bias mean:N subtracts the mean of the
-first N samples (for logs that start at rest; output starts after sample N).
+first N samples (for logs that start at rest) from every sample, the first N included: the
+output still starts at the first sample, but no row is written before N samples are read.
 
 Output: one row per input sample (every N-th with --every N), the time field copied byte for
 byte, then the orientation in --to (field names replace the header's); the first row is the
@@ -544,7 +545,7 @@ Runner setup_integrate(CLI::App& app) {
       ->check(CLI::IsMember({"rad/s", "deg/s"}));
   app.add_option("--bias", o->bias,
                  "Gyro bias to subtract, X,Y,Z in --gyro-unit, or mean:N for the mean of the "
-                 "first N samples (a log that starts at rest)")
+                 "first N samples (a log that starts at rest), subtracted from every sample")
       ->type_name("X,Y,Z|mean:N");
   app.add_option("--frame", o->frame,
                  "Frame of the rates: body (gyroscope, q' = q w/2) or world (q' = w q/2)")

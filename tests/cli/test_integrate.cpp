@@ -422,6 +422,18 @@ TEST_CASE("integrate: --bias X,Y,Z and --bias mean:N", "[integrate]") {
         std::string::npos);
 }
 
+TEST_CASE("integrate: --help says what --bias mean:N does", "[integrate][help]") {
+  // Every sample is integrated with the mean as its bias and written, from the first; only the
+  // output waits for N samples. The help said "output starts after sample N".
+  CLI::App app{"test", "rotkit"};
+  CLI::App* sub = app.add_subcommand("integrate", "");
+  cli::setup_integrate(*sub);
+  const std::string help = sub->help();
+  CHECK(help.find("output starts after sample N") == std::string::npos);
+  CHECK(help.find("from every sample, the first N included: the\noutput still starts at the first "
+                  "sample, but no row is written before N samples are read.") != std::string::npos);
+}
+
 TEST_CASE("integrate: --frame world with world rates", "[integrate]") {
   const auto world = parse_quat_rows(
       integrate({"--time-unit", "ns", "--frame", "world"}, ns_log(100, 10, zx_world)).out);
