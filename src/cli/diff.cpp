@@ -29,6 +29,8 @@ struct DiffOptions {
   std::string from_b;    ///< empty: --from
   std::string columns_b;
   bool by_time = false;
+  std::string time_unit = "s";  ///< --by-time: A's times (and B's unless --time-unit-b)
+  std::string time_unit_b;      ///< empty: --time-unit
   bool summary = false;
   std::vector<std::string> files;
 };
@@ -37,9 +39,13 @@ const char* const kDiffHelp = R"(
 For each row of A, the angle of the rotation between A's orientation and B's, |Log(qA^-1 qB)|
 in [0, pi] (translations are ignored). By default row k of A is compared with row k of B, and
 a different number of rows is an error naming the file and line. With --by-time, A's and B's
-times (their first fields, in the same unit, B's strictly increasing) match B to each row of A:
-B is interpolated by slerp between its two rows around A's time; rows of A outside B's time span
-are left out with a warning. A's rows must then be in time order too.
+times (their first fields, B's strictly increasing) match B to each row of A: B is
+interpolated by slerp between its two rows around A's time; rows of A outside B's time span are
+left out with a warning. A's rows must then be in time order too. Times are read exactly (as
+integrate reads them); --time-unit gives their unit (s, ms, us, ns; both files), --time-unit-b
+B's when it differs, e.g. A from integrate in ns and a TUM B in seconds: --time-unit ns
+--time-unit-b s. First times that differ by a factor of about 1e3, 1e6 or 1e9 are an error
+that says which units to give.
 
 Output: A's first field (the time) copied byte for byte unless it is a rotation field, then the
 angle (angle_rad, or angle_deg with --degrees), in A's format. --summary prints one row
@@ -48,7 +54,8 @@ instead: count, mean, RMS and max of the angles.
 Examples:
   rotkit integrate --time-unit ns -i imu.csv | rotkit diff --by-time --summary - groundtruth.csv
   rotkit diff --from quat:xyzw --from-b quat --columns 5-8 --columns-b 5-8 a.txt b.csv
-  rotkit diff --degrees --by-time --columns-b 2-5 estimate.csv vicon.csv)";
+  rotkit diff --degrees --by-time --columns-b 2-5 estimate.csv vicon.csv
+  rotkit integrate --time-unit ns -i gyro_log.csv | rotkit diff --by-time --time-unit ns --time-unit-b s --from-b quat:xyzw - trajectory_tum.txt)";
 
 /// One input of diff: rows with a rotation (decoded with its --from) and, in the first field, a
 /// time. Headers before the first data row are held; comments go to `on_comment`.
@@ -193,6 +200,11 @@ class Diff {
  public:
   Diff(const DiffOptions& o, Context& ctx, RotationRows& a, RotationRows& b)
       : o_(o), ctx_(ctx), a_(a), b_(b) {
+    if (!parse_time_unit(o.time_unit, ups_a_))
+      throw UsageError(fmt::format("--time-unit: unknown unit '{}' (s, ms, us, ns)", o.time_unit));
+    const std::string& unit_b = o.time_unit_b.empty() ? o.time_unit : o.time_unit_b;
+    if (!parse_time_unit(unit_b, ups_b_))
+      throw UsageError(fmt::format("--time-unit-b: unknown unit '{}' (s, ms, us, ns)", unit_b));
     scale_ = o.common.degrees ? 180.0 / std::numbers::pi : 1.0;
     unit_ = o.common.degrees ? "deg" : "rad";
     if (!o.summary) {
@@ -268,7 +280,7 @@ class Diff {
     }
   }
 
-  /// B's time relative to A's first time, in the files' unit.
+  /// A time relative to A's first time, in A's unit (`t` in A's unit).
   double relative(const RotationRows& rows, const Timestamp& t) const {
     double x;
     if (!seconds_since(t, origin_, 1.0, x))
@@ -291,7 +303,9 @@ class Diff {
       return false;
     }
     require_time_field(b_);
-    const double t = relative(b_, b_.time());
+    const Timestamp stamp = b_time();
+    if (b_.rows() == 1) check_units(stamp);
+    const double t = relative(b_, stamp);
     if (have1_ && !(t > t1_))
       throw io::ParseError(
           b_.name(), b_.line(), field_label(b_.reader(), 0),
@@ -306,6 +320,47 @@ class Diff {
     q1_ = b_.rotation();
     line1_ = b_.line();
     return true;
+  }
+
+  /// B's time in A's unit.
+  Timestamp b_time() const {
+    Timestamp t;
+    if (!convert_time_unit(b_.time(), ups_b_, ups_a_, t))
+      throw io::ParseError(b_.name(), b_.line(), field_label(b_.reader(), 0),
+                           fmt::format("time {} {} does not fit in {} (|t| < 9e18)", b_.time_text(),
+                                       time_unit_name(ups_b_), time_unit_name(ups_a_)));
+    return t;
+  }
+
+  /// B's first time (in A's unit) against A's: first times whose magnitudes differ by a factor
+  /// of about 1e3, 1e6 or 1e9 are read in the wrong units (A in ns and B in s: every B time is
+  /// then about -1.7e18 relative to A's first, all equal in a double). An error that says so
+  /// and which options to give, instead of "not after the previous row's" or every row outside.
+  void check_units(const Timestamp& b_first) const {
+    const double a = std::abs(static_cast<double>(origin_.whole) + origin_.frac);
+    const double b = std::abs(static_cast<double>(b_first.whole) + b_first.frac);
+    if (a < 1.0 || b < 1.0) return;
+    const double decades = std::log10(std::max(a, b) / std::min(a, b));
+    const int k = static_cast<int>(std::lround(decades / 3.0));
+    if (k < 1 || k > 3 || std::abs(decades - 3.0 * k) > 0.5) return;
+    const double factor = std::pow(1000.0, k);
+    // The finer unit goes to the input with the larger numbers: keep one input's unit.
+    double ups_a = ups_a_, ups_b = ups_b_;
+    const bool a_larger = a > b;
+    double& finer = a_larger ? ups_a : ups_b;
+    double& coarser = a_larger ? ups_b : ups_a;
+    if (coarser * factor <= 1e9)
+      finer = coarser * factor;
+    else
+      coarser = finer / factor;
+    const std::string what = fmt::format(
+        "--by-time: the first time {} (in {}) is about {:.0e} times {} than {}'s {} (in {}): "
+        "the inputs' times look like different units; give each its unit with --time-unit (A) "
+        "and --time-unit-b (B), e.g. --time-unit {} --time-unit-b {}",
+        unquote(b_.time_text()), time_unit_name(ups_b_), factor, a_larger ? "smaller" : "larger",
+        a_.name(), format_timestamp(origin_), time_unit_name(ups_a_), time_unit_name(ups_a),
+        time_unit_name(ups_b));
+    throw io::ParseError(b_.name(), b_.line(), field_label(b_.reader(), 0), what);
   }
 
   void outside(const char* where) {
@@ -369,7 +424,9 @@ class Diff {
   double scale_ = 1.0;
   std::string unit_;
   Summary summary_;
-  // --by-time: A's first time, and B's two rows around A's time (t0 < tA <= t1).
+  // --by-time: the units per second of A's and B's times, A's first time, and B's two rows
+  // around A's time (t0 < tA <= t1), relative to A's first time in A's unit.
+  double ups_a_ = 1.0, ups_b_ = 1.0;
   Timestamp origin_;
   bool b_done_ = false;
   bool have0_ = false, have1_ = false;
@@ -414,8 +471,21 @@ Runner setup_diff(CLI::App& app) {
   app.add_flag("-d,--degrees", o->common.degrees,
                "Angles in degrees: the output, and the angles of --from/--from-b unless they say "
                ":rad");
-  app.add_flag("--by-time", o->by_time,
-               "Match B to A's times (the first fields) by slerp instead of row by row");
+  auto* by_time =
+      app.add_flag("--by-time", o->by_time,
+                   "Match B to A's times (the first fields) by slerp instead of row by row");
+  app.add_option("--time-unit", o->time_unit,
+                 "--by-time: unit of the times of A, and of B unless --time-unit-b: s, ms, us, "
+                 "ns (EuRoC: ns)")
+      ->capture_default_str()
+      ->type_name("UNIT")
+      ->check(CLI::IsMember({"s", "ms", "us", "ns"}))
+      ->needs(by_time);
+  app.add_option("--time-unit-b", o->time_unit_b,
+                 "--by-time: unit of B's times when it differs (TUM: s; default: --time-unit)")
+      ->type_name("UNIT")
+      ->check(CLI::IsMember({"s", "ms", "us", "ns"}))
+      ->needs(by_time);
   app.add_flag("--summary", o->summary, "Print only count, mean, RMS and max of the angles");
   app.add_option("--input-format", o->common.input_format,
                  "Input format of A and B: auto, csv, semicolon, tsv, ssv, json, jsonl")

@@ -1,5 +1,6 @@
 // rotkit diff through its runner: angles row by row and by time, representations, summary,
 // errors; and the sample gyro log integrated and checked against the sample ground truth.
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -193,4 +194,50 @@ TEST_CASE("diff: the sample gyro log integrated against the sample ground truth"
   const auto raw = check({});
   CHECK(raw[3] > 5e-3);
   CHECK(raw[3] < 0.06);
+}
+
+TEST_CASE("diff: --by-time with A in ns and B in s, --time-unit and --time-unit-b",
+          "[diff][time]") {
+  // The README's integrate output (ns) against a TUM ground truth (seconds, x y z w): without
+  // units every B time is about -1.7e18 relative to A's first one, all equal as doubles, and the
+  // error was "time ... is not after the previous row's" although B's times increase.
+  std::string a, b;
+  for (int k = 0; k < 4; ++k) {
+    const Quat qa = quat_from_rotvec(Vec3(0.1 * k, 0, 0));
+    a += quat_row(fmt::format("17000000000{:02}000000", 25 * k), qa);
+    const Quat qb = quat_from_rotvec(Vec3(0.1 * k + 0.01, 0, 0));
+    b +=
+        fmt::format("1700000000.{:03} 0 0 0 {} {} {} {}\n", 25 * k, qb.x(), qb.y(), qb.z(), qb.w());
+  }
+  const std::map<std::string, std::string> files = {{"a", a}, {"b", b}};
+  const auto wrong = diff({"--by-time", "--from-b", "quat:xyzw", "a", "b"}, files);
+  CHECK(wrong.status == 1);
+  CHECK(wrong.err ==
+        "rotkit: error: b:1:1: --by-time: the first time 1700000000.000 (in s) is about 1e+09 "
+        "times smaller than a's 1700000000000000000 (in s): the inputs' times look like "
+        "different units; give each its unit with --time-unit (A) and --time-unit-b (B), e.g. "
+        "--time-unit ns --time-unit-b s\n");
+  const auto right = diff(
+      {"--by-time", "--time-unit", "ns", "--time-unit-b", "s", "--from-b", "quat:xyzw", "a", "b"},
+      files);
+  REQUIRE(right.status == 0);
+  const auto angles = last_fields(right.out);
+  REQUIRE(angles.size() == 4);
+  for (double x : angles)
+    CHECK(x == Approx(0.01).epsilon(1e-9));
+  // B in ns, A in s: the other way round.
+  const auto swapped =
+      diff({"--by-time", "--time-unit", "ns", "--from", "quat:xyzw", "--from-b", "quat", "b", "a"},
+           files);
+  CHECK(swapped.status == 1);
+  CHECK(swapped.err.find("is about 1e+09 times larger than b's 1700000000 (in ns)") !=
+        std::string::npos);
+  CHECK(swapped.err.find("e.g. --time-unit s --time-unit-b ns") != std::string::npos);
+  const auto ok = diff({"--by-time", "--time-unit", "s", "--time-unit-b", "ns", "--from",
+                        "quat:xyzw", "--from-b", "quat", "b", "a"},
+                       files);
+  CHECK(ok.status == 0);
+  CHECK(std::count(ok.out.begin(), ok.out.end(), '\n') == 4);  // space-separated, as A
+  // The units are for --by-time.
+  CHECK_THROWS_AS(diff({"--time-unit", "ns", "a", "b"}, files), CLI::ParseError);
 }
