@@ -5,6 +5,12 @@ target_link_libraries(rotkit_catch_main PUBLIC Catch2::Catch2)
 target_compile_definitions(rotkit_catch_main PUBLIC
   ROTKIT_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   ROTKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(ROTKIT_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # GCC 12 with -fsanitize=address warns "may be used uninitialized" inside libstdc++'s <regex>,
+  # which Catch2's main instantiates: a known false positive of the instrumented code (GCC's
+  # manual: -fsanitize=address may cause false warnings). Only this file, only this build.
+  target_compile_options(rotkit_catch_main PRIVATE -Wno-maybe-uninitialized)
+endif()
 
 include(Catch)
 

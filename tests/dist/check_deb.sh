@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # CPack builds rotkit_VERSION_ARCH.deb: named rotkit, depending on nothing but the C and C++
-# runtimes and libfmt, holding the binary, the man page and the completions; the binary
-# unpacked from it runs. Skips (77) without dpkg-deb.
+# runtimes and libfmt (and the sanitizer runtimes in a -DROTKIT_SANITIZE=ON build), holding the
+# binary, the man page and the completions; the binary unpacked from it runs. Skips (77) without
+# dpkg-deb.
 # Usage: check_deb.sh BUILD_DIR
 set -u
 build=$1
@@ -18,13 +19,15 @@ trap 'rm -rf "$tmp"' EXIT
 deb=$(ls "$tmp"/out/rotkit_*.deb 2>/dev/null | head -1)
 [[ -n $deb ]] || { echo "FAIL: no rotkit_*.deb"; cat "$tmp/cpack.log"; exit 1; }
 fail=0
+sanitizers='^$'
+grep -q '^ROTKIT_SANITIZE:BOOL=ON' "$build/CMakeCache.txt" && sanitizers='^(libasan[0-9]+|libubsan[0-9]+)$'
 [[ $(dpkg-deb -f "$deb" Package) == rotkit ]] || { echo "FAIL: package name"; fail=1; }
 depends=$(dpkg-deb -f "$deb" Depends)
 echo "Depends: $depends"
 for dep in ${depends//,/ }; do
   case $dep in
     libc6 | libstdc++6 | libgcc-s1 | libfmt9 | \(* | *\) | '>='* | '<<'*) ;;
-    *) echo "FAIL: unexpected dependency '$dep'"; fail=1 ;;
+    *) [[ $dep =~ $sanitizers ]] || { echo "FAIL: unexpected dependency '$dep'"; fail=1; } ;;
   esac
 done
 contents=$(dpkg-deb -c "$deb")
