@@ -208,6 +208,7 @@ def main():
             ("compose --left (CSV)", "quat.csv", ["compose", "--left", "euler:ZYX:deg=10,20,30"] + one, (4, 4), ("csv", "compose_left"), "compose"),
             ("slerp --keyframes at times", "times.txt", ["slerp", "--keyframes", p["keys.csv"], "--at", "-"], (1, 5), ("csv", "slerp", p["keys.csv"]), "slerp"),
             ("integrate --method rk4 (CSV)", "gyro.csv", ["integrate", "--time-unit", "ns", "--method", "rk4"], (3, 4), None, "integrate"),
+            ("integrate --method rk4 (CSV, 1 thread)", "gyro.csv", ["integrate", "--time-unit", "ns", "--method", "rk4"] + one, (3, 4), None, "integrate"),
             ("integrate --method exp (CSV)", "gyro.csv", ["integrate", "--time-unit", "ns", "--method", "exp"], (3, 4), ("csv", "integrate_exp"), "integrate"),
             # Multi-core: the same conversion on every core; "vs floor" is here the speedup
             # over the single-threaded run of the first job.

@@ -40,13 +40,32 @@ bool line_is_text(std::string_view s) {
   return true;
 }
 
-// End of the JSON string starting at text[pos] == '"' (index one past the closing quote).
-size_t scan_json_string(std::string_view text, size_t pos) {
+// End of the JSON string starting at text[pos] == '"' (index one past the closing quote), or
+// npos if it does not end. A string that ends but is not JSON (RFC 8259: a raw control character
+// below 0x20, an escape other than \" \\ \/ \b \f \n \r \t \uXXXX) sets `bad` to what is wrong.
+size_t scan_json_string(std::string_view text, size_t pos, const char*& bad) {
+  bad = nullptr;
+  const auto hex = [](char c) {
+    return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f') || (c >= 'A' && c <= 'F');
+  };
   for (size_t i = pos + 1; i < text.size(); ++i) {
-    if (text[i] == '\\')
-      ++i;
-    else if (text[i] == '"')
-      return i + 1;
+    const char c = text[i];
+    if (c == '"') return i + 1;
+    if (static_cast<unsigned char>(c) < 0x20) {
+      if (!bad) bad = "control character in a JSON string (write it as \\u00XX)";
+    } else if (c == '\\') {
+      if (++i >= text.size()) return std::string_view::npos;
+      const char e = text[i];
+      if (e == 'u') {
+        for (int k = 1; k <= 4; ++k)
+          if (i + k >= text.size() || !hex(text[i + k])) {
+            if (!bad) bad = "bad \\u escape in a JSON string";
+            break;
+          }
+      } else if (std::strchr("\"\\/bfnrt", e) == nullptr || e == '\0') {
+        if (!bad) bad = "bad escape in a JSON string";
+      }
+    }
   }
   return std::string_view::npos;
 }
@@ -455,8 +474,10 @@ void RecordReader::parse_json_row(std::string_view text, size_t line, Record& re
     const size_t start = i;
     const char c = text[i];
     if (c == '"') {
-      const size_t end = scan_json_string(text, i);
+      const char* bad;
+      const size_t end = scan_json_string(text, i, bad);
       if (end == std::string_view::npos) fail("unterminated JSON string");
+      if (bad) fail(bad);
       i = end;
     } else if (c == '[' || c == '{') {
       int depth = 0;
@@ -505,8 +526,10 @@ void RecordReader::parse_json_row(std::string_view text, size_t line, Record& re
       if (object) {
         skip_ws();
         if (i >= text.size() || text[i] != '"') fail("expected a key in the JSON object");
-        const size_t end = scan_json_string(text, i);
+        const char* bad;
+        const size_t end = scan_json_string(text, i, bad);
         if (end == std::string_view::npos) fail("unterminated JSON string");
+        if (bad) fail(bad);
         scratch_keys_.push_back(text.substr(i + 1, end - i - 2));
         i = end;
         skip_ws();

@@ -82,6 +82,9 @@ size_t count_lines(std::string_view text) {
 // objects with the keys of the first (no escapes in the text, so raw keys are the keys).
 bool comparable_document(std::string_view text, json& doc) {
   if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);
+  // nlohmann's lexer takes a NUL byte for the end of the input and accepts "[[0]]\0garbage";
+  // rotkit reads on and reports the garbage. Such texts are not comparable.
+  if (text.find('\0') != std::string_view::npos) return false;
   if (!json::accept(text)) return false;
   doc = json::parse(text);
   if (!doc.is_array()) return false;

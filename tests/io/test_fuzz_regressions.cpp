@@ -62,3 +62,32 @@ TEST_CASE("fuzz regression: binary data among the headers is reported in its pla
   CHECK(trace("a\n\xff\n#c\n\xff\n1\n", InputFormat::csv, 1) ==
         V{"header:1", "error:2", "comment:3", "error:4", "data:5"});
 }
+
+TEST_CASE("fuzz regression: a JSON string must be JSON (no raw control bytes, known escapes)",
+          "[fuzz]") {
+  // fuzz_json: a raw 0x1A inside a string came back as a field that is not JSON text.
+  const auto first_error = [](const std::string& text, InputFormat format) -> std::string {
+    RecordReader reader(string_source(text), "in", format, 0);
+    Record rec;
+    try {
+      while (reader.next(rec)) {
+      }
+    } catch (const ParseError& e) {
+      return e.located();
+    }
+    return "";
+  };
+  CHECK(first_error("[[\" \x1a\", 1]]", InputFormat::json) ==
+        "in:1: control character in a JSON string (write it as \\u00XX)");
+  CHECK(first_error("{\"t\":\"a\tb\",\"w\":1}\n", InputFormat::jsonl) ==
+        "in:1: control character in a JSON string (write it as \\u00XX)");
+  CHECK(first_error("{\"t\":\"a\\qb\",\"w\":1}\n", InputFormat::jsonl) ==
+        "in:1: bad escape in a JSON string");
+  CHECK(first_error("{\"t\":\"\\u12G4\",\"w\":1}\n", InputFormat::jsonl) ==
+        "in:1: bad \\u escape in a JSON string");
+  CHECK(first_error("{\"k\x01\":1}\n", InputFormat::jsonl) ==
+        "in:1: control character in a JSON string (write it as \\u00XX)");
+  // Valid strings still read: every escape, a \u escape, UTF-8.
+  CHECK(first_error("{\"t\":\"\\\"\\\\\\/\\b\\f\\n\\r\\t\\u00e9 é\",\"w\":1}\n",
+                    InputFormat::jsonl) == "");
+}
