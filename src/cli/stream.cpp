@@ -231,6 +231,9 @@ class Engine {
     const EncodeResult e = spec_.read_rotation && spec_.write_rotation
                                ? encode(to_, pose, out.data())
                                : EncodeResult{};
+    if (!e.finite)
+      throw io::ParseError(input, rec.line, spec_.read_rotation ? field_label(cols_[0]) : "",
+                           kOverflow);
     if (e.gimbal_lock) {
       if (o_.strict)
         throw io::ParseError(
@@ -299,6 +302,7 @@ class Engine {
     if (!finite(pose)) throw io::ParseError(reader_.input_name(), 0, "", kOverflow);
     std::array<double, 16> out;
     const EncodeResult e = encode(to_, pose, out.data());
+    if (!e.finite) throw io::ParseError(reader_.input_name(), 0, "", kOverflow);
     if (e.gimbal_lock) {
       if (o_.strict)
         throw io::ParseError(

@@ -499,6 +499,9 @@ EncodeResult encode(const Representation& rep, const Pose& pose_in, double* out)
       break;
     }
   }
+  if (rep.passive && rep.has_translation())
+    for (int i = 0; i < res.count; ++i)
+      res.finite = res.finite && std::isfinite(out[i]);
   return res;
 }
 

@@ -108,6 +108,9 @@ DecodeResult decode(const Representation& rep, std::span<const double> values, P
 struct EncodeResult {
   int count = 0;             ///< numbers written
   bool gimbal_lock = false;  ///< Euler output at a singular middle angle (third angle set to 0)
+  /// False when a number written is not finite: a `:passive` pose or transform writes the
+  /// inverse translation -R^T t, which overflows for translations near the largest double.
+  bool finite = true;
 };
 
 /// Writes `pose` as `rep` into out (room for 16), canonical: quaternion w >= 0 (canonical()),

@@ -256,3 +256,19 @@ TEST_CASE("representation names: spellings, errors and suggestions", "[represent
   CHECK(field_names(rep("pose:xyzw")) ==
         std::vector<std::string>{"tx", "ty", "tz", "qx", "qy", "qz", "qw"});
 }
+
+TEST_CASE("encode reports a passive translation that overflows", "[representation]") {
+  // -R^T t for t = (1.5e308, 1.5e308, 0) under a 135 degree yaw: |y| = 2.1e308 > DBL_MAX.
+  Pose p;
+  p.rotation = Quat(0.3826834323650898, 0, 0, 0.9238795325112867);
+  p.translation = Vec3(1.5e308, 1.5e308, 0);
+  double out[16];
+  CHECK(encode(rep("pose"), p, out).finite);  // active: t itself
+  for (const char* name : {"pose:passive", "transform:passive", "pose:xyzw:inv"}) {
+    INFO(name);
+    CHECK_FALSE(encode(rep(name), p, out).finite);
+  }
+  p.translation = Vec3(1e307, -1e307, 5);  // large but representable: finite
+  CHECK(encode(rep("transform:passive"), p, out).finite);
+  CHECK(encode(rep("quat:passive"), p, out).finite);  // no translation written
+}

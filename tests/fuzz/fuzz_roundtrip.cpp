@@ -84,6 +84,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   for (const auto& [to_name, to] : reps) {
     double out[16];
     const EncodeResult e = encode(to, pose, out);
+    if (!e.finite) {  // only the inverse of a translation near the largest double overflows
+      FUZZ_CHECK(to.passive && tnorm > 1e307, "'%s' -> '%s' is not finite, |t| = %g", name.c_str(),
+                 to_name.c_str(), tnorm);
+      continue;
+    }
     for (int i = 0; i < e.count; ++i)
       FUZZ_CHECK(std::isfinite(out[i]), "'%s' -> '%s': number %d is %g", name.c_str(),
                  to_name.c_str(), i, out[i]);
