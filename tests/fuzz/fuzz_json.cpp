@@ -12,6 +12,7 @@
 
 #include "fuzz_common.hpp"
 #include "io/errors.hpp"
+#include "io/number.hpp"
 #include "io/record_reader.hpp"
 
 using rotkit::fuzz::Bytes;
@@ -60,7 +61,10 @@ Result read_all(const std::string& text, InputFormat format, size_t chunk) {
     last_line = rec.line;
     Row row{rec.line, {}};
     for (auto f : rec.fields) {
-      FUZZ_CHECK(json::accept(f), "field is not JSON: %.*s", static_cast<int>(f.size()), f.data());
+      // nlohmann rejects a number beyond the range of a double (5E8888), which the JSON grammar
+      // allows and rotkit then reports as out of range where it needs the number.
+      FUZZ_CHECK(json::accept(f) || rotkit::io::is_json_number(f), "field is not JSON: %.*s",
+                 static_cast<int>(f.size()), f.data());
       row.fields.emplace_back(f);
     }
     if (reader.json_objects()) FUZZ_CHECK(rec.fields.size() == reader.field_names().size());
