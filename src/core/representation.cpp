@@ -358,6 +358,8 @@ std::string describe(const DecodeResult& r, const Representation& rep) {
       return "bottom row of the transform is not 0 0 0 1";
     case Check::zero_axis:
       return "axis-angle has a zero axis and a non-zero angle";
+    case Check::inverse_overflow:
+      return "the inverse of the passive pose overflows the range of a double";
   }
   return "?";
 }
@@ -437,7 +439,10 @@ DecodeResult decode(const Representation& rep, std::span<const double> v, Pose& 
       break;
   }
   if (is_error(res.check)) return res;
-  if (rep.passive) out = inverse(out);
+  if (rep.passive) {
+    out = inverse(out);
+    if (!out.translation.allFinite()) return {Check::inverse_overflow, 0.0};
+  }
   return res;
 }
 

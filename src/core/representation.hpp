@@ -79,6 +79,7 @@ enum class Check {
   not_rotation,      ///< error: det <= 0, a reflection or singular matrix (detail: det)
   bad_bottom_row,    ///< error: transform bottom row is not 0 0 0 1
   zero_axis,         ///< error: axis-angle with zero axis and non-zero angle
+  inverse_overflow,  ///< error: `:passive` pose whose inverse translation -R^T t overflows
 };
 
 inline bool is_error(Check c) {

@@ -268,6 +268,11 @@ TEST_CASE("encode reports a passive translation that overflows", "[representatio
     INFO(name);
     CHECK_FALSE(encode(rep(name), p, out).finite);
   }
+  // And read: a passive pose whose inverse overflows is an error, not an infinite translation.
+  const double passive[7] = {1.5e308, 1.5e308, 0, 0.3826834323650898, 0, 0, 0.9238795325112867};
+  Pose back;
+  CHECK(decode(rep("pose:passive"), passive, back).check == Check::inverse_overflow);
+  CHECK(decode(rep("pose"), passive, back).check == Check::ok);
   p.translation = Vec3(1e307, -1e307, 5);  // large but representable: finite
   CHECK(encode(rep("transform:passive"), p, out).finite);
   CHECK(encode(rep("quat:passive"), p, out).finite);  // no translation written
