@@ -134,7 +134,7 @@ void OutputSink::hand_over(bool wait) {
     numbers_.clear();
     std::rethrow_exception(a.error);
   }
-  if (buf_.size() > 0) {
+  if (buf_.size() > 0 || !numbers_.empty()) {
     std::swap(a.text, buf_);
     std::swap(a.numbers, numbers_);
     buf_.clear();
