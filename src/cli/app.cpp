@@ -50,10 +50,17 @@ int main(int argc, char** argv) {
       "rotkit"};
   app.set_version_flag("-V,--version", fmt::format("rotkit {}", ROTKIT_VERSION));
   app.require_subcommand(0, 1);
+  // Only the subcommand named first has its options built (the others are listed by name and
+  // summary): building every option of every subcommand was a third of a one-row run. Anything
+  // else first (help, --version, an option, a typo) builds all of them, for help and errors.
+  const std::string_view first = argc > 1 ? argv[1] : "";
+  bool only_first = false;
+  for (const Command& c : commands())
+    only_first = only_first || (first == c.name && first != "__commands");
   std::map<const CLI::App*, Runner> runners;
   for (const Command& c : commands()) {
     CLI::App* sub = app.add_subcommand(c.name, c.summary);
-    runners[sub] = c.setup(*sub);
+    if (!only_first || first == c.name) runners[sub] = c.setup(*sub);
   }
   std::string help_topic;
   CLI::App* help = app.add_subcommand("help", "Show help for a subcommand");

@@ -31,10 +31,49 @@ int resolve_threads(int requested) {
 }
 
 void run_blocks(int threads, const ChunkSource& source, const BlockFn& fn, const BlockSink& sink) {
+  // Jobs are recycled with the capacity of their strings: a fresh 256 KiB chunk and output per
+  // block cost glibc an mmap, page faults and an munmap each (a third of the run in system time).
+  std::vector<std::shared_ptr<Job>> spare;
+  const auto next_job = [&]() -> std::shared_ptr<Job> {
+    std::shared_ptr<Job> job;
+    if (spare.empty()) {
+      job = std::make_shared<Job>();
+    } else {
+      job = std::move(spare.back());
+      spare.pop_back();
+    }
+    job->chunk.clear();
+    if (!source(job->chunk, job->first_line)) {
+      spare.push_back(std::move(job));
+      return nullptr;
+    }
+    return job;
+  };
+  const auto recycle = [&](std::shared_ptr<Job> job) {
+    job->result.out.clear();
+    job->result.events.clear();
+    job->result.error.reset();
+    job->result.gimbal_rows = 0;
+    job->done = false;
+    job->failure = nullptr;
+    spare.push_back(std::move(job));
+  };
+
+  // No thread for an input of one block or less (a file of a few thousand rows, arguments): it
+  // would cost more to start than the block to transform.
+  std::shared_ptr<Job> first = next_job();
+  if (!first) return;
+  std::shared_ptr<Job> second = next_job();
+  if (!second) {
+    fn(first->chunk, first->first_line, first->result);
+    sink(first->result);
+    return;
+  }
+
   std::mutex m;
   std::condition_variable work_cv, done_cv;
-  std::deque<std::shared_ptr<Job>> todo;      // waiting for a worker
-  std::deque<std::shared_ptr<Job>> inflight;  // in input order, until emitted
+  std::deque<std::shared_ptr<Job>> todo{first, second};      // waiting for a worker
+  std::deque<std::shared_ptr<Job>> inflight{first, second};  // in input order, until emitted
   bool closing = false;
 
   std::vector<std::thread> workers;
@@ -57,7 +96,6 @@ void run_blocks(int threads, const ChunkSource& source, const BlockFn& fn, const
         {
           std::lock_guard lock(m);
           job->done = true;
-          job->chunk = std::string();  // release the input early
         }
         done_cv.notify_all();
       }
@@ -80,8 +118,8 @@ void run_blocks(int threads, const ChunkSource& source, const BlockFn& fn, const
     while (true) {
       // Keep the workers fed.
       while (!input_done && inflight.size() < max_inflight) {
-        auto job = std::make_shared<Job>();
-        if (!source(job->chunk, job->first_line)) {
+        std::shared_ptr<Job> job = next_job();
+        if (!job) {
           input_done = true;
           break;
         }
@@ -102,6 +140,7 @@ void run_blocks(int threads, const ChunkSource& source, const BlockFn& fn, const
       inflight.pop_front();
       if (head->failure) std::rethrow_exception(head->failure);
       if (!sink(head->result)) break;
+      recycle(std::move(head));
     }
   } catch (...) {
     stop_workers();

@@ -34,7 +34,8 @@ using BlockFn = std::function<void(const std::string& chunk, size_t first_line, 
 /// Receives results in input order on the calling thread; returns false to stop.
 using BlockSink = std::function<bool(BlockResult&)>;
 
-/// Runs the pipeline with `threads` workers (>= 2).
+/// Runs the pipeline with `threads` workers (>= 2). An input of one block or none is transformed
+/// on the calling thread: no thread is started for it.
 void run_blocks(int threads, const ChunkSource& source, const BlockFn& fn, const BlockSink& sink);
 
 /// The number of worker threads for --threads N (0: one per core).

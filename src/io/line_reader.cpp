@@ -78,7 +78,8 @@ bool LineReader::fill() {
     end_ -= begin_;
     begin_ = 0;
   }
-  if (buf_.size() - end_ < block_size_) buf_.resize(std::max(buf_.size() * 2, end_ + block_size_));
+  if (buf_.size() - end_ < block_size_)
+    buf_.grow(std::max(buf_.size() * 2, end_ + block_size_), end_);
   const size_t n = source_->read(buf_.data() + end_, buf_.size() - end_);
   if (n == 0) {
     eof_ = true;

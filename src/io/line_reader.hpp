@@ -3,6 +3,7 @@
 /// so `tail -f` input is processed as it arrives, and hands out one line at a time without
 /// copying. Memory is bounded by the block size and the longest line.
 #include <cstddef>
+#include <cstring>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -51,7 +52,27 @@ class LineReader {
   bool fill();
 
   std::unique_ptr<ByteSource> source_;
-  std::vector<char> buf_;
+  /// A byte buffer that is not zero-filled (a vector<char> of 128 KiB cost a memset and its page
+  /// faults on every start, a tenth of a one-row run).
+  class Bytes {
+   public:
+    explicit Bytes(size_t n) : p_(std::make_unique_for_overwrite<char[]>(n)), n_(n) {}
+    char* data() { return p_.get(); }
+    const char* data() const { return p_.get(); }
+    size_t size() const { return n_; }
+    /// Grows to n bytes, keeping the first `keep`.
+    void grow(size_t n, size_t keep) {
+      auto q = std::make_unique_for_overwrite<char[]>(n);
+      std::memcpy(q.get(), p_.get(), keep);
+      p_ = std::move(q);
+      n_ = n;
+    }
+
+   private:
+    std::unique_ptr<char[]> p_;
+    size_t n_;
+  };
+  Bytes buf_;
   size_t begin_ = 0, end_ = 0;  // unread bytes are buf_[begin_, end_)
   size_t scanned_ = 0;          // bytes from begin_ already known to hold no '\n'
   size_t block_size_;

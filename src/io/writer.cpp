@@ -69,7 +69,7 @@ OutputSink::~OutputSink() {
       async_->stop = true;
     }
     async_->cv.notify_all();
-    async_->thread.join();
+    if (async_->thread.joinable()) async_->thread.join();
   }
 }
 
@@ -80,7 +80,22 @@ void OutputSink::append_now(double x, int precision) {
 void OutputSink::set_async(bool on) {
   if (!on || async_ || target_) return;
   hand_over(true);
-  async_ = std::make_unique<Async>();
+  async_ = std::make_unique<Async>();  // the thread starts with the first full block
+}
+
+void OutputSink::format_block(const fmt::memory_buffer& text, const std::vector<Deferred>& numbers,
+                              fmt::memory_buffer& out) {
+  out.clear();
+  size_t pos = 0;
+  for (const Deferred& d : numbers) {
+    out.append(text.data() + pos, text.data() + d.offset);
+    append_number(out, d.x, d.precision);
+    pos = d.offset;
+  }
+  out.append(text.data() + pos, text.data() + text.size());
+}
+
+void OutputSink::start_thread() {
   Async& a = *async_;
   a.thread = std::thread([this, &a] {
     std::unique_lock<std::mutex> lock(a.m);
@@ -89,17 +104,16 @@ void OutputSink::set_async(bool on) {
       if (!a.busy) return;
       const bool failed = a.error != nullptr;
       lock.unlock();
-      a.out.clear();
-      size_t pos = 0;
-      for (const Deferred& d : a.numbers) {
-        a.out.append(a.text.data() + pos, a.text.data() + d.offset);
-        append_number(a.out, d.x, d.precision);
-        pos = d.offset;
-      }
-      a.out.append(a.text.data() + pos, a.text.data() + a.text.size());
       std::exception_ptr error;
       try {
-        if (!failed) write_all(a.out.data(), a.out.size());
+        if (!failed) {
+          if (a.numbers.empty()) {  // text only (a block-parallel run formats in its workers)
+            write_all(a.text.data(), a.text.size());
+          } else {
+            format_block(a.text, a.numbers, a.out);
+            write_all(a.out.data(), a.out.size());
+          }
+        }
       } catch (...) {
         error = std::current_exception();
       }
@@ -112,6 +126,23 @@ void OutputSink::set_async(bool on) {
 }
 
 void OutputSink::hand_over(bool wait) {
+  if (async_ && !async_->thread.joinable() && wait) {
+    // Everything fitted in one block (a short input, values from arguments): written here, the
+    // thread would cost more to start than the block to format.
+    Async& a = *async_;
+    if (!a.error) {
+      format_block(buf_, numbers_, a.out);
+      try {
+        write_all(a.out.data(), a.out.size());
+      } catch (...) {
+        a.error = std::current_exception();  // kept, as the thread keeps its errors
+      }
+    }
+    buf_.clear();
+    numbers_.clear();
+    if (a.error) std::rethrow_exception(a.error);
+    return;
+  }
   if (!async_) {
     if (target_) {
       target_->append(buf_.data(), buf_.size());
@@ -127,6 +158,7 @@ void OutputSink::hand_over(bool wait) {
     return;
   }
   Async& a = *async_;
+  if (!a.thread.joinable()) start_thread();
   std::unique_lock<std::mutex> lock(a.m);
   a.cv.wait(lock, [&] { return !a.busy; });
   if (a.error) {

@@ -63,6 +63,9 @@ class OutputSink {
   /// Writes (synchronous) or hands the block to the writer thread; `wait`: until it is written.
   void hand_over(bool wait);
   void write_all(const char* p, size_t n);
+  void start_thread();
+  static void format_block(const fmt::memory_buffer& text, const std::vector<Deferred>& numbers,
+                           fmt::memory_buffer& out);
 
   int fd_ = -1;
   std::string* target_ = nullptr;

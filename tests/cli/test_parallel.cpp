@@ -4,6 +4,7 @@
 #include <map>
 #include <random>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <catch2/catch.hpp>
@@ -11,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "cli/commands.hpp"
+#include "cli/parallel.hpp"
 #include "io/errors.hpp"
 
 using namespace rotkit::cli;
@@ -116,5 +118,74 @@ TEST_CASE("threads: N workers give the same bytes as one (--threads)", "[paralle
         }
       }
     }
+  }
+}
+
+TEST_CASE("run_blocks: one block or none runs on the calling thread", "[parallel]") {
+  for (const int blocks : {0, 1}) {
+    int given = 0;
+    std::vector<std::thread::id> ran_on;
+    std::string emitted;
+    run_blocks(
+        2,
+        [&](std::string& chunk, size_t& first_line) {
+          if (given == blocks) return false;
+          chunk += "a\n";
+          first_line = 1;
+          ++given;
+          return true;
+        },
+        [&](const std::string& chunk, size_t, BlockResult& r) {
+          ran_on.push_back(std::this_thread::get_id());
+          r.out = "[" + chunk + "]";
+        },
+        [&](BlockResult& r) {
+          emitted += r.out;
+          return true;
+        });
+    CHECK(ran_on.size() == static_cast<size_t>(blocks));
+    for (const auto id : ran_on)
+      CHECK(id == std::this_thread::get_id());
+    CHECK(emitted == (blocks == 1 ? "[a\n]" : ""));
+  }
+}
+
+TEST_CASE("run_blocks: recycled blocks carry nothing over from earlier ones", "[parallel]") {
+  // 40 blocks through 2 workers (at most 4 in flight): every block's buffers are reused about
+  // ten times. Odd blocks have a warning, an error is only on block 33 (which stops the run),
+  // gimbal rows only on multiples of 5, and every chunk must arrive empty to the source.
+  int next = 0;
+  std::vector<std::string> seen;
+  bool chunks_were_empty = true;
+  run_blocks(
+      2,
+      [&](std::string& chunk, size_t& first_line) {
+        chunks_were_empty = chunks_were_empty && chunk.empty();
+        if (next == 40) return false;
+        chunk = std::string(1000 + next, 'x') + "\n";
+        first_line = static_cast<size_t>(next++);
+        return true;
+      },
+      [&](const std::string& chunk, size_t first, BlockResult& r) {
+        r.out += fmt::format("{}:{};", first, chunk.size());
+        if (first % 2 == 1) r.events.push_back({false, fmt::format("w{}", first), "g"});
+        if (first % 5 == 0) r.gimbal_rows = first + 1;
+        if (first == 33) r.error = rotkit::io::ParseError("in", first, "", "bad");
+      },
+      [&](BlockResult& r) {
+        std::string s = r.out;
+        for (const auto& e : r.events)
+          s += e.text;
+        s += fmt::format("|g{}|{}", r.gimbal_rows, r.error ? "E" : "-");
+        seen.push_back(s);
+        return !r.error;
+      });
+  CHECK(chunks_were_empty);
+  REQUIRE(seen.size() == 34);  // blocks 0..33: the error stops the run at its block
+  for (size_t i = 0; i < seen.size(); ++i) {
+    std::string want = fmt::format("{}:{};", i, 1001 + i);
+    if (i % 2 == 1) want += fmt::format("w{}", i);
+    want += fmt::format("|g{}|{}", i % 5 == 0 ? i + 1 : 0, i == 33 ? "E" : "-");
+    CHECK(seen[i] == want);
   }
 }

@@ -400,13 +400,14 @@ std::string through_file(bool async, const Write& write) {
 TEST_CASE("OutputSink async: the same bytes as synchronous, in every format", "[writer]") {
   for (const auto f : {OutputFormat::csv, OutputFormat::tsv, OutputFormat::ssv, OutputFormat::json,
                        OutputFormat::jsonl, OutputFormat::text}) {
-    for (const int precision : {-1, 3}) {
-      // 200000 rows: many blocks handed to the writer thread, numbers at block edges.
+    for (const auto& [precision, n] : {std::pair{-1, 200000}, {3, 200000}, {-1, 3}}) {
+      // 200000 rows: many blocks handed to the writer thread, numbers at block edges; 3 rows:
+      // one block, formatted and written by the caller at the flush (no thread is started).
       const auto rows = [&](OutputSink& sink) {
         RecordWriter w(sink, opts(f, precision));
         w.set_names({"t", "a", "b", "c"});
         w.names_line("#", {"t", "a", "b", "c"});
-        for (int i = 0; i < 200000; ++i) {
+        for (int i = 0; i < n; ++i) {
           w.begin_row();
           w.raw_field(std::to_string(i), false);
           w.number_field(std::sin(i) * 1e-3);
@@ -419,7 +420,7 @@ TEST_CASE("OutputSink async: the same bytes as synchronous, in every format", "[
       };
       const std::string sync = through_file(false, rows);
       const std::string async = through_file(true, rows);
-      CHECK(sync.size() > 1000000);
+      CHECK(sync.size() > (n > 3 ? 1000000u : 20u));
       CHECK(async == sync);
     }
   }
