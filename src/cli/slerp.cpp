@@ -461,9 +461,7 @@ int run_keyframes(const SlerpOptions& o, const Representation& from, const Repre
                                          format_timestamp(reader.last())));
       std::array<double, 16> out;
       const EncodeResult e = encode(to, *pose, out.data());
-      if (!e.finite)
-        throw io::ParseError(queries.name(), line, "",
-                             "the result is not finite (it overflows the range of a double)");
+      if (!e.finite) throw io::ParseError(queries.name(), line, "", kOverflow);
       if (e.gimbal_lock) {  // checked before the row is begun: no half row before the error
         if (o.common.strict)
           throw io::ParseError(

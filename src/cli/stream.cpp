@@ -43,8 +43,6 @@ const char* repeated_warning(Check c) {
   }
 }
 
-const char* const kOverflow = "the result is not finite (it overflows the range of a double)";
-
 bool finite(const Pose& pose) {
   return pose.translation.allFinite() && pose.rotation.coeffs().allFinite();
 }

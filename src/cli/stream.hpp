@@ -14,6 +14,11 @@
 
 namespace rotkit::cli {
 
+/// The message for a result that overflows the range of a double (a product, a mean or an
+/// inverse translation near 1e308): reported as an error at its row, never written as inf.
+inline constexpr const char* kOverflow =
+    "the result is not finite (it overflows the range of a double)";
+
 /// Per-row operation on the decoded pose; returns false with `error` set to reject the row.
 using PoseFn = std::function<bool(Pose& pose, std::string& error)>;
 
