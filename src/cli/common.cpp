@@ -130,4 +130,10 @@ void configure_output(const CommonOptions& o, Context& ctx) {
   ctx.out.set_async(!ctx.out.line_buffered() && resolve_threads(o.threads) > 1);
 }
 
+std::string describe_check(const DecodeResult& d, const Representation& rep, bool strict) {
+  if (strict && d.check != Check::ok && !is_error(d.check))
+    return describe(d, rep, false) + " (--strict)";
+  return describe(d, rep);
+}
+
 }  // namespace rotkit::cli

@@ -79,6 +79,11 @@ struct Context {
 /// formatted and written by a second thread (io::OutputSink::set_async), same bytes.
 void configure_output(const CommonOptions& o, Context& ctx);
 
+/// What a decode check says about a row or value: describe(d, rep), or for a warning that
+/// --strict turns into an error, the problem without the correction that was not made:
+/// "quaternion norm 2 is not 1 (--strict)".
+std::string describe_check(const DecodeResult& d, const Representation& rep, bool strict);
+
 /// The help text shared by every subcommand that reads representations.
 extern const char* const kRepresentationHelp;
 

@@ -155,7 +155,7 @@ class RotationRows {
     Pose pose;
     const DecodeResult d = decode(from_, std::span<const double>(in.data(), cols_.size()), pose);
     if (d.check != Check::ok) {
-      const std::string what = describe(d, from_);
+      const std::string what = describe_check(d, from_, o_.strict);
       if (is_error(d.check) || o_.strict)
         throw io::ParseError(name(), rec_.line, field_label(reader_, cols_[0]), what);
       ctx_.diag.warn(fmt::format("{}:{}: {}", name(), rec_.line, what),

@@ -47,7 +47,7 @@ RotationLiteral parse_rotation_literal(std::string_view text, const Representati
                                  io::printable(text, 80)));
   const DecodeResult r = decode(lit.rep, values, lit.pose);
   if (r.check != Check::ok) {
-    const std::string msg = fmt::format("{}: {}", what, describe(r, lit.rep));
+    const std::string msg = fmt::format("{}: {}", what, describe_check(r, lit.rep, strict));
     if (is_error(r.check) || strict) throw UsageError(msg);
     diag.warn(msg, msg);
   }

@@ -244,7 +244,7 @@ class KeyframeReader {
     const DecodeResult d =
         decode(from_, std::span<const double>(values.data(), cols_.size()), k.pose);
     if (d.check != Check::ok) {
-      const std::string what = describe(d, from_);
+      const std::string what = describe_check(d, from_, o_.common.strict);
       if (is_error(d.check) || o_.common.strict)
         throw io::ParseError(input, rec.line, label(reader, cols_[0]), what);
       ctx_.diag.warn(fmt::format("{}:{}: {}", input, rec.line, what),

@@ -193,7 +193,7 @@ class Engine {
         spec_.read_rotation ? decode(from_, std::span<const double>(in.data(), cols_.size()), pose)
                             : DecodeResult{};
     if (d.check != Check::ok) {
-      const std::string what = describe(d, from_);
+      const std::string what = describe_check(d, from_, o_.strict);
       if (is_error(d.check) || o_.strict)
         throw io::ParseError(input, rec.line, field_label(cols_[0]), what);
       std::string text = fmt::format("{}:{}: {}", input, rec.line, what);

@@ -328,7 +328,7 @@ const std::vector<std::string>& representation_spellings() {
   return all;
 }
 
-std::string describe(const DecodeResult& r, const Representation& rep) {
+std::string describe(const DecodeResult& r, const Representation& rep, bool corrected) {
   const auto num = [](double x) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.7g", x);
@@ -338,12 +338,14 @@ std::string describe(const DecodeResult& r, const Representation& rep) {
     case Check::ok:
       return "ok";
     case Check::quat_normalized:
-      return cat({"quaternion norm ", num(r.detail), " is not 1 (normalized)"});
+      return cat(
+          {"quaternion norm ", num(r.detail), corrected ? " is not 1 (normalized)" : " is not 1"});
     case Check::matrix_projected:
       return cat({"matrix is not orthonormal (max |R^T R - I| = ", num(r.detail),
-                  "); projected to the nearest rotation"});
+                  corrected ? "); projected to the nearest rotation" : ")"});
     case Check::axis_normalized:
-      return cat({"axis length ", num(r.detail), " is not 1 (normalized)"});
+      return cat(
+          {"axis length ", num(r.detail), corrected ? " is not 1 (normalized)" : " is not 1"});
     case Check::wrong_count:
       return cat({"expected ", std::to_string(number_count(rep)), " numbers for ", to_string(rep),
                   ", got ", num(r.detail)});

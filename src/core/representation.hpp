@@ -91,8 +91,10 @@ struct DecodeResult {
   double detail = 0.0;
 };
 
-/// One-line description, e.g. "quaternion norm 2 is not 1 (normalized)".
-std::string describe(const DecodeResult& r, const Representation& rep);
+/// One-line description, e.g. "quaternion norm 2 is not 1 (normalized)". With `corrected` false
+/// a warning is described without the correction decode made ("quaternion norm 2 is not 1"): for
+/// a caller that rejects the row instead.
+std::string describe(const DecodeResult& r, const Representation& rep, bool corrected = true);
 
 /// Tolerances of input validation.
 struct Tolerance {

@@ -211,6 +211,29 @@ TEST_CASE("the inverse is the conjugate: q^-1 q = 1 (not q*/|q|)", "[representat
   CHECK(angle_between(inv.rotation * p.rotation, Quat::Identity()) < 1e-15);
 }
 
+TEST_CASE("describe: a warning with or without the correction decode made", "[representation]") {
+  Pose p;
+  const double q[4] = {2, 0, 0, 0};
+  const DecodeResult dq = decode(rep("quat"), q, p);
+  CHECK(describe(dq, rep("quat")) == "quaternion norm 2 is not 1 (normalized)");
+  CHECK(describe(dq, rep("quat"), false) == "quaternion norm 2 is not 1");
+  const double m[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1.01};
+  const DecodeResult dm = decode(rep("matrix"), m, p);
+  REQUIRE(dm.check == Check::matrix_projected);
+  CHECK(describe(dm, rep("matrix")) ==
+        "matrix is not orthonormal (max |R^T R - I| = 0.0201); projected to the nearest rotation");
+  CHECK(describe(dm, rep("matrix"), false) ==
+        "matrix is not orthonormal (max |R^T R - I| = 0.0201)");
+  const double a[4] = {0, 0, 2, 0.5};
+  const DecodeResult da = decode(rep("axis-angle"), a, p);
+  REQUIRE(da.check == Check::axis_normalized);
+  CHECK(describe(da, rep("axis-angle"), false) == "axis length 2 is not 1");
+  // An error reads the same either way: nothing was corrected.
+  const double z[4] = {0, 0, 0, 0};
+  const DecodeResult dz = decode(rep("quat"), z, p);
+  CHECK(describe(dz, rep("quat"), false) == describe(dz, rep("quat")));
+}
+
 TEST_CASE("input validation", "[representation]") {
   Pose p;
   const double zero[4] = {0, 0, 0, 0};
