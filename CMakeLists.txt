@@ -24,7 +24,10 @@ if(ROTKIT_WERROR)
   add_compile_options(-Werror)
 endif()
 if(ROTKIT_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  # -O1 -g1 after the build type's flags: half the compile time of -O2 -g (Eigen and Catch2), line
+  # numbers in the reports. With the Debug build type, asserts (Eigen's index checks) stay on.
+  add_compile_options(-O1 -g1 -fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
