@@ -85,9 +85,9 @@ int run(const ApplyOptions& o, const std::vector<std::string>& values, Context& 
     const Vec3 v(row.extra[0], row.extra[1], row.extra[2]);
     Vec3 out;
     if (o.frame)
-      out = p.rotation.conjugate() * (o.direction ? v : Vec3(v - p.translation));
+      out = rotate(p.rotation.conjugate(), o.direction ? v : Vec3(v - p.translation));
     else
-      out = p.rotation * v + (o.direction ? Vec3::Zero() : p.translation);
+      out = rotate(p.rotation, v) + (o.direction ? Vec3::Zero() : p.translation);
     for (int i = 0; i < 3; ++i)
       row.extra[i] = out[i];
     return true;

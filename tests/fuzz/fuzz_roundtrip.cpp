@@ -5,6 +5,7 @@
 // Input: byte 0 picks the source representation, byte 1 how the numbers are made (raw doubles,
 // small fixed-point values, or special values such as 0, ±1, ±pi, ±pi/2 with tiny offsets), then
 // the bytes of the numbers.
+#include <cfloat>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -94,6 +95,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
                  to_name.c_str(), i, out[i]);
     Pose back;
     const DecodeResult b = decode(to, std::span<const double>(out, e.count), back);
+    // Decoding a :passive value inverts it again: -R' (-R^T t) with R' read back from the
+    // numbers. That is t again up to rounding, so it overflows only for a component of t within
+    // rounding of the largest double.
+    const bool at_the_edge = b.check == Check::inverse_overflow &&
+                             pose.translation.cwiseAbs().maxCoeff() > 0.999999 * DBL_MAX;
+    if (at_the_edge) continue;
     FUZZ_CHECK(!is_error(b.check), "'%s' -> '%s' does not decode: %s", name.c_str(),
                to_name.c_str(), describe(b, to).c_str());
     const double err = angle_between(q0, back.rotation);
