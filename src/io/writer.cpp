@@ -51,8 +51,8 @@ struct OutputSink::Async {
   bool stop = false;
   fmt::memory_buffer text;
   std::vector<Deferred> numbers;
-  fmt::memory_buffer out;    ///< the text with the numbers formatted in (thread only)
-  std::exception_ptr error;  ///< the thread's write error, kept: every later call rethrows it
+  fmt::memory_buffer out;    ///< write_block's scratch (the caller's until the thread starts)
+  std::exception_ptr error;  ///< a write error, kept: every later call rethrows it
 };
 
 OutputSink::OutputSink(int fd, bool line_buffered) : fd_(fd), line_buffered_(line_buffered) {}
@@ -83,16 +83,21 @@ void OutputSink::set_async(bool on) {
   async_ = std::make_unique<Async>();  // the thread starts with the first full block
 }
 
-void OutputSink::format_block(const fmt::memory_buffer& text, const std::vector<Deferred>& numbers,
-                              fmt::memory_buffer& out) {
-  out.clear();
+void OutputSink::write_block(const fmt::memory_buffer& text, const std::vector<Deferred>& numbers,
+                             fmt::memory_buffer& scratch) {
+  if (numbers.empty()) {  // text only (a block-parallel run formats in its workers)
+    write_all(text.data(), text.size());
+    return;
+  }
+  scratch.clear();
   size_t pos = 0;
   for (const Deferred& d : numbers) {
-    out.append(text.data() + pos, text.data() + d.offset);
-    append_number(out, d.x, d.precision);
+    scratch.append(text.data() + pos, text.data() + d.offset);
+    append_number(scratch, d.x, d.precision);
     pos = d.offset;
   }
-  out.append(text.data() + pos, text.data() + text.size());
+  scratch.append(text.data() + pos, text.data() + text.size());
+  write_all(scratch.data(), scratch.size());
 }
 
 void OutputSink::start_thread() {
@@ -106,14 +111,7 @@ void OutputSink::start_thread() {
       lock.unlock();
       std::exception_ptr error;
       try {
-        if (!failed) {
-          if (a.numbers.empty()) {  // text only (a block-parallel run formats in its workers)
-            write_all(a.text.data(), a.text.size());
-          } else {
-            format_block(a.text, a.numbers, a.out);
-            write_all(a.out.data(), a.out.size());
-          }
-        }
+        if (!failed) write_block(a.text, a.numbers, a.out);
       } catch (...) {
         error = std::current_exception();
       }
@@ -131,9 +129,8 @@ void OutputSink::hand_over(bool wait) {
     // thread would cost more to start than the block to format.
     Async& a = *async_;
     if (!a.error) {
-      format_block(buf_, numbers_, a.out);
       try {
-        write_all(a.out.data(), a.out.size());
+        write_block(buf_, numbers_, a.out);
       } catch (...) {
         a.error = std::current_exception();  // kept, as the thread keeps its errors
       }

@@ -64,8 +64,9 @@ class OutputSink {
   void hand_over(bool wait);
   void write_all(const char* p, size_t n);
   void start_thread();
-  static void format_block(const fmt::memory_buffer& text, const std::vector<Deferred>& numbers,
-                           fmt::memory_buffer& out);
+  /// Writes `text` with `numbers` formatted in at their offsets (in `scratch`, when any).
+  void write_block(const fmt::memory_buffer& text, const std::vector<Deferred>& numbers,
+                   fmt::memory_buffer& scratch);
 
   int fd_ = -1;
   std::string* target_ = nullptr;
