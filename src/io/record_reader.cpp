@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdint>
 #include <cstring>
 
 #include <fmt/format.h>
@@ -31,10 +32,23 @@ bool is_blank(std::string_view s) {
   return trim(s).empty();
 }
 
-// Fast check for the common all-ASCII line; falls back to full UTF-8 validation.
+// Fast check for the common all-ASCII line, eight bytes at a time; a line with a NUL byte or a
+// byte >= 0x80 gets the full UTF-8 validation. Per 8-byte word x: a byte >= 0x80 sets its high
+// bit in x; a zero byte (the lowest one, which no borrow reaches) sets it in x - 0x01..01, and a
+// borrow only starts at a zero byte: no false negative, and a false positive only costs the
+// full check.
 bool line_is_text(std::string_view s) {
-  for (char ch : s) {
-    const unsigned char c = static_cast<unsigned char>(ch);
+  constexpr uint64_t kOnes = 0x0101010101010101, kHighs = 0x8080808080808080;
+  const char* p = s.data();
+  const size_t n = s.size();
+  size_t i = 0;
+  for (; i + 8 <= n; i += 8) {
+    uint64_t x;
+    std::memcpy(&x, p + i, 8);
+    if (((x - kOnes) | x) & kHighs) return is_text(s);
+  }
+  for (; i < n; ++i) {
+    const unsigned char c = static_cast<unsigned char>(p[i]);
     if (c == 0 || c >= 0x80) return is_text(s);
   }
   return true;

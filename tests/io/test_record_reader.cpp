@@ -396,6 +396,31 @@ TEST_CASE("binary data is an error, never a header", "[record_reader]") {
   }
 }
 
+TEST_CASE("a NUL or non-UTF-8 byte is found wherever it is in a long line", "[record_reader]") {
+  // The ASCII check reads eight bytes at a time: every position of a word and of the tail.
+  const std::string line = "0.5,0.25,0.125,0.0625,0.03125,0.015625,0.0078125";  // 48 bytes
+  for (size_t pos = 0; pos < line.size(); ++pos) {
+    for (const char bad : {'\0', '\x80', '\xff', '\x01'}) {
+      const std::string first = "1,2,3,4,5,6,7\n";
+      std::string text = first + line + "\n";
+      text[first.size() + pos] = bad;
+      INFO("byte " << int(static_cast<unsigned char>(bad)) << " at " << pos);
+      if (bad == '\x01') {  // a control byte is text: the line is then a bad number, not binary
+        CHECK(read_text(text).recs.size() == 2);
+        continue;
+      }
+      const ParseError e = error_of(text);
+      CHECK(e.line() == 2);
+      CHECK(std::string(e.what()) == "binary data (a NUL byte or invalid UTF-8) in the input");
+    }
+    // Well-formed UTF-8 there (in a comment line) is text.
+    std::string comment = "#" + line;
+    comment.replace(1 + pos, 1, "\xc3\xa9");
+    const Read r = read_text("1,2\n" + comment + "\n3,4\n");
+    CHECK(r.count(Kind::data) == 2);
+  }
+}
+
 TEST_CASE("a header run without data is bounded", "[record_reader]") {
   std::string text;
   for (int i = 0; i < 10005; ++i)
