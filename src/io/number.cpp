@@ -2,7 +2,10 @@
 
 #include <fmt/compile.h>
 #include <charconv>
+#include <cmath>
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <iterator>
 #include <string>
 
@@ -57,10 +60,125 @@ bool is_json_number(std::string_view s) {
   return i == s.size();
 }
 
+namespace {
+
+constexpr char kDigitPairs[] =
+    "0001020304050607080910111213141516171819202122232425262728293031323334353637383940414243444546"
+    "4748495051525354555657585960616263646566676869707172737475767778798081828384858687888990919293"
+    "949596979899";
+
+/// Writes v < 10^8 as exactly 8 digits (leading zeros kept) at p: four independent pairs.
+void write8(char* p, uint32_t v) {
+  const uint32_t hi = v / 10000, lo = v % 10000;
+  std::memcpy(p, kDigitPairs + 2 * (hi / 100), 2);
+  std::memcpy(p + 2, kDigitPairs + 2 * (hi % 100), 2);
+  std::memcpy(p + 4, kDigitPairs + 2 * (lo / 100), 2);
+  std::memcpy(p + 6, kDigitPairs + 2 * (lo % 100), 2);
+}
+
+/// Writes the decimal digits of v < 10^8 ending at `end`; returns where they start.
+char* digits_before(char* end, uint32_t v) {
+  while (v >= 100) {
+    end -= 2;
+    std::memcpy(end, kDigitPairs + 2 * (v % 100), 2);
+    v /= 100;
+  }
+  if (v >= 10) {
+    end -= 2;
+    std::memcpy(end, kDigitPairs + 2 * v, 2);
+  } else {
+    *--end = static_cast<char>('0' + v);
+  }
+  return end;
+}
+
+/// Writes the decimal digits of n < 10^17 (a Dragonbox significand of a double) ending at
+/// `end`, 16 bytes after a buffer start at least; returns where they start. Cut in 8-digit
+/// chunks: a short dependency chain, not one division per digit pair.
+char* significand_before(char* end, uint64_t n) {
+  constexpr uint64_t e8 = 100000000;
+  if (n < e8) return digits_before(end, static_cast<uint32_t>(n));
+  write8(end - 8, static_cast<uint32_t>(n % e8));
+  n /= e8;
+  if (n < e8) return digits_before(end - 8, static_cast<uint32_t>(n));
+  write8(end - 16, static_cast<uint32_t>(n % e8));
+  return digits_before(end - 16, static_cast<uint32_t>(n / e8));
+}
+
+}  // namespace
+
+char* write_shortest(char* p, double x) {
+  if (x == 0.0) {  // +0 and -0 (fmt prints "-0")
+    if (std::signbit(x)) *p++ = '-';
+    *p++ = '0';
+    return p;
+  }
+  if (std::signbit(x)) {
+    *p++ = '-';
+    x = -x;
+  }
+  // The shortest decimal significand and exponent that read back to x (Dragonbox, as fmt).
+  const auto dec = fmt::detail::dragonbox::to_decimal(x);
+  char buf[24];
+  char* const end = buf + sizeof buf;
+  const char* digits = significand_before(end, dec.significand);
+  const int n = static_cast<int>(end - digits);
+  const int e = dec.exponent;  // x = digits * 10^e
+  const int sci_exp = e + n - 1;
+  if (sci_exp < -4 || sci_exp >= 16) {  // d.ddde+XX, as fmt for exponents outside [-4, 16)
+    *p++ = digits[0];
+    if (n > 1) {
+      *p++ = '.';
+      std::memcpy(p, digits + 1, n - 1);
+      p += n - 1;
+    }
+    *p++ = 'e';
+    int ae = sci_exp;
+    if (ae < 0) {
+      *p++ = '-';
+      ae = -ae;
+    } else {
+      *p++ = '+';
+    }
+    if (ae >= 100) {
+      *p++ = static_cast<char>('0' + ae / 100);
+      ae %= 100;
+    }
+    std::memcpy(p, kDigitPairs + 2 * ae, 2);
+    return p + 2;
+  }
+  if (e >= 0) {  // 1234e2 -> 123400
+    std::memcpy(p, digits, n);
+    p += n;
+    std::memset(p, '0', e);
+    return p + e;
+  }
+  const int int_digits = n + e;
+  if (int_digits > 0) {  // 1234e-2 -> 12.34
+    std::memcpy(p, digits, int_digits);
+    p += int_digits;
+    *p++ = '.';
+    std::memcpy(p, digits + int_digits, -e);
+    return p - e;
+  }
+  *p++ = '0';  // 1234e-6 -> 0.001234
+  *p++ = '.';
+  std::memset(p, '0', -int_digits);
+  p -= int_digits;
+  std::memcpy(p, digits, n);
+  return p + n;
+}
+
 void append_number(fmt::memory_buffer& out, double x, int precision) {
   x += 0.0;  // -0 -> +0
   if (precision < 0) {
-    fmt::format_to(fmt::appender(out), FMT_COMPILE("{}"), x);
+    if (!std::isfinite(x)) {
+      fmt::format_to(fmt::appender(out), FMT_COMPILE("{}"), x);
+      return;
+    }
+    const size_t start = out.size();
+    out.resize(start + kShortestMax);
+    out.resize(write_shortest(out.data() + start, x) - out.data());
     return;
   }
   const size_t start = out.size();

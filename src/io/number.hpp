@@ -1,6 +1,7 @@
 #pragma once
 /// Number parsing and printing for the stream formats: std::from_chars in, fmt's shortest
 /// round-trip (or fixed precision) out. No locale, no iostream.
+#include <cstddef>
 #include <string_view>
 
 #include <fmt/format.h>
@@ -15,6 +16,16 @@ bool parse_double(std::string_view text, double& out);
 
 /// True when text is a number in JSON's grammar: -?(0|[1-9][0-9]*)(.[0-9]+)?([eE][+-]?[0-9]+)?
 bool is_json_number(std::string_view text);
+
+/// Longest text write_shortest writes: "-1.2345678901234567e-308" is 24 characters.
+inline constexpr size_t kShortestMax = 24;
+
+/// Writes finite x at p as the shortest text that reads back to x, character for character as
+/// fmt's "{}" writes it (fixed notation for decimal exponents in [-4, 16), else d.ddde+XX; as
+/// Python's repr but for integral values: 1, not 1.0): Dragonbox's digits (fmt's) laid out
+/// without fmt's general formatting machinery, which took a sixth of a conversion's time.
+/// Writes at most kShortestMax characters; returns the end. Precondition: x finite.
+char* write_shortest(char* p, double x);
 
 /// Appends x to out: shortest round-trip text when precision < 0, else fixed with `precision`
 /// decimals. -0 prints as 0.

@@ -116,6 +116,79 @@ TEST_CASE("append_number prints the shortest round-trip text", "[number]") {
   CHECK(print(std::numeric_limits<double>::denorm_min()) == "5e-324");
 }
 
+TEST_CASE("write_shortest writes what fmt's {} writes", "[number]") {
+  // The layout is rotkit's own (Dragonbox's digits are fmt's): every branch against fmt itself.
+  const auto same = [](double x) {
+    char buf[rotkit::io::kShortestMax];
+    const std::string ours(buf, rotkit::io::write_shortest(buf, x));
+    const std::string fmts = fmt::format("{}", x);
+    INFO(fmts);
+    REQUIRE(ours == fmts);
+  };
+  const double specials[] = {0.0,
+                             -0.0,
+                             1.0,
+                             -1.0,
+                             0.5,
+                             10.0,
+                             100.0,
+                             123456.0,
+                             1e15,
+                             9999999999999998.0,
+                             1e16,
+                             1.5e16,
+                             1e17,
+                             1e21,
+                             1e22,
+                             1e23,
+                             1e99,
+                             1e100,
+                             1.5e100,
+                             1e-4,
+                             0.00012345678901234567,
+                             9.999999999999999e-5,
+                             1e-5,
+                             1e-9,
+                             1e-99,
+                             1e-100,
+                             2.2250738585072014e-308,
+                             std::numeric_limits<double>::denorm_min(),
+                             -std::numeric_limits<double>::denorm_min(),
+                             std::numeric_limits<double>::max(),
+                             -std::numeric_limits<double>::max(),
+                             std::numeric_limits<double>::min(),
+                             std::numeric_limits<double>::epsilon(),
+                             0.1,
+                             0.7071067811865476,
+                             -0.7071067811865475,
+                             3.141592653589793,
+                             1.7e9,
+                             1700000000000000000.0};
+  for (const double x : specials)
+    same(x);
+  for (int k = -324; k <= 308; ++k) {  // powers of ten and their neighbours
+    const double x = std::pow(10.0, k);
+    same(x);
+    same(std::nextafter(x, 0.0));
+    same(std::nextafter(x, HUGE_VAL));
+    if (std::isfinite(3.0 * x)) same(-3.0 * x);
+  }
+  std::mt19937_64 rng(7);
+  std::uniform_int_distribution<uint64_t> bits;
+  for (int i = 0; i < 300000; ++i) {  // any finite double
+    const uint64_t u = bits(rng);
+    double x;
+    std::memcpy(&x, &u, sizeof x);
+    if (std::isfinite(x)) same(x);
+  }
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::uniform_int_distribution<int> digits(1, 17), exp10(-8, 18);
+  for (int i = 0; i < 300000; ++i) {  // values of rotations, and short decimals as in real logs
+    same(unit(rng));
+    same(std::round(unit(rng) * std::pow(10.0, digits(rng))) * std::pow(10.0, exp10(rng) - 9));
+  }
+}
+
 TEST_CASE("append_number prints -0 as 0", "[number]") {
   CHECK(print(-0.0) == "0");
   CHECK(print(-0.0, 3) == "0.000");
