@@ -182,10 +182,12 @@ class Engine {
       throw io::ParseError(input, rec.line, "",
                            fmt::format("expected {} fields as in line {}, got {}", field_count_,
                                        first_line_, rec.fields.size()));
-    std::array<double, 16> in{};
+    // Not zero-filled (a rep stos per row): only the first cols_.size() / extra_cols_.size()
+    // numbers are read, and they are set here.
+    std::array<double, 16> in;
     for (size_t k = 0; k < cols_.size(); ++k)
       in[k] = number(rec, cols_[k]);
-    std::array<double, 16> extra{};
+    std::array<double, 16> extra;
     for (size_t k = 0; k < extra_cols_.size(); ++k)
       extra[k] = number(rec, extra_cols_[k]);
     Pose pose;
