@@ -20,6 +20,11 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 
 add_compile_options(-Wall -Wextra)
+# Every result rounds as the source is written, on every CPU: GCC's default for C++ is
+# -ffp-contract=fast, which fuses a * b + c into one fma wherever the target has one (arm64,
+# ppc64el, s390x; x86-64 with -march=native), and changes the last bit of results between
+# machines. On the x86-64 baseline there is no fma to fuse into: the code is the same.
+add_compile_options(-ffp-contract=off)
 if(ROTKIT_WERROR)
   add_compile_options(-Werror)
 endif()

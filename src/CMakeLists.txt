@@ -4,8 +4,6 @@
 
 file(GLOB ROTKIT_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
 add_library(rotkit_core STATIC ${ROTKIT_CORE_SOURCES})
-# random.cpp must round the same on every CPU: no fused multiply-add.
-set_source_files_properties(core/random.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 target_link_libraries(rotkit_core PUBLIC Eigen3::Eigen)
 target_include_directories(rotkit_core INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 

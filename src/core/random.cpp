@@ -2,8 +2,9 @@
 
 #include <cmath>
 
-// Compiled with -ffp-contract=off (src/CMakeLists.txt): a fused multiply-add would round
-// differently and change which points are rejected, so the stream would depend on the CPU.
+// Compiled with -ffp-contract=off (as all of rotkit, CMakeLists.txt): a fused multiply-add
+// would round differently and change which points are rejected: the stream would depend on
+// the CPU.
 
 namespace rotkit {
 
