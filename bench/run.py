@@ -168,6 +168,42 @@ def run_once(argv, stdin_path, stdout_path, measure_rss=True):
     return elapsed, usage.ru_maxrss / 1024.0  # MiB
 
 
+def run_pair(argv, stdin_paths, stdout_path):
+    """Runs argv twice at once, one process per input in stdin_paths; returns the wall seconds
+    until both have finished: the rows/s that two cores give two independent processes."""
+    fins = [open(p, "rb") for p in stdin_paths]
+    fouts = [open(f"{stdout_path}.{k}", "wb") for k in range(len(stdin_paths))]
+    try:
+        start = time.perf_counter()
+        procs = [subprocess.Popen(argv, stdin=fi, stdout=fo, stderr=subprocess.DEVNULL)
+                 for fi, fo in zip(fins, fouts)]
+        codes = [pr.wait() for pr in procs]
+        elapsed = time.perf_counter() - start
+    finally:
+        for f in fins + fouts:
+            f.close()
+    if any(codes):
+        raise RuntimeError(f"{' '.join(argv)} failed ({codes})")
+    return elapsed
+
+
+def split_halves(path):
+    """Writes the header and the first half of the rows, and the header and the second half, to
+    two files beside path; returns their paths."""
+    with open(path) as f:
+        header = f.readline()
+        rows = f.readlines()
+    half = len(rows) // 2
+    out = []
+    for k, part in enumerate((rows[:half], rows[half:])):
+        q = f"{path}.half{k}"
+        with open(q, "w") as f:
+            f.write(header)
+            f.writelines(part)
+        out.append(q)
+    return out
+
+
 def has_subcommand(rotkit, name):
     return subprocess.run([rotkit, "help", name], stdout=subprocess.DEVNULL,
                           stderr=subprocess.DEVNULL).returncode == 0
@@ -218,7 +254,7 @@ def main():
             keep = args.jobs.split(",")
             jobs = [j for j in jobs if any(k in j[0] for k in keep)]
         rows_out = []
-        speedup = None
+        speedup = pair_speedup = None
         for label, inp, argv, (n_in, n_out), py, sub in jobs:
             if not has_subcommand(rotkit, sub):
                 print(f"skip {label}: no subcommand {sub}", file=sys.stderr)
@@ -231,12 +267,18 @@ def main():
             multi = "threads)" in label
             if multi:
                 contenders["rotkit1"] = [rotkit] + argv + ["--threads", "1"]
+                # What the machine gives: two independent --threads 1 processes, one on each
+                # half of the input, on the two cores (a VM's cores may share a physical one).
+                contenders["pair"] = None
+                halves = split_halves(path)
             times = {k: [] for k in contenders}
             rss = {k: 0.0 for k in contenders}
             try:
                 for _ in range(args.repeat):
                     for name, cmd in contenders.items():
-                        if name == "python":
+                        if name == "pair":
+                            times[name].append(run_pair(contenders["rotkit1"], halves, out))
+                        elif name == "python":
                             ext = py[0]
                             dst = out + "." + ext
                             start = time.perf_counter()
@@ -255,6 +297,7 @@ def main():
             med = {k: statistics.median(v) for k, v in times.items()}
             if multi:
                 speedup = med["rotkit1"] / med["rotkit"]
+                pair_speedup = med["rotkit1"] / med["pair"]
             rows_out.append((label, args.rows / med["rotkit"], size_mb / med["rotkit"],
                              med["floor"] / med["rotkit"],
                              (med["python"] / med["rotkit"]) if "python" in med else None,
@@ -296,7 +339,8 @@ def main():
                   "rows/s for the same conversion.")
         if speedup is not None:
             print(f"\n{os.cpu_count()} threads: {speedup:.2f}× the rows/s of --threads 1 (same job, "
-                  "alternated runs).")
+                  f"alternated runs); two independent --threads 1 processes, one on each half of "
+                  f"the input at once: {pair_speedup:.2f}×.")
         if stream_rss is not None:
             print(f"\n{args.stream_rows} rows through `rotkit random | rotkit convert`: peak RSS "
                   f"{stream_rss:.1f} MiB.")
