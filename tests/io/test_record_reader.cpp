@@ -398,7 +398,8 @@ TEST_CASE("binary data is an error, never a header", "[record_reader]") {
 
 TEST_CASE("a NUL or non-UTF-8 byte is found wherever it is in a long line", "[record_reader]") {
   // The ASCII check reads eight bytes at a time: every position of a word and of the tail.
-  const std::string line = "0.5,0.25,0.125,0.0625,0.03125,0.015625,0.0078125";  // 48 bytes
+  const std::string line = "0.5,0.25,0.125,0.0625,0.03125,0.015625,0.0078125,1.5";  // 6 * 8 + 4
+  REQUIRE(line.size() == 52);
   for (size_t pos = 0; pos < line.size(); ++pos) {
     for (const char bad : {'\0', '\x80', '\xff', '\x01'}) {
       const std::string first = "1,2,3,4,5,6,7\n";
