@@ -2,12 +2,21 @@
 // the same number parser and prints the same count of numbers with the same writer as rotkit,
 // with no rotation logic. rotkit's throughput is reported as a ratio to this program's.
 //
-//   rotkit_floor IN OUT < input > output
+//   rotkit_floor [--math euler] IN OUT < input > output
 // parses the last IN fields of every data row as numbers and writes the leading fields through,
 // then OUT numbers (the parsed ones, cycled); headers and comments pass through.
-#include <charconv>
+//
+// --math euler (IN 4, OUT 3): the floor of a quaternion -> Euler angle conversion. Per row it
+// makes the libm calls such a conversion cannot avoid and writes their results: the norm of the
+// quaternion (one sqrt) and four divisions by it, two hypotenuses carried to twice the precision
+// (three fma and one sqrt each, as a correctly rounded hypot needs), one sqrt of their squares
+// and three atan2 — the work scipy's as_euler does too. No rotkit code: the floor of the math,
+// not a copy of it.
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <memory>
 #include <string_view>
 
 #include "io/errors.hpp"
@@ -15,13 +24,51 @@
 #include "io/record_reader.hpp"
 #include "io/writer.hpp"
 
+namespace {
+
+// sqrt(x^2 + y^2) with the squares' rounding errors (fma) folded into one Newton step.
+double hypot_dd(double x, double y) {
+  const double x2 = x * x, y2 = y * y, s = x2 + y2;
+  const double r = std::sqrt(s);
+  return r + (std::fma(-r, r, s) + std::fma(x, x, -x2) + std::fma(y, y, -y2)) / (2.0 * r);
+}
+
+// The libm work of one quaternion -> three angles; values[0..3] in, values[0..2] out.
+void euler_math(double* values) {
+  const double n = std::sqrt(values[0] * values[0] + values[1] * values[1] + values[2] * values[2] +
+                             values[3] * values[3]);
+  const double w = values[0] / n, x = values[1] / n, y = values[2] / n, z = values[3] / n;
+  const double a = w - y, b = x + z, c = y + w, d = z - x;
+  const double ab = hypot_dd(a, b), cd = hypot_dd(c, d);
+  const double m = std::sqrt(ab * ab + cd * cd);
+  values[0] = std::atan2(b, a) + std::atan2(-d, c);
+  values[1] = 2.0 * std::atan2(cd, ab) - m;
+  values[2] = std::atan2(b, a) - std::atan2(-d, c);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  bool math_euler = false;
+  if (argc > 1 && std::strcmp(argv[1], "--math") == 0) {
+    if (argc < 3 || std::strcmp(argv[2], "euler") != 0) {
+      std::fputs("rotkit_floor: --math takes 'euler'\n", stderr);
+      return 2;
+    }
+    math_euler = true;
+    argc -= 2;
+    argv += 2;
+  }
   if (argc != 3) {
-    std::fputs("usage: rotkit_floor IN OUT < input > output\n", stderr);
+    std::fputs("usage: rotkit_floor [--math euler] IN OUT < input > output\n", stderr);
     return 2;
   }
   const size_t n_in = std::strtoul(argv[1], nullptr, 10);
   const size_t n_out = std::strtoul(argv[2], nullptr, 10);
+  if (n_in == 0 || n_in > 16 || (math_euler && (n_in != 4 || n_out != 3))) {
+    std::fputs("rotkit_floor: IN is 1 to 16 (4 with --math euler, and OUT 3)\n", stderr);
+    return 2;
+  }
   using namespace rotkit::io;
   try {
     RecordReader reader(open_input("-"), "<stdin>");
@@ -44,6 +91,7 @@ int main(int argc, char** argv) {
       if (nf < n_in) return 1;
       for (size_t k = 0; k < n_in; ++k)
         if (!parse_double(rec.fields[nf - n_in + k], values[k])) return 1;
+      if (math_euler) euler_math(values);
       writer->begin_row();
       for (size_t k = 0; k + n_in < nf; ++k)
         writer->raw_field(rec.fields[k], reader.is_json());

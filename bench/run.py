@@ -2,13 +2,23 @@
 """rotkit benchmark: rows/s of rotkit against a floor program and against pandas + scipy.
 
   python3 bench/run.py [--build build] [--rows 1000000] [--repeat 5] [--jobs convert,...]
-                       [--stream-rows 10000000] [--no-python]
+                       [--stream-rows 10000000] [--no-python] [--baseline OLD_ROTKIT]
 
 Generates its inputs (in a temporary folder), then for each job runs the contenders
 alternately --repeat times and reports the median wall time as rows/s and MB/s, the ratio to
-the floor (bench/floor.cpp: same reader, number parser and writer, no rotation logic), the
-ratio to the Python script a user would write (pandas + scipy, when importable) and the peak
-RSS. Prints a Markdown table. Use Debian's /usr/bin/python3 for the pandas/scipy contender.
+the floor (bench/floor.cpp: same reader, number parser and writer, no rotation logic; for the
+conversions that compute trigonometry also its --math floor, which makes the same libm calls per
+row), the ratio to the Python script a user would write (pandas + scipy, when importable) beside
+the floor's own ratio to it, the ratio to an older rotkit binary (--baseline: the before/after
+of a change, measured in the same run) and the peak RSS. Prints a Markdown table, then each
+performance target with its measured value. Use Debian's /usr/bin/python3 for the pandas/scipy
+contender.
+
+Targets (issue 13): rotkit --threads 1 at >= 90% of the math floor for quat->euler and >= 85%
+of the plain floor for the pure-I/O conversions; >= 15x pandas+scipy wherever the floor itself
+reaches 15x (elsewhere the two ratios are reported side by side); --threads 2 at >= 90% of what
+two independent --threads 1 processes on the two halves achieve at the same moment; peak RSS
+<= 16 MiB; start-up <= 1.5x the floor's bare start.
 """
 import argparse
 import math
@@ -204,6 +214,44 @@ def split_halves(path):
     return out
 
 
+def print_targets(rows_out, speedup, pair_speedup, stream_rss, start_ratio):
+    """Each target of the module docstring with its value in this run: ✓ met, ✗ not."""
+    lines = []
+
+    def check(what, value, ok):
+        lines.append(f"- {'✓' if ok else '✗'} {what}: {value}")
+
+    for r in rows_out:
+        if r["target"]:
+            kind, share = r["target"]
+            got = r["math"] if kind == "math" else r["floor"]
+            if got is not None:
+                check(f"{r['label']} ≥ {share:.0%} of the {kind} floor", f"{got:.0%}", got >= share)
+        if r["py"] is not None and r["floor_py"] is not None:
+            if r["floor_py"] >= 15:
+                check(f"{r['label']} ≥ 15× pandas+scipy (the floor reaches {r['floor_py']:.1f}×)",
+                      f"{r['py']:.1f}×", r["py"] >= 15)
+            else:
+                lines.append(f"- {r['label']}: {r['py']:.1f}× pandas+scipy; the floor itself "
+                             f"{r['floor_py']:.1f}× (under 15×: no target)")
+        if r["base"] is not None:
+            check(f"{r['label']} not slower than the baseline", f"{r['base']:.2f}×",
+                  r["base"] >= 0.95)
+    if rows_out:
+        worst = max(rows_out, key=lambda r: r["rss"])
+        check("peak RSS ≤ 16 MiB in every job", f"{worst['rss']:.1f} MiB ({worst['label']})",
+              worst["rss"] <= 16)
+    if speedup is not None and pair_speedup:
+        share = speedup / pair_speedup
+        check("--threads 2 ≥ 90% of two independent --threads 1 processes",
+              f"{share:.0%} ({speedup:.2f}× vs {pair_speedup:.2f}×)", share >= 0.90)
+    if stream_rss is not None:
+        check("streaming peak RSS ≤ 16 MiB", f"{stream_rss:.1f} MiB", stream_rss <= 16)
+    check("start-up ≤ 1.5× the floor's", f"{start_ratio:.2f}×", start_ratio <= 1.5)
+    print("\nTargets (\"not slower than the baseline\" allows 5% for the machine's noise):\n")
+    print("\n".join(lines))
+
+
 def has_subcommand(rotkit, name):
     return subprocess.run([rotkit, "help", name], stdout=subprocess.DEVNULL,
                           stderr=subprocess.DEVNULL).returncode == 0
@@ -216,6 +264,8 @@ def main():
     ap.add_argument("--repeat", type=int, default=5)
     ap.add_argument("--jobs", default="")
     ap.add_argument("--no-python", action="store_true")
+    ap.add_argument("--baseline", default="",
+                    help="an older rotkit binary, measured beside this one in every job")
     ap.add_argument("--stream-rows", type=int, default=10_000_000,
                     help="rows piped through rotkit for the constant-memory check (0: skip)")
     args = ap.parse_args()
@@ -235,33 +285,40 @@ def main():
         out = os.path.join(tmp, "out")
         # job: (label, input, rotkit argv, floor IN OUT, python job or None, required subcommand)
         one = ["--threads", "1"]
+        # (label, input, rotkit argv, floor IN OUT, python job or None, subcommand, target):
+        # target ("math"|"plain", share of that floor's rows/s) or None.
         jobs = [
-            ("convert quat→euler:ZYX (CSV)", "quat.csv", ["convert", "--to", "euler:ZYX"] + one, (4, 3), ("csv", "quat2euler"), "convert"),
-            ("convert quat→euler:ZYX (JSONL)", "quat.jsonl", ["convert", "--to", "euler:ZYX"] + one, (4, 3), ("jsonl", "quat2euler"), "convert"),
-            ("convert matrix→quat (CSV)", "matrix.csv", ["convert", "--from", "matrix"] + one, (9, 4), ("csv", "matrix2quat"), "convert"),
-            ("convert euler:ZYX:deg→matrix (CSV)", "euler.csv", ["convert", "--from", "euler:ZYX:deg", "--to", "matrix"] + one, (3, 9), ("csv", "euler2matrix"), "convert"),
-            ("convert quat→quat:xyzw (CSV)", "quat.csv", ["convert", "--to", "quat:xyzw"] + one, (4, 4), ("csv", "quat2xyzw"), "convert"),
-            ("compose --left (CSV)", "quat.csv", ["compose", "--left", "euler:ZYX:deg=10,20,30"] + one, (4, 4), ("csv", "compose_left"), "compose"),
-            ("slerp --keyframes at times", "times.txt", ["slerp", "--keyframes", p["keys.csv"], "--at", "-"], (1, 5), ("csv", "slerp", p["keys.csv"]), "slerp"),
-            ("integrate --method rk4 (CSV)", "gyro.csv", ["integrate", "--time-unit", "ns", "--method", "rk4"], (3, 4), None, "integrate"),
-            ("integrate --method rk4 (CSV, 1 thread)", "gyro.csv", ["integrate", "--time-unit", "ns", "--method", "rk4"] + one, (3, 4), None, "integrate"),
-            ("integrate --method exp (CSV)", "gyro.csv", ["integrate", "--time-unit", "ns", "--method", "exp"], (3, 4), ("csv", "integrate_exp"), "integrate"),
+            ("convert quat→euler:ZYX (CSV)", "quat.csv", ["convert", "--to", "euler:ZYX"] + one, (4, 3), ("csv", "quat2euler"), "convert", ("math", 0.90)),
+            ("convert quat→euler:ZYX (JSONL)", "quat.jsonl", ["convert", "--to", "euler:ZYX"] + one, (4, 3), ("jsonl", "quat2euler"), "convert", None),
+            ("convert matrix→quat (CSV)", "matrix.csv", ["convert", "--from", "matrix"] + one, (9, 4), ("csv", "matrix2quat"), "convert", ("plain", 0.85)),
+            ("convert euler:ZYX:deg→matrix (CSV)", "euler.csv", ["convert", "--from", "euler:ZYX:deg", "--to", "matrix"] + one, (3, 9), ("csv", "euler2matrix"), "convert", ("plain", 0.85)),
+            ("convert quat→quat:xyzw (CSV)", "quat.csv", ["convert", "--to", "quat:xyzw"] + one, (4, 4), ("csv", "quat2xyzw"), "convert", ("plain", 0.85)),
+            ("compose --left (CSV)", "quat.csv", ["compose", "--left", "euler:ZYX:deg=10,20,30"] + one, (4, 4), ("csv", "compose_left"), "compose", None),
+            ("slerp --keyframes at times", "times.txt", ["slerp", "--keyframes", p["keys.csv"], "--at", "-"], (1, 5), ("csv", "slerp", p["keys.csv"]), "slerp", None),
+            ("integrate --method rk4 (CSV)", "gyro.csv", ["integrate", "--time-unit", "ns", "--method", "rk4"], (3, 4), None, "integrate", None),
+            ("integrate --method rk4 (CSV, 1 thread)", "gyro.csv", ["integrate", "--time-unit", "ns", "--method", "rk4"] + one, (3, 4), None, "integrate", None),
+            ("integrate --method exp (CSV)", "gyro.csv", ["integrate", "--time-unit", "ns", "--method", "exp"], (3, 4), ("csv", "integrate_exp"), "integrate", None),
             # Multi-core: the same conversion on every core; "vs floor" is here the speedup
             # over the single-threaded run of the first job.
-            (f"convert quat→euler:ZYX (CSV, {os.cpu_count()} threads)", "quat.csv", ["convert", "--to", "euler:ZYX"], (4, 3), None, "convert"),
+            (f"convert quat→euler:ZYX (CSV, {os.cpu_count()} threads)", "quat.csv", ["convert", "--to", "euler:ZYX"], (4, 3), None, "convert", None),
         ]
         if args.jobs:
             keep = args.jobs.split(",")
             jobs = [j for j in jobs if any(k in j[0] for k in keep)]
         rows_out = []
         speedup = pair_speedup = None
-        for label, inp, argv, (n_in, n_out), py, sub in jobs:
+        baseline = os.path.abspath(args.baseline) if args.baseline else None
+        for label, inp, argv, (n_in, n_out), py, sub, target in jobs:
             if not has_subcommand(rotkit, sub):
                 print(f"skip {label}: no subcommand {sub}", file=sys.stderr)
                 continue
             path = p[inp]
             size_mb = os.path.getsize(path) / 1e6
             contenders = {"rotkit": [rotkit] + argv, "floor": [floor, str(n_in), str(n_out)]}
+            if "euler:ZYX" in argv and argv[0] == "convert":
+                contenders["floor_math"] = [floor, "--math", "euler", str(n_in), str(n_out)]
+            if baseline and has_subcommand(baseline, sub):
+                contenders["baseline"] = [baseline] + argv
             if py and have_py:
                 contenders["python"] = None
             multi = "threads)" in label
@@ -298,10 +355,12 @@ def main():
             if multi:
                 speedup = med["rotkit1"] / med["rotkit"]
                 pair_speedup = med["rotkit1"] / med["pair"]
-            rows_out.append((label, args.rows / med["rotkit"], size_mb / med["rotkit"],
-                             med["floor"] / med["rotkit"],
-                             (med["python"] / med["rotkit"]) if "python" in med else None,
-                             rss["rotkit"]))
+            ratio = lambda k, den="rotkit": (med[k] / med[den]) if k in med else None
+            rows_out.append(dict(label=label, rps=args.rows / med["rotkit"],
+                                 mbs=size_mb / med["rotkit"], floor=ratio("floor"),
+                                 math=ratio("floor_math"), py=ratio("python"),
+                                 floor_py=ratio("python", "floor"), base=ratio("baseline"),
+                                 rss=rss["rotkit"], target=target))
             print(f"done {label}", file=sys.stderr)
         # Start-up: one conversion from command-line values vs the floor on empty input.
         empty = os.path.join(tmp, "empty")
@@ -327,16 +386,20 @@ def main():
                     stream_rss = int(f.read().split()[-1]) / 1024.0
         print(f"\nrotkit benchmark, {time.strftime('%Y-%m-%d')}, {os.cpu_count()} cores, "
               f"{args.rows} rows, median of {args.repeat} runs\n")
-        print("| job | rows/s | MB/s | vs floor | vs pandas+scipy | peak RSS |")
-        print("| --- | ---: | ---: | ---: | ---: | ---: |")
-        for label, rps, mbs, vf, vp, m in rows_out:
-            vps = f"{vp:.1f}×" if vp else "–"
-            print(f"| {label} | {rps / 1e6:.2f} M | {mbs:.0f} | {vf:.0%} | {vps} | {m:.1f} MiB |")
-        by_label = {r[0]: r for r in rows_out}
+        pct = lambda x: f"{x:.0%}" if x is not None else "–"
+        times_x = lambda x: f"{x:.1f}×" if x is not None else "–"
+        print("| job | rows/s | MB/s | vs floor | vs math floor | vs pandas+scipy | floor vs "
+              "pandas+scipy | vs baseline | peak RSS |")
+        print("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
+        for r in rows_out:
+            print(f"| {r['label']} | {r['rps'] / 1e6:.2f} M | {r['mbs']:.0f} | {pct(r['floor'])} | "
+                  f"{pct(r['math'])} | {times_x(r['py'])} | {times_x(r['floor_py'])} | "
+                  f"{times_x(r['base']) if r['base'] else '–'} | {r['rss']:.1f} MiB |")
+        by_label = {r["label"]: r for r in rows_out}
         csv_job, jsonl_job = "convert quat→euler:ZYX (CSV)", "convert quat→euler:ZYX (JSONL)"
         if csv_job in by_label and jsonl_job in by_label:
-            print(f"\nJSON Lines: {by_label[jsonl_job][1] / by_label[csv_job][1]:.0%} of the CSV "
-                  "rows/s for the same conversion.")
+            print(f"\nJSON Lines: {by_label[jsonl_job]['rps'] / by_label[csv_job]['rps']:.0%} of "
+                  "the CSV rows/s for the same conversion.")
         if speedup is not None:
             print(f"\n{os.cpu_count()} threads: {speedup:.2f}× the rows/s of --threads 1 (same job, "
                   f"alternated runs); two independent --threads 1 processes, one on each half of "
@@ -346,6 +409,7 @@ def main():
                   f"{stream_rss:.1f} MiB.")
         print(f"\nStart-up (one conversion from arguments): {s_rot:.2f} ms; floor on empty input: "
               f"{s_floor:.2f} ms; ratio {s_rot / s_floor:.2f}.")
+        print_targets(rows_out, speedup, pair_speedup, stream_rss, s_rot / s_floor)
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
 
