@@ -14,7 +14,7 @@ of a change, measured in the same run) and the peak RSS. Prints a Markdown table
 performance target with its measured value. Use Debian's /usr/bin/python3 for the pandas/scipy
 contender.
 
-Targets (issue 13): rotkit --threads 1 at >= 90% of the math floor for quat->euler and >= 85%
+Targets: rotkit --threads 1 at >= 90% of the math floor for quat->euler and >= 85%
 of the plain floor for the pure-I/O conversions; >= 15x pandas+scipy wherever the floor itself
 reaches 15x (elsewhere the two ratios are reported side by side); --threads 2 at >= 90% of what
 two independent --threads 1 processes on the two halves achieve at the same moment; peak RSS
