@@ -7,6 +7,7 @@
 #include "cli/commands.hpp"
 #include "cli/literal.hpp"
 #include "cli/stream.hpp"
+#include "core/pose.hpp"
 
 namespace rotkit::cli {
 
@@ -85,9 +86,9 @@ int run(const ApplyOptions& o, const std::vector<std::string>& values, Context& 
     const Vec3 v(row.extra[0], row.extra[1], row.extra[2]);
     Vec3 out;
     if (o.frame)
-      out = rotate(p.rotation.conjugate(), o.direction ? v : Vec3(v - p.translation));
+      out = o.direction ? inverse_transform_direction(p, v) : inverse_transform_point(p, v);
     else
-      out = rotate(p.rotation, v) + (o.direction ? Vec3::Zero() : p.translation);
+      out = o.direction ? transform_direction(p, v) : transform_point(p, v);
     for (int i = 0; i < 3; ++i)
       row.extra[i] = out[i];
     return true;

@@ -8,6 +8,7 @@
 #include "cli/commands.hpp"
 #include "cli/literal.hpp"
 #include "cli/stream.hpp"
+#include "core/pose.hpp"
 
 namespace rotkit::cli {
 
@@ -74,7 +75,7 @@ int run(const ComposeOptions& o, Context& ctx) {
     if (o.invert) pose = inverse(pose);
     if (o.relative) {
       const Pose current = pose;
-      pose = previous ? inverse(*previous) * current : Pose{};
+      pose = previous ? between(*previous, current) : Pose{};
       previous = current;
     }
     pose = left * pose * right;
