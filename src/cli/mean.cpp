@@ -64,12 +64,11 @@ int run(const MeanOptions& o, Context& ctx) {
       return false;
     }
     pose = *result;
-    const double ratio = mean.rotation_mean().eigenvalue_ratio().value_or(0.0);
-    if (ratio > 1.0 - 1e-9)
+    if (mean.rotation_mean().ambiguous())
       ctx.diag.note(fmt::format(
           "the mean is not unique (the two largest eigenvalues agree to {:.3g}): the rotations "
           "are spread too evenly for one average",
-          1.0 - ratio));
+          1.0 - *mean.rotation_mean().eigenvalue_ratio()));
     return true;
   };
   return run_row_stream(o.common, from, to, open_stream_input(o.common, ctx), ctx, spec, fn);

@@ -53,6 +53,11 @@ std::optional<double> QuaternionMean::eigenvalue_ratio() const {
   return std::max(0.0, lambda(2)) / lambda(3);
 }
 
+bool QuaternionMean::ambiguous() const {
+  const std::optional<double> ratio = eigenvalue_ratio();
+  return ratio && *ratio > 1.0 - kAmbiguousGap;
+}
+
 bool PoseMean::add(const Pose& pose, double weight) {
   if (!pose.translation.allFinite()) return false;
   if (!rotation_.add(pose.rotation, weight)) return false;

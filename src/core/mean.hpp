@@ -24,12 +24,23 @@ class QuaternionMean {
 
   /// canonical() mean; nullopt when nothing was added or the weights sum to zero. When the two
   /// largest eigenvalues are equal (e.g. two rotations pi apart with equal weights) the mean is
-  /// not unique and an arbitrary one of the minimizers is returned: see eigenvalue_ratio().
+  /// not unique and an arbitrary one of the minimizers is returned: see ambiguous().
   std::optional<Quat> result() const;
 
   /// lambda_2 / lambda_1 in [0, 1] for the two largest eigenvalues of M: 0 when all rotations
   /// are equal, near 1 when the mean is ill-defined (no unique minimizer). nullopt as result().
   std::optional<double> eigenvalue_ratio() const;
+
+  /// The relative gap 1 - eigenvalue_ratio() below which the mean counts as ambiguous.
+  static constexpr double kAmbiguousGap = 1e-9;
+
+  /// True when the mean is not unique to working precision: the two largest eigenvalues agree
+  /// to a relative kAmbiguousGap (eigenvalue_ratio() > 1 - 1e-9). At a zero gap every unit
+  /// vector in the span of their eigenvectors is a minimizer; below 1e-9 the eigenvector moves
+  /// by about (rounding of M, 1e-16) / gap, 1e-7 rad and more, and the shift of result()'s
+  /// inverse iteration (1e-9 above lambda_1) no longer separates lambda_1 from lambda_2.
+  /// False when result() is nullopt.
+  bool ambiguous() const;
 
   /// Number of accepted add() calls, zero weights included.
   std::size_t count() const { return count_; }
