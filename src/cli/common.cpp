@@ -121,7 +121,7 @@ Representation resolve_representation(const std::string& text, bool degrees,
   auto parsed = parse_representation(text);
   if (!parsed.rep) throw UsageError(fmt::format("{}: {}", option, parsed.error));
   Representation rep = *parsed.rep;
-  if (degrees && !rep.unit_explicit) rep.degrees = true;
+  if (degrees && !parsed.angle_unit_written) rep.degrees = true;
   return rep;
 }
 

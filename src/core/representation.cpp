@@ -207,7 +207,7 @@ RepresentationParse parse_representation(std::string_view text) {
     if (m == "deg" || m == "rad") {
       if (unit_set) return bad("repeats the angle unit"), result;
       rep.degrees = m == "deg";
-      rep.unit_explicit = unit_set = true;
+      unit_set = true;
     } else if (m == "passive" || m == "inv") {
       rep.passive = true;
     } else if ((m == "xyzw" || m == "wxyz") && has_quaternion(rep.kind)) {
@@ -227,6 +227,7 @@ RepresentationParse parse_representation(std::string_view text) {
   // JPL quaternions are conventionally written scalar last (Trawny & Roumeliotis 2005).
   if (rep.jpl && !order_set) rep.scalar_last = true;
   result.rep = rep;
+  result.angle_unit_written = unit_set;
   return result;
 }
 

@@ -31,12 +31,11 @@ enum class TransformRows { automatic, three, four };
 
 struct Representation {
   RepKind kind = RepKind::quat;
-  bool scalar_last = false;    ///< quat / pose: x y z w order
-  bool jpl = false;            ///< quat / pose: JPL quaternion = conjugate of the Hamilton one
-  bool column_major = false;   ///< matrix / transform
-  bool degrees = false;        ///< angles of euler, rotvec, axis-angle
-  bool unit_explicit = false;  ///< :deg or :rad was written (so --degrees does not override it)
-  bool passive = false;        ///< numbers describe the inverse (frame) transformation
+  bool scalar_last = false;   ///< quat / pose: x y z w order
+  bool jpl = false;           ///< quat / pose: JPL quaternion = conjugate of the Hamilton one
+  bool column_major = false;  ///< matrix / transform
+  bool degrees = false;       ///< angles of euler, rotvec, axis-angle
+  bool passive = false;       ///< numbers describe the inverse (frame) transformation
   TransformRows transform_rows = TransformRows::automatic;
   EulerSequence euler;
 
@@ -48,6 +47,9 @@ struct Representation {
 
 struct RepresentationParse {
   std::optional<Representation> rep;
+  /// True when the text names the angle unit (:deg or :rad); false when rep.degrees is only the
+  /// default (radians).
+  bool angle_unit_written = false;
   std::string error;  ///< when rep is empty: what is wrong, with a "did you mean" when one is close
 };
 
