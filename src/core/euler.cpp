@@ -12,11 +12,10 @@ namespace {
 
 /// sqrt(x^2 + y^2), as std::hypot and as accurate (the sum of squares is carried to twice the
 /// precision and the square root gets one Newton correction, so the result is the correctly
-/// rounded one but for about 2 in 10^4 arguments, 1 ulp off), at a fraction of glibc's cost (an
-/// eighth of the quat -> Euler conversion time went to std::hypot). While the sum of squares is
-/// a normal number far from overflow, as it is for the components of a unit quaternion;
-/// std::hypot otherwise.
-double hypot2(double x, double y) {
+/// rounded one but for about 2 in 10^4 arguments, 1 ulp off), with a few multiply-adds instead
+/// of glibc's general-purpose routine. While the sum of squares is a normal number far from
+/// overflow, as it is for the components of a unit quaternion; std::hypot otherwise.
+double compensated_hypot(double x, double y) {
   const double x2 = x * x, y2 = y * y;
   const double s = x2 + y2;
   if (!(s > 1e-290 && s < 1e290)) return std::hypot(x, y);
@@ -139,7 +138,7 @@ EulerAngles euler_from_quat(const EulerSequence& seq, const Quat& q_in) {
     c = v[j] + w;
     d = v[k] * sign - v[i];
   }
-  const double ab = hypot2(a, b), cd = hypot2(c, d);
+  const double ab = compensated_hypot(a, b), cd = compensated_hypot(c, d);
   // Only compared with ab and cd at a threshold of 2e-15: no need for the last bit here.
   const double n = std::sqrt(ab * ab + cd * cd);
   double theta1, theta3;

@@ -12,7 +12,7 @@ namespace rotkit {
 namespace {
 
 /// Eigen decomposition of M / W (the scale keeps the entries of order one for any weights).
-Eigen::SelfAdjointEigenSolver<Mat4> solve(const Mat4& m, double total_weight) {
+Eigen::SelfAdjointEigenSolver<Mat4> make_eigensolver(const Mat4& m, double total_weight) {
   return Eigen::SelfAdjointEigenSolver<Mat4>(m / total_weight);
 }
 
@@ -33,7 +33,7 @@ bool QuaternionMean::add(const Quat& q, double weight) {
 std::optional<Quat> QuaternionMean::result() const {
   if (count_ == 0 || !(total_weight_ > 0.0)) return std::nullopt;
   const Mat4 m = m_ / total_weight_;
-  const auto solver = solve(m_, total_weight_);
+  const auto solver = make_eigensolver(m_, total_weight_);
   // Eigenvalues are sorted in increasing order: the last column belongs to the largest.
   Eigen::Vector4d v = solver.eigenvectors().col(3);
   // One step of inverse iteration with the shift just above lambda_1 (relative 1e-9, far above
@@ -48,7 +48,7 @@ std::optional<Quat> QuaternionMean::result() const {
 
 std::optional<double> QuaternionMean::eigenvalue_ratio() const {
   if (count_ == 0 || !(total_weight_ > 0.0)) return std::nullopt;
-  const auto solver = solve(m_, total_weight_);
+  const auto solver = make_eigensolver(m_, total_weight_);
   const Eigen::Vector4d lambda = solver.eigenvalues();
   return std::max(0.0, lambda(2)) / lambda(3);
 }

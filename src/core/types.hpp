@@ -1,7 +1,8 @@
 #pragma once
 /// Basic types of the rotation core. Conventions used everywhere in src/core:
 /// - rotations are active: they rotate points, p' = R p;
-/// - quaternions are Hamilton (i j = k), stored as Eigen::Quaterniond (w, x, y, z);
+/// - quaternions are Hamilton (i j = k), stored as Eigen::Quaterniond: its constructor takes
+///   (w, x, y, z), its coeffs() are in the order (x, y, z, w);
 /// - products compose right to left: R = R2 * R1 applies R1 first.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
