@@ -1,8 +1,9 @@
 #include "cli/app.hpp"
 
 #include <csignal>
-#include <cstdio>
 #include <map>
+#include <sstream>
+#include <vector>
 
 #include <unistd.h>
 
@@ -31,9 +32,25 @@ const Command kCommands[] = {
     {"__commands", "List subcommands and options (for completions)", setup_commands_dump},
 };
 
-void print_error(std::string_view what) {
-  const std::string line = fmt::format("{}{}\n", message_prefix(true, stderr_in_colour()), what);
-  std::fwrite(line.data(), 1, line.size(), stderr);
+/// `rotkit help [TOPIC]`: the app's help, or the named subcommand's. Throws UsageError for an
+/// unknown topic.
+std::string help_text(const CLI::App& app, const std::map<const CLI::App*, Runner>& runners,
+                      const std::string& topic) {
+  if (topic.empty()) return app.help();
+  for (const auto& [sub, runner] : runners)
+    if (sub->get_name() == topic) return sub->help();
+  throw UsageError(fmt::format("help: unknown subcommand '{}'{}", topic,
+                               did_you_mean(topic, subcommand_names(app))));
+}
+
+/// Writes what is left in `out` after a data or input error; a write error now adds nothing to
+/// the message about the data.
+void flush_quietly(io::OutputSink& out) {
+  try {
+    out.flush();
+  } catch (const io::BrokenPipe&) {
+  } catch (const io::WriteError&) {
+  }
 }
 
 }  // namespace
@@ -42,8 +59,7 @@ std::span<const Command> commands() {
   return kCommands;
 }
 
-int main(int argc, char** argv) {
-  std::signal(SIGPIPE, SIG_IGN);  // a closed stdout shows up as EPIPE from write(2)
+int run(std::span<const std::string> args, Environment& env) {
   CLI::App app{
       "rotkit: 3D rotations from the command line: convert, compose, interpolate and "
       "integrate rotations in any representation.",
@@ -53,7 +69,7 @@ int main(int argc, char** argv) {
   // Only the subcommand named first has its options built (the others are listed by name and
   // summary): building every option of every subcommand was a third of a one-row run. Anything
   // else first (help, --version, an option, a typo) builds all of them, for help and errors.
-  const std::string_view first = argc > 1 ? argv[1] : "";
+  const std::string_view first = args.empty() ? "" : std::string_view(args.front());
   bool only_first = false;
   for (const Command& c : commands())
     only_first = only_first || (first == c.name && first != "__commands");
@@ -66,68 +82,66 @@ int main(int argc, char** argv) {
   CLI::App* help = app.add_subcommand("help", "Show help for a subcommand");
   help->add_option("command", help_topic, "Subcommand")->type_name("CMD");
   app.footer("Run 'rotkit help CMD' or 'rotkit CMD --help' for a subcommand's options.");
+
+  std::vector<const char*> argv{"rotkit"};
+  for (const std::string& a : args)
+    argv.push_back(a.c_str());
+  const int argc = static_cast<int>(argv.size());
+  Diagnostics diag(env.err, colour_messages(env.stderr_is_terminal));
   try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    const std::string explained = explain_usage_error(app, e, argc, argv);
-    print_error(explained.empty() ? e.what() : explained);
-    std::fputs("Run 'rotkit --help' for usage.\n", stderr);
-    return 2;
-  }
-  if (help->parsed() || app.get_subcommands().empty()) {
-    if (help_topic.empty()) {
-      std::fputs(app.help().c_str(), stdout);
-      return 0;
+    std::string text;  // help or the version, for stdout
+    try {
+      app.parse(argc, argv.data());
+    } catch (const CLI::Success& e) {  // --help, --help-all, --version
+      std::ostringstream printed;
+      app.exit(e, printed, printed);
+      text = printed.str();
     }
-    for (const auto& [sub, runner] : runners) {
-      if (sub->get_name() == help_topic) {
-        std::fputs(sub->help().c_str(), stdout);
-        return 0;
-      }
+    int status = 0;
+    if (text.empty() && (help->parsed() || app.get_subcommands().empty())) {
+      text = help_text(app, runners, help_topic);
+    } else if (text.empty()) {
+      Context ctx{env.out, diag};
+      ctx.open = env.open;
+      status = runners.at(app.get_subcommands().front())(ctx);
     }
-    print_error(fmt::format("help: unknown subcommand '{}'{}", help_topic,
-                            did_you_mean(help_topic, subcommand_names(app))));
-    return 2;
-  }
-  CLI::App* chosen = app.get_subcommands().front();
-  io::OutputSink out(1, isatty(1) == 1);
-  Diagnostics diag;
-  Context ctx{out, diag};
-  int status = 0;
-  try {
-    status = runners.at(chosen)(ctx);
-    out.flush();
+    env.out.buffer().append(text.data(), text.data() + text.size());
+    env.out.flush();
     diag.finish();
+    return status;
+  } catch (const CLI::ParseError& e) {
+    const std::string explained = explain_usage_error(app, e, argc, argv.data());
+    diag.error(explained.empty() ? e.what() : explained);
+    diag.line("Run 'rotkit --help' for usage.");
+    return 2;
+  } catch (const UsageError& e) {
+    diag.error(e.what());
+    return 2;
   } catch (const io::BrokenPipe&) {
     return 0;
   } catch (const io::WriteError& e) {
-    print_error(e.what());
+    diag.error(e.what());
     return 1;
   } catch (const io::ParseError& e) {
-    try {
-      out.flush();
-    } catch (const io::BrokenPipe&) {
-    } catch (const io::WriteError&) {
-    }
+    flush_quietly(env.out);
     diag.finish();
-    print_error(e.located());
+    diag.error(e.located());
     return 1;
   } catch (const io::InputError& e) {
-    out.flush();
+    flush_quietly(env.out);
     diag.finish();
-    print_error(e.what());
+    diag.error(e.what());
     return 1;
-  } catch (const UsageError& e) {
-    print_error(e.what());
-    return 2;
   }
-  return status;
+}
+
+int main(int argc, char** argv) {
+  std::signal(SIGPIPE, SIG_IGN);  // a closed stdout shows up as EPIPE from write(2)
+  const std::vector<std::string> args(argv + (argc > 0 ? 1 : 0), argv + argc);
+  io::OutputSink out(1, isatty(1) == 1);
+  Environment env{out};
+  env.stderr_is_terminal = isatty(2) == 1;
+  return run(args, env);
 }
 
 }  // namespace rotkit::cli

@@ -4,21 +4,16 @@
 #include <cstdlib>
 #include <cstring>
 
-#include <unistd.h>
-
 #include <fmt/format.h>
 
 namespace rotkit::cli {
 
-bool stderr_in_colour() {
-  static const bool colour = [] {
-    const char* no_colour = std::getenv("NO_COLOR");
-    if (no_colour && *no_colour) return false;
-    const char* term = std::getenv("TERM");
-    if (!term || !*term || std::strcmp(term, "dumb") == 0) return false;
-    return isatty(2) == 1;
-  }();
-  return colour;
+bool colour_messages(bool stderr_is_terminal) {
+  if (!stderr_is_terminal) return false;
+  const char* no_colour = std::getenv("NO_COLOR");
+  if (no_colour && *no_colour) return false;
+  const char* term = std::getenv("TERM");
+  return term && *term && std::strcmp(term, "dumb") != 0;
 }
 
 std::string message_prefix(bool error, bool colour) {

@@ -4,22 +4,24 @@
 /// on many rows is printed for the first few rows and then summarized with a count at the end.
 /// The words "error" and "warning" are coloured (bold red, bold magenta, as gcc does) only when
 /// stderr is a terminal, TERM is not "dumb" and NO_COLOR is unset or empty (no-color.org).
+/// Every line rotkit writes to stderr goes through one Diagnostics of the run (cli/app.hpp).
 #include <map>
 #include <string>
 #include <string_view>
 
 namespace rotkit::cli {
 
-/// Whether rotkit colours its messages on stderr (decided once per process, see above).
-bool stderr_in_colour();
+/// Whether rotkit colours its messages on a stderr that is (or is not) a terminal, see above.
+bool colour_messages(bool stderr_is_terminal);
 /// "rotkit: error: " or "rotkit: warning: ", coloured when `colour`.
 std::string message_prefix(bool error, bool colour);
 
 class Diagnostics {
  public:
-  /// capture: collect the text instead of writing to stderr (tests), never coloured.
-  explicit Diagnostics(std::string* capture = nullptr)
-      : capture_(capture), colour_(!capture && stderr_in_colour()) {}
+  /// capture: collect the text instead of writing it to the process's stderr (nullptr).
+  /// colour: colour the words "error" and "warning" (colour_messages).
+  explicit Diagnostics(std::string* capture = nullptr, bool colour = false)
+      : capture_(capture), colour_(colour) {}
 
   void set_quiet(bool quiet) { quiet_ = quiet; }
   /// A warning about one row; `kind` groups repeats (e.g. "quaternion normalized").
@@ -28,6 +30,8 @@ class Diagnostics {
   void note(std::string_view what);
   /// An error line ("rotkit: error: " + text); counts toward errors().
   void error(std::string_view located_what);
+  /// A line as it is (no prefix), such as a hint after an error.
+  void line(std::string_view text) { emit(text); }
   /// Prints the summaries of repeated warnings.
   void finish();
   size_t errors() const { return errors_; }
