@@ -14,12 +14,20 @@ endif()
 
 include(Catch)
 
+# What the test executables share (tests/support): `rotkit ARGS` run in-process through the real
+# main path, the reference vectors, portable random fixtures and test byte sources.
+file(GLOB support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+add_library(rotkit_test_support STATIC ${support_sources})
+target_link_libraries(rotkit_test_support PUBLIC rotkit_cli)
+target_include_directories(rotkit_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(rotkit_test_support PRIVATE ROTKIT_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
 # One test executable per layer, mirroring src/: every .cpp in tests/<layer>/ goes into it.
 foreach(layer core io cli)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*.cpp)
   if(sources)
     add_executable(${layer}_tests ${sources})
-    target_link_libraries(${layer}_tests PRIVATE rotkit_catch_main rotkit_${layer})
+    target_link_libraries(${layer}_tests PRIVATE rotkit_catch_main rotkit_${layer} rotkit_test_support)
     catch_discover_tests(${layer}_tests TEST_PREFIX "${layer}: ")
   endif()
 endforeach()

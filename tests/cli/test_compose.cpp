@@ -1,35 +1,27 @@
 // rotkit compose through its runner: scipy reference products, SE(3) against 4x4 products,
 // and the group properties (inverse, associativity, non-commutativity), in both modes.
 #include <cmath>
-#include <fstream>
-#include <random>
 
+#include <fmt/format.h>
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
 #include "core/quaternion.hpp"
-#include "ops_harness.hpp"
+#include "support/output_rows.hpp"
+#include "support/random.hpp"
+#include "support/reference.hpp"
+#include "support/run_rotkit.hpp"
 
 using namespace rotkit;
-using namespace rotkit::cli::ops_testing;
+using namespace rotkit::testing;
 using json = nlohmann::json;
 
 namespace {
 
-json operations() {
-  std::ifstream in(ROTKIT_TEST_DIR "/reference/operations.json");
-  return json::parse(in);
-}
-
-Quat random_quat(std::mt19937_64& rng) {
-  std::normal_distribution<double> n;
-  return Quat(n(rng), n(rng), n(rng), n(rng)).normalized();
-}
-
 Quat compose_quats(const std::vector<std::string>& literals) {
   std::vector<std::string> args = {"compose"};
   args.insert(args.end(), literals.begin(), literals.end());
-  const Run r = run(cli::setup_compose, args);
+  const Run r = run_rotkit(args);
   REQUIRE(r.status == 0);
   REQUIRE(r.err.empty());
   const auto rows = rows_of(r.out);
@@ -40,9 +32,7 @@ Quat compose_quats(const std::vector<std::string>& literals) {
 }  // namespace
 
 TEST_CASE("compose: scipy's r1 * r2 * r3 in written order", "[compose][reference]") {
-  const json ops = operations();
-  REQUIRE(ops["compose"].size() >= 10);
-  for (const auto& c : ops["compose"]) {
+  for (const auto& c : operation_cases("compose", 10)) {
     std::vector<std::string> literals;
     for (const auto& q : c["quats_wxyz"])
       literals.push_back(literal(Quat(q[0], q[1], q[2], q[3])));
@@ -55,16 +45,14 @@ TEST_CASE("compose: scipy's r1 * r2 * r3 in written order", "[compose][reference
 }
 
 TEST_CASE("compose: transforms compose as the 4x4 product", "[compose][reference][se3]") {
-  const json ops = operations();
-  for (const auto& c : ops["se3"]) {
+  for (const auto& c : operation_cases("se3", 1)) {
     auto text = [](const json& m) {
       std::string s = "transform=";
       for (size_t i = 0; i < m.size(); ++i)
         s += fmt::format("{}{}", i ? "," : "", m[i].get<double>());
       return s;
     };
-    const Run r =
-        run(cli::setup_compose, {"compose", "--to", "transform", text(c["T1"]), text(c["T2"])});
+    const Run r = run_rotkit({"compose", "--to", "transform", text(c["T1"]), text(c["T2"])});
     REQUIRE(r.status == 0);
     const auto rows = rows_of(r.out);
     REQUIRE(rows.size() == 1);
@@ -75,13 +63,12 @@ TEST_CASE("compose: transforms compose as the 4x4 product", "[compose][reference
 }
 
 TEST_CASE("compose: SE(3) with rotation operands and poses out", "[compose][se3]") {
-  std::mt19937_64 rng(7);
+  Random rng(7);
   for (int k = 0; k < 20; ++k) {
-    Pose a{random_quat(rng), Vec3::Random() * 5};
-    const Quat b = random_quat(rng);
-    Pose c{random_quat(rng), Vec3::Random() * 5};
-    const Run r =
-        run(cli::setup_compose, {"compose", "--to", "pose", literal(a), literal(b), literal(c)});
+    Pose a{rng.quat(), rng.in_cube(5)};
+    const Quat b = rng.quat();
+    Pose c{rng.quat(), rng.in_cube(5)};
+    const Run r = run_rotkit({"compose", "--to", "pose", literal(a), literal(b), literal(c)});
     REQUIRE(r.status == 0);
     const auto rows = rows_of(r.out);
     const Pose want = a * Pose{b, Vec3::Zero()} * c;
@@ -104,9 +91,9 @@ TEST_CASE("compose: SE(3) with rotation operands and poses out", "[compose][se3]
 }
 
 TEST_CASE("compose: A A^-1 = I, associativity, order matters", "[compose][property]") {
-  std::mt19937_64 rng(42);
+  Random rng(42);
   for (int k = 0; k < 50; ++k) {
-    const Quat a = random_quat(rng), b = random_quat(rng), c = random_quat(rng);
+    const Quat a = rng.quat(), b = rng.quat(), c = rng.quat();
     // A A^-1 with the :inv modifier of the literal parser.
     const std::string inv = "quat:inv=" + literal(a).substr(5);
     CHECK(rotation_angle(compose_quats({literal(a), inv})) < 1e-15);
@@ -126,16 +113,15 @@ TEST_CASE("compose: A A^-1 = I, associativity, order matters", "[compose][proper
 }
 
 TEST_CASE("compose: 1000 compositions with the inverse do not drift", "[compose][property]") {
-  std::mt19937_64 rng(3);
-  const Quat a = random_quat(rng);
+  Random rng(3);
+  const Quat a = rng.quat();
   std::string rows;
   for (int k = 0; k < 1000; ++k)
     rows += literal(a).substr(5) + "\n";
   // Each row R becomes L R R^-1 = L with --right R^-1.
   const Run r =
-      run(cli::setup_compose,
-          {"compose", "--left", literal(a), "--right", "quat:inv=" + literal(a).substr(5)},
-          {{"-", rows}});
+      run_rotkit({"compose", "--left", literal(a), "--right", "quat:inv=" + literal(a).substr(5)},
+                 {{"-", rows}});
   const auto out = rows_of(r.out);
   REQUIRE(out.size() == 1000);
   for (const auto& row : out)
@@ -143,17 +129,17 @@ TEST_CASE("compose: 1000 compositions with the inverse do not drift", "[compose]
 }
 
 TEST_CASE("compose: stream mode L R Rr keeps the other fields", "[compose][stream]") {
-  std::mt19937_64 rng(11);
-  const Quat l = random_quat(rng), rr = random_quat(rng);
+  Random rng(11);
+  const Quat l = rng.quat(), rr = rng.quat();
   std::string input = "# t,qw,qx,qy,qz\n";
   std::vector<Quat> qs;
   for (int k = 0; k < 10; ++k) {
-    qs.push_back(random_quat(rng));
+    qs.push_back(rng.quat());
     input += fmt::format("{}.5,{}\n", k, literal(qs.back()).substr(5));
   }
   SECTION("left and right") {
-    const Run r = run(cli::setup_compose, {"compose", "--left", literal(l), "--right", literal(rr)},
-                      {{"-", input}});
+    const Run r =
+        run_rotkit({"compose", "--left", literal(l), "--right", literal(rr)}, {{"-", input}});
     REQUIRE(r.status == 0);
     CHECK(r.out.rfind("# t,qw,qx,qy,qz\n", 0) == 0);
     const auto rows = rows_of(r.out);
@@ -164,13 +150,13 @@ TEST_CASE("compose: stream mode L R Rr keeps the other fields", "[compose][strea
     }
   }
   SECTION("invert") {
-    const Run r = run(cli::setup_compose, {"compose", "--invert"}, {{"-", input}});
+    const Run r = run_rotkit({"compose", "--invert"}, {{"-", input}});
     const auto rows = rows_of(r.out);
     for (size_t k = 0; k < rows.size(); ++k)
       CHECK(angle_between(quat_at(rows[k], 1), qs[k].conjugate()) < 2e-15);
   }
   SECTION("relative") {
-    const Run r = run(cli::setup_compose, {"compose", "--relative"}, {{"-", input}});
+    const Run r = run_rotkit({"compose", "--relative"}, {{"-", input}});
     const auto rows = rows_of(r.out);
     REQUIRE(rows.size() == 10);
     CHECK(rotation_angle(quat_at(rows[0], 1)) == 0.0);
@@ -187,9 +173,8 @@ TEST_CASE("compose: relative poses of a trajectory", "[compose][stream][se3]") {
       "0 1 2 3 0 0 0 1\n"
       "1 2 2 3 0 0 0.7071067811865476 0.7071067811865476\n"
       "2 2 3 3 0 0 1 0\n";
-  const Run r = run(cli::setup_compose,
-                    {"compose", "--relative", "--from", "pose:xyzw", "--to", "pose", "-p", "12"},
-                    {{"-", tum}});
+  const Run r = run_rotkit(
+      {"compose", "--relative", "--from", "pose:xyzw", "--to", "pose", "-p", "12"}, {{"-", tum}});
   REQUIRE(r.status == 0);
   const auto rows = rows_of(r.out);
   REQUIRE(rows.size() == 3);
@@ -204,12 +189,8 @@ TEST_CASE("compose: relative poses of a trajectory", "[compose][stream][se3]") {
 }
 
 TEST_CASE("compose: usage errors", "[compose][errors]") {
-  CHECK_THROWS_AS(run(cli::setup_compose, {"compose", "quat=1,0,0,0"}), cli::UsageError);
-  CHECK_THROWS_AS(
-      run(cli::setup_compose, {"compose", "--relative", "quat=1,0,0,0", "quat=1,0,0,0"}),
-      cli::UsageError);
-  CHECK_THROWS_AS(run(cli::setup_compose, {"compose", "quat=0,0,0,0", "quat=1,0,0,0"}),
-                  cli::UsageError);
-  CHECK_THROWS_AS(run(cli::setup_compose, {"compose"}, {{"-", "1,0,0,0\n1,0,0\n"}}),
-                  io::ParseError);
+  CHECK(run_rotkit({"compose", "quat=1,0,0,0"}).status == 2);
+  CHECK(run_rotkit({"compose", "--relative", "quat=1,0,0,0", "quat=1,0,0,0"}).status == 2);
+  CHECK(run_rotkit({"compose", "quat=0,0,0,0", "quat=1,0,0,0"}).status == 2);
+  CHECK(run_rotkit({"compose"}, {{"-", "1,0,0,0\n1,0,0\n"}}).status == 1);
 }

@@ -1,4 +1,4 @@
-// rotkit convert through the library: the convert runner (CLI11 parsing included) and
+// rotkit convert through the real command line in-process (support/run_rotkit.hpp), and
 // run_pose_stream, on string inputs and a string output, with numeric checks of the results.
 #include <cmath>
 #include <map>
@@ -7,95 +7,42 @@
 
 #include <catch2/catch.hpp>
 
-#include "cli/commands.hpp"
 #include "cli/stream.hpp"
 #include "io/errors.hpp"
 #include "io/number.hpp"
+#include "support/run_rotkit.hpp"
 
 using namespace rotkit;
 using namespace rotkit::cli;
+using namespace rotkit::testing;
 
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-struct Result {
-  int status = 0;
-  std::string out;
-  std::string err;
-};
-
-/// Runs `rotkit convert ARGS` in memory. `files` maps input paths ("-" is stdin) to their text.
-Result convert(std::vector<std::string> args,
-               const std::map<std::string, std::string>& files = {}) {
-  CLI::App app{"test", "rotkit"};
-  CLI::App* sub = app.add_subcommand("convert", "");
-  const Runner runner = setup_convert(*sub);
+/// Runs `rotkit convert ARGS`. `files` maps input paths ("-" is stdin) to their text.
+Run convert(std::vector<std::string> args, const Files& files = {}) {
   args.insert(args.begin(), "convert");
-  std::vector<const char*> argv{"rotkit"};
-  for (const auto& a : args)
-    argv.push_back(a.c_str());
-  app.parse(static_cast<int>(argv.size()), argv.data());
-  Result r;
-  io::OutputSink sink(&r.out);
-  Diagnostics diag(&r.err);
-  Context ctx{sink, diag};
-  ctx.open = [&files](const std::string& path) {
-    const auto it = files.find(path);
-    if (it == files.end()) throw io::InputError(path + ": cannot open: No such file or directory");
-    return io::string_source(it->second);
-  };
-  try {
-    r.status = runner(ctx);
-  } catch (...) {
-    sink.flush();
-    diag.finish();
-    throw;
-  }
-  sink.flush();
-  diag.finish();
-  return r;
+  return run_rotkit(args, files);
 }
 
-Result convert_stdin(std::vector<std::string> args, const std::string& in) {
+Run convert_stdin(std::vector<std::string> args, const std::string& in) {
   return convert(std::move(args), {{"-", in}});
 }
 
-/// The ParseError's located text of a run that must fail on its data; `out` gets what was
+/// The error message of a run that must fail on its data (exit status 1); `out` gets what was
 /// written before the error.
 std::string data_error(std::vector<std::string> args, const std::string& in,
                        std::string* out = nullptr) {
-  CLI::App app{"test", "rotkit"};
-  CLI::App* sub = app.add_subcommand("convert", "");
-  const Runner runner = setup_convert(*sub);
-  args.insert(args.begin(), "convert");
-  std::vector<const char*> argv{"rotkit"};
-  for (const auto& a : args)
-    argv.push_back(a.c_str());
-  app.parse(static_cast<int>(argv.size()), argv.data());
-  std::string sink_text, err;
-  io::OutputSink sink(&sink_text);
-  Diagnostics diag(&err);
-  Context ctx{sink, diag};
-  ctx.open = [&in](const std::string&) { return io::string_source(in); };
-  std::string what = "(no error)";
-  try {
-    runner(ctx);
-  } catch (const io::ParseError& e) {
-    what = e.located();
-  }
-  sink.flush();
-  if (out) *out = sink_text;
-  return what;
+  const Run r = convert_stdin(std::move(args), in);
+  if (out) *out = r.out;
+  return r.status == 1 ? error_message(r) : "(exit status " + std::to_string(r.status) + ")";
 }
 
+/// The error message of a run that must fail on its command line (exit status 2).
 std::string usage_error(std::vector<std::string> args, const std::string& in = "1,0,0,0\n") {
-  try {
-    convert_stdin(std::move(args), in);
-  } catch (const UsageError& e) {
-    return e.what();
-  }
-  return "(no usage error)";
+  const Run r = convert_stdin(std::move(args), in);
+  return r.status == 2 ? error_message(r) : "(no usage error)";
 }
 
 std::vector<std::string> split(const std::string& s, char d) {
@@ -143,35 +90,35 @@ void check_close(const std::vector<double>& got, const std::vector<double>& want
 TEST_CASE("convert: values on the command line", "[convert]") {
   const double h = std::sqrt(0.5);
   {
-    const Result r = convert({"--from", "euler:ZYX", "--degrees", "--to", "quat", "90", "0", "0"});
+    const Run r = convert({"--from", "euler:ZYX", "--degrees", "--to", "quat", "90", "0", "0"});
     CHECK(r.status == 0);
     CHECK(r.err.empty());
     check_close(numbers(lines(r.out).at(0)), {h, 0, 0, h}, 1e-15);
     CHECK(r.out == "0.7071067811865476,0,0,0.7071067811865475\n");
   }
   {  // commas, and negative numbers that are not options
-    const Result r = convert({"--from", "euler:ZYX", "--degrees", "--to", "quat", "-90,0,0"});
+    const Run r = convert({"--from", "euler:ZYX", "--degrees", "--to", "quat", "-90,0,0"});
     check_close(numbers(lines(r.out).at(0)), {h, 0, 0, -h}, 1e-15);
-    const Result s = convert({"--from", "euler:ZYX", "--degrees", "--to", "quat", "-90", "0", "0"});
+    const Run s = convert({"--from", "euler:ZYX", "--degrees", "--to", "quat", "-90", "0", "0"});
     CHECK(s.out == r.out);
   }
   {  // REP=NUMBERS
-    const Result r = convert({"--to", "matrix", "quat=0.5,0.5,0.5,0.5"});
+    const Run r = convert({"--to", "matrix", "quat=0.5,0.5,0.5,0.5"});
     // A rotation of 120 degrees about (1,1,1): x -> y -> z -> x.
     check_close(numbers(lines(r.out).at(0)), {0, 0, 1, 1, 0, 0, 0, 1, 0}, 1e-15);
-    const Result e = convert({"--to", "euler:ZYX:deg", "euler:XYZ:deg=0,0,90"});
+    const Run e = convert({"--to", "euler:ZYX:deg", "euler:XYZ:deg=0,0,90"});
     check_close(numbers(lines(e.out).at(0)), {90, 0, 0}, 1e-12);
   }
   {  // --precision
-    const Result r = convert({"--to", "rotvec", "--precision", "4", "quat=0,1,0,0"});
+    const Run r = convert({"--to", "rotvec", "--precision", "4", "quat=0,1,0,0"});
     CHECK(r.out == "3.1416,0.0000,0.0000\n");
   }
 }
 
 TEST_CASE("convert: canonical quaternion sign and Euler ranges", "[convert]") {
-  const Result r = convert({"--to", "quat", "--", "-0.5,0.5,0.5,0.5"});
+  const Run r = convert({"--to", "quat", "--", "-0.5,0.5,0.5,0.5"});
   check_close(numbers(lines(r.out).at(0)), {0.5, -0.5, -0.5, -0.5}, 0);
-  const Result e = convert({"--from", "euler:ZYX", "--degrees", "--to", "euler:ZYX", "190,0,0"});
+  const Run e = convert({"--from", "euler:ZYX", "--degrees", "--to", "euler:ZYX", "190,0,0"});
   check_close(numbers(lines(e.out).at(0)), {-170, 0, 0}, 1e-12);
 }
 
@@ -183,7 +130,7 @@ TEST_CASE("convert: a stream with a header, timestamps passed through", "[conver
       "1403636579763555584,4.688177,-1.786770,0.787350,1,0,0,0\n";
   for (const std::string columns : {"5-8", "q_w,q_x,q_y,q_z", "5,6,7,8"}) {
     INFO(columns);
-    const Result r =
+    const Run r =
         convert({"--columns", columns, "--to", "euler:ZYX:deg", "-i", "gt.csv"}, {{"gt.csv", in}});
     CHECK(r.status == 0);
     CHECK(r.err.empty());
@@ -201,7 +148,7 @@ TEST_CASE("convert: a stream with a header, timestamps passed through", "[conver
 
 TEST_CASE("convert: --columns in another order", "[convert]") {
   // x y z w in fields 2-5 given as w,x,y,z = 5,2,3,4.
-  const Result r = convert_stdin({"--columns", "5,2,3,4", "--to", "rotvec"}, "7,1,0,0,0\n");
+  const Run r = convert_stdin({"--columns", "5,2,3,4", "--to", "rotvec"}, "7,1,0,0,0\n");
   const auto n = numbers(lines(r.out).at(0));
   check_close(n, {7, kPi, 0, 0}, 1e-15);
 }
@@ -210,7 +157,7 @@ TEST_CASE("convert: TUM trajectory", "[convert]") {
   const std::string in =
       "# timestamp tx ty tz qx qy qz qw\n"
       "1305031102.175304 1.3405 0.6266 1.6575 0 0 0.38268343236508978 0.92387953251128674\n";
-  const Result r =
+  const Run r =
       convert({"--columns", "5-8", "--from", "quat:xyzw", "--to", "euler:ZYX", "-i", "t.txt"},
               {{"t.txt", in}});
   const auto l = lines(r.out);
@@ -257,7 +204,7 @@ TEST_CASE("convert: JSON objects by key", "[convert]") {
   const std::string in =
       "[{\"t\": 1700000000000000000, \"qw\": 0.5, \"qx\": 0.5, \"qy\": 0.5, \"qz\": 0.5},\n"
       " {\"qz\": 0, \"qy\": 0, \"qx\": 0, \"qw\": 1, \"t\": 1700000000000000001}]\n";
-  const Result r = convert_stdin({"--columns", "qw,qx,qy,qz", "--to", "matrix"}, in);
+  const Run r = convert_stdin({"--columns", "qw,qx,qy,qz", "--to", "matrix"}, in);
   CHECK(r.out.rfind("[\n{\"t\":1700000000000000000,\"r11\":", 0) == 0);
   const auto l = lines(r.out);
   REQUIRE(l.size() == 4);
@@ -266,8 +213,8 @@ TEST_CASE("convert: JSON objects by key", "[convert]") {
 
 TEST_CASE("convert: passive Euler angles are the frame transformation", "[convert]") {
   // A frame rotated by +30 degrees about z: the coordinates of a fixed point rotate by -30.
-  const Result a = convert({"--from", "euler:ZYX:deg", "--to", "matrix", "30,0,0"});
-  const Result p = convert({"--from", "euler:ZYX:deg:passive", "--to", "matrix", "30,0,0"});
+  const Run a = convert({"--from", "euler:ZYX:deg", "--to", "matrix", "30,0,0"});
+  const Run p = convert({"--from", "euler:ZYX:deg:passive", "--to", "matrix", "30,0,0"});
   const auto ma = numbers(lines(a.out).at(0));
   const auto mp = numbers(lines(p.out).at(0));
   // mp = ma^T
@@ -281,9 +228,9 @@ TEST_CASE("convert: passive Euler angles are the frame transformation", "[conver
 
 TEST_CASE("convert: transforms, poses and JPL quaternions", "[convert]") {
   {  // 4x4 and 3x4 in, pose out: translation kept
-    const Result r = convert_stdin({"--from", "transform", "--to", "pose"},
-                                   "0,-1,0,1,1,0,0,2,0,0,1,3,0,0,0,1\n");
-    const Result r12 =
+    const Run r = convert_stdin({"--from", "transform", "--to", "pose"},
+                                "0,-1,0,1,1,0,0,2,0,0,1,3,0,0,0,1\n");
+    const Run r12 =
         convert_stdin({"--from", "transform", "--to", "pose"}, "0,-1,0,1,1,0,0,2,0,0,1,3\n");
     const auto l = std::vector<std::string>{lines(r.out).at(0), lines(r12.out).at(0)};
     // A row of 12 after a row of 16 is a ragged row.
@@ -295,19 +242,19 @@ TEST_CASE("convert: transforms, poses and JPL quaternions", "[convert]") {
     check_close(numbers(l[1]), {1, 2, 3, h, 0, 0, h}, 1e-15);
   }
   {  // pose:xyzw to transform
-    const Result r = convert_stdin({"--from", "pose:xyzw", "--to", "transform"}, "1 2 3 0 0 1 0\n");
+    const Run r = convert_stdin({"--from", "pose:xyzw", "--to", "transform"}, "1 2 3 0 0 1 0\n");
     check_close(numbers(lines(r.out).at(0), ' '),
                 {-1, 0, 0, 1, 0, -1, 0, 2, 0, 0, 1, 3, 0, 0, 0, 1}, 1e-15);
   }
   {  // JPL is the conjugate, x y z w
-    const Result r = convert({"--to", "quat:jpl", "quat=0.5,0.5,0.5,0.5"});
+    const Run r = convert({"--to", "quat:jpl", "quat=0.5,0.5,0.5,0.5"});
     check_close(numbers(lines(r.out).at(0)), {-0.5, -0.5, -0.5, 0.5}, 0);
   }
 }
 
 TEST_CASE("convert: headers, comments and blank lines pass through", "[convert]") {
   const std::string in = "# recorded 2024\nt,qw,qx,qy,qz\n1,1,0,0,0\n\n# pause\n2,1,0,0,0\n";
-  const Result r = convert_stdin({"--to", "rotvec"}, in);
+  const Run r = convert_stdin({"--to", "rotvec"}, in);
   CHECK(r.out == "# recorded 2024\nt,rx,ry,rz\n1,0,0,0\n\n# pause\n2,0,0,0\n");
   // Empty input: no output. A header only: the header.
   CHECK(convert_stdin({"--to", "rotvec"}, "").out.empty());
@@ -354,7 +301,7 @@ TEST_CASE("convert: NaN is an error naming its field", "[convert]") {
 
 TEST_CASE("convert: warnings and --strict", "[convert]") {
   {
-    const Result r = convert_stdin({"--to", "quat"}, "2,0,0,0\n0,0,3,0\n");
+    const Run r = convert_stdin({"--to", "quat"}, "2,0,0,0\n0,0,3,0\n");
     CHECK(r.status == 0);
     CHECK(r.out == "1,0,0,0\n0,0,1,0\n");
     CHECK(r.err ==
@@ -364,20 +311,20 @@ TEST_CASE("convert: warnings and --strict", "[convert]") {
   CHECK(data_error({"--to", "quat", "--strict"}, "2,0,0,0\n")
             .find("<stdin>:1:1: quaternion norm 2") == 0);
   {
-    const Result r = convert_stdin({"--from", "matrix", "--to", "quat"}, "1,0,0,0,1,0,0,0,1.01\n");
+    const Run r = convert_stdin({"--from", "matrix", "--to", "quat"}, "1,0,0,0,1,0,0,0,1.01\n");
     CHECK(r.status == 0);
     check_close(numbers(lines(r.out).at(0)), {1, 0, 0, 0}, 1e-15);
     CHECK(r.err.find("rotkit: warning: <stdin>:1: matrix is not orthonormal") == 0);
   }
   {  // --quiet
-    const Result r = convert_stdin({"--to", "quat", "--quiet"}, "2,0,0,0\n");
+    const Run r = convert_stdin({"--to", "quat", "--quiet"}, "2,0,0,0\n");
     CHECK(r.err.empty());
   }
   {  // repeated warnings: the first few, then a count
     std::string in;
     for (int i = 0; i < 10; ++i)
       in += "2,0,0,0\n";
-    const Result r = convert_stdin({"--to", "quat"}, in);
+    const Run r = convert_stdin({"--to", "quat"}, in);
     const auto l = lines(r.err);
     REQUIRE(l.size() == Diagnostics::kShown + 1);
     CHECK(l.back() ==
@@ -387,8 +334,8 @@ TEST_CASE("convert: warnings and --strict", "[convert]") {
 }
 
 TEST_CASE("convert: gimbal lock warns once per stream", "[convert]") {
-  const Result r = convert_stdin({"--from", "euler:ZYX", "--degrees", "--to", "euler:ZYX"},
-                                 "10,90,20\n30,0,0\n-40,90,10\n");
+  const Run r = convert_stdin({"--from", "euler:ZYX", "--degrees", "--to", "euler:ZYX"},
+                              "10,90,20\n30,0,0\n-40,90,10\n");
   CHECK(r.status == 0);
   const auto l = lines(r.out);
   REQUIRE(l.size() == 3);
@@ -404,8 +351,8 @@ TEST_CASE("convert: gimbal lock warns once per stream", "[convert]") {
 }
 
 TEST_CASE("convert: --skip-invalid writes every good row and exits 1", "[convert]") {
-  const Result r = convert_stdin({"--to", "rotvec", "--skip-invalid"},
-                                 "1,0,0,0\nx,0,0,0\n0,1,0,0\n1,0,0\n0,0,0,0\n0,0,1,0\n");
+  const Run r = convert_stdin({"--to", "rotvec", "--skip-invalid"},
+                              "1,0,0,0\nx,0,0,0\n0,1,0,0\n1,0,0\n0,0,0,0\n0,0,1,0\n");
   CHECK(r.status == 1);
   CHECK(r.out == "0,0,0\n3.141592653589793,0,0\n0,3.141592653589793,0\n");
   CHECK(r.err ==
@@ -426,7 +373,10 @@ TEST_CASE("convert: usage errors", "[convert]") {
 }
 
 TEST_CASE("convert: a missing input file", "[convert]") {
-  CHECK_THROWS_AS(convert({"-i", "nope.csv"}), io::InputError);
+  const Run r = convert({"-i", "nope.csv"});
+  CHECK(r.status == 1);
+  CHECK(r.out.empty());
+  CHECK(error_message(r) == "nope.csv: cannot open: No such file or directory");
 }
 
 TEST_CASE("run_pose_stream: a per-row operation", "[convert][stream]") {

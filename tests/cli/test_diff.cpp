@@ -12,21 +12,20 @@
 #include <fmt/format.h>
 #include <catch2/catch.hpp>
 
-#include "cli/commands.hpp"
 #include "core/quaternion.hpp"
 #include "core/rotvec.hpp"
 #include "io/number.hpp"
-#include "run_with_inputs.hpp"
+#include "support/run_rotkit.hpp"
 
-using rotkit::cli::testing::run_with_inputs;
+using rotkit::testing::Run;
+using rotkit::testing::run_rotkit;
 using namespace rotkit;
 
 namespace {
 
-cli::testing::InputRun diff(std::vector<std::string> args,
-                            std::map<std::string, std::string> inputs) {
+Run diff(std::vector<std::string> args, const rotkit::testing::Files& inputs) {
   args.insert(args.begin(), "diff");
-  return run_with_inputs(cli::setup_diff, args, std::move(inputs));
+  return run_rotkit(args, inputs);
 }
 
 std::string quat_row(const std::string& time, const Quat& q) {
@@ -176,7 +175,7 @@ TEST_CASE("diff: the sample gyro log integrated against the sample ground truth"
   const auto check = [&](std::vector<std::string> extra) {
     std::vector<std::string> args = {"integrate", "--time-unit", "ns", "-i", "gyro_log.csv"};
     args.insert(args.end(), extra.begin(), extra.end());
-    const auto integrated = run_with_inputs(cli::setup_integrate, args, {{"gyro_log.csv", gyro}});
+    const auto integrated = run_rotkit(args, {{"gyro_log.csv", gyro}});
     REQUIRE(integrated.status == 0);
     const auto r = diff({"--by-time", "--summary", "-", "trajectory.csv"},
                         {{"-", integrated.out}, {"trajectory.csv", truth}});
@@ -239,5 +238,7 @@ TEST_CASE("diff: --by-time with A in ns and B in s, --time-unit and --time-unit-
   CHECK(ok.status == 0);
   CHECK(std::count(ok.out.begin(), ok.out.end(), '\n') == 4);  // space-separated, as A
   // The units are for --by-time.
-  CHECK_THROWS_AS(diff({"--time-unit", "ns", "a", "b"}, files), CLI::ParseError);
+  const auto misplaced = diff({"--time-unit", "ns", "a", "b"}, files);
+  CHECK(misplaced.status == 2);
+  CHECK(misplaced.err.ends_with("\nRun 'rotkit --help' for usage.\n"));  // CLI11's parse error
 }

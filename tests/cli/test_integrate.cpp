@@ -14,13 +14,13 @@
 #include <fmt/format.h>
 #include <catch2/catch.hpp>
 
-#include "cli/commands.hpp"
 #include "core/quaternion.hpp"
 #include "core/rotvec.hpp"
 #include "io/number.hpp"
-#include "run_with_inputs.hpp"
+#include "support/run_rotkit.hpp"
 
-using rotkit::cli::testing::run_with_inputs;
+using rotkit::testing::Run;
+using rotkit::testing::run_rotkit;
 using namespace rotkit;
 
 namespace {
@@ -123,11 +123,11 @@ double max_error(const std::vector<OutRow>& rows, const Trajectory& truth,
   return e;
 }
 
-cli::testing::InputRun integrate(std::vector<std::string> args, const std::string& log) {
+Run integrate(std::vector<std::string> args, const std::string& log) {
   args.insert(args.begin(), "integrate");
   args.push_back("-i");
   args.push_back("log.csv");
-  return run_with_inputs(cli::setup_integrate, args, {{"log.csv", log}});
+  return run_rotkit(args, {{"log.csv", log}});
 }
 
 // The textbook schemes written out, on quaternion coefficients (x, y, z, w in Eigen's order).
@@ -425,10 +425,9 @@ TEST_CASE("integrate: --bias X,Y,Z and --bias mean:N", "[integrate]") {
 TEST_CASE("integrate: --help says what --bias mean:N does", "[integrate][help]") {
   // Every sample is integrated with the mean as its bias and written, from the first; only the
   // output waits for N samples. The help said "output starts after sample N".
-  CLI::App app{"test", "rotkit"};
-  CLI::App* sub = app.add_subcommand("integrate", "");
-  cli::setup_integrate(*sub);
-  const std::string help = sub->help();
+  const Run r = run_rotkit({"integrate", "--help"});
+  CHECK(r.status == 0);
+  const std::string& help = r.out;
   CHECK(help.find("output starts after sample N") == std::string::npos);
   CHECK(help.find("from every sample, the first N included: the\noutput still starts at the first "
                   "sample, but no row is written before N samples are read.") != std::string::npos);
@@ -596,26 +595,14 @@ std::vector<size_t> output_lines_seen(const std::string& method, const std::stri
   std::vector<std::string> lines = {"t,wx,wy,wz\n"};
   for (int k = 0; k < 6; ++k)
     lines.push_back(fmt::format("{},0.1,0.2,0.3\n", k * 0.1));
-  CLI::App app{"test", "rotkit"};
-  CLI::App* sub = app.add_subcommand("integrate", "");
-  const cli::Runner runner = cli::setup_integrate(*sub);
-  const std::vector<std::string> args = {
-      "rotkit", "integrate", "--line-buffered", "--method", method, "--interp", interp};
-  std::vector<const char*> argv;
-  for (const auto& a : args)
-    argv.push_back(a.c_str());
-  app.parse(static_cast<int>(argv.size()), argv.data());
-  std::string out;
   std::vector<size_t> seen;
-  io::OutputSink sink(&out);
-  cli::Diagnostics diag;
-  cli::Context ctx{sink, diag};
-  ctx.open = [&](const std::string&) -> std::unique_ptr<io::ByteSource> {
-    return std::make_unique<LineByLine>(lines, out, seen);
-  };
-  REQUIRE(runner(ctx) == 0);
-  sink.flush();
-  seen.push_back(static_cast<size_t>(std::count(out.begin(), out.end(), '\n')));
+  const Run r = run_rotkit(
+      {"integrate", "--line-buffered", "--method", method, "--interp", interp},
+      [&](const std::string&, const std::string& out) -> std::unique_ptr<io::ByteSource> {
+        return std::make_unique<LineByLine>(lines, out, seen);
+      });
+  REQUIRE(r.status == 0);
+  seen.push_back(static_cast<size_t>(std::count(r.out.begin(), r.out.end(), '\n')));
   return seen;
 }
 

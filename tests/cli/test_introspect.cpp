@@ -1,12 +1,15 @@
 #include <catch2/catch.hpp>
 
-#include "cli/commands.hpp"
 #include "cli/introspect.hpp"
 #include "core/representation.hpp"
 #include "io/record_reader.hpp"
 #include "io/writer.hpp"
+#include "support/run_rotkit.hpp"
 
 using namespace rotkit;
+using rotkit::testing::error_message;
+using rotkit::testing::Run;
+using rotkit::testing::run_rotkit;
 
 TEST_CASE("introspect: the format and modifier names are the ones the parsers accept",
           "[introspect]") {
@@ -41,13 +44,12 @@ TEST_CASE("introspect: value kinds come from type names, validators and names", 
 }
 
 TEST_CASE("introspect: the listing walks every subcommand and option", "[introspect]") {
-  CLI::App app;
-  CLI::App* convert = app.add_subcommand("convert", "Convert");
-  auto keep = cli::setup_convert(*convert);
-  CLI::App* hidden = app.add_subcommand("__commands", "");
-  auto keep2 = cli::setup_commands_dump(*hidden);
-  const std::string listing = cli::command_listing(app);
-  CHECK(listing.find("command\tconvert\tConvert\n") != std::string::npos);
+  const Run r = run_rotkit({"__commands"});
+  CHECK(r.status == 0);
+  CHECK(r.err.empty());
+  const std::string& listing = r.out;
+  CHECK(listing.find("command\tconvert\tConvert rotations between representations\n") !=
+        std::string::npos);
   CHECK(listing.find("option\tconvert\t-f\t--from\trep\t") != std::string::npos);
   CHECK(listing.find("option\tconvert\t-i\t--input\tfile\t") != std::string::npos);
   CHECK(listing.find("option\tconvert\t-\t--strict\tflag\t") != std::string::npos);
@@ -63,23 +65,16 @@ TEST_CASE("introspect: suggestions for mistyped names", "[introspect]") {
   CHECK(cli::did_you_mean("rand", names) == " (did you mean random?)");
   CHECK(cli::did_you_mean("xyzzy", names).empty());
 
-  CLI::App app{"", "rotkit"};
-  app.require_subcommand(0, 1);
-  auto keep = cli::setup_convert(*app.add_subcommand("convert", "Convert"));
-  const auto explain = [&](std::vector<const char*> argv) {
-    try {
-      app.parse(static_cast<int>(argv.size()), argv.data());
-    } catch (const CLI::ParseError& e) {
-      return cli::explain_usage_error(app, e, static_cast<int>(argv.size()), argv.data());
-    }
-    return std::string("parsed");
+  // Through the real command line: exit status 2, the explained message, then CLI11's hint.
+  const auto explain = [](const std::vector<std::string>& args) {
+    const Run r = run_rotkit(args);
+    CHECK(r.status == 2);
+    CHECK(r.out.empty());
+    CHECK(r.err.ends_with("\nRun 'rotkit --help' for usage.\n"));
+    return error_message(r);
   };
-  CHECK(explain({"rotkit", "conver", "1,0,0,0"}) ==
-        "unknown subcommand 'conver' (did you mean convert?)");
-  app.clear();
-  CHECK(explain({"rotkit", "convert", "--form", "quat"}) ==
+  CHECK(explain({"conver", "1,0,0,0"}) == "unknown subcommand 'conver' (did you mean convert?)");
+  CHECK(explain({"convert", "--form", "quat"}) ==
         "convert: unknown option '--form' (did you mean --from?)");
-  app.clear();
-  CHECK(explain({"rotkit", "--to", "quat", "convert"})
-            .starts_with("option '--to' belongs to a subcommand"));
+  CHECK(explain({"--to", "quat", "convert"}).starts_with("option '--to' belongs to a subcommand"));
 }

@@ -1,38 +1,34 @@
 // rotkit inverse through its runner: scipy's inv, poses, and R R^-1 = I with compose.
 #include <cmath>
-#include <fstream>
 
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
 #include "core/quaternion.hpp"
-#include "ops_harness.hpp"
+#include "support/output_rows.hpp"
+#include "support/reference.hpp"
+#include "support/run_rotkit.hpp"
 
 using namespace rotkit;
-using namespace rotkit::cli::ops_testing;
-using json = nlohmann::json;
+using namespace rotkit::testing;
 
 TEST_CASE("inverse: scipy's inv, argument and stream", "[inverse][reference]") {
-  std::ifstream in(ROTKIT_TEST_DIR "/reference/operations.json");
-  const json ops = json::parse(in);
-  REQUIRE(ops["inverse"].size() >= 10);
   std::string rows;
   std::vector<Quat> want;
-  for (const auto& c : ops["inverse"]) {
+  for (const auto& c : operation_cases("inverse", 10)) {
     const auto& q = c["quat_wxyz"];
     const auto& w = c["inverse_wxyz"];
     want.emplace_back(w[0], w[1], w[2], w[3]);
     const Quat given(q[0], q[1], q[2], q[3]);
     rows += literal(given).substr(5) + "\n";
-    const Run r = run(cli::setup_inverse, {"inverse", literal(given)});
+    const Run r = run_rotkit({"inverse", literal(given)});
     REQUIRE(r.status == 0);
     CHECK(angle_between(quat_at(rows_of(r.out).at(0)), want.back()) < 1e-15);
     // R^-1 R = I through compose.
-    const Run id =
-        run(cli::setup_compose, {"compose", r.out.substr(0, r.out.size() - 1), literal(given)});
+    const Run id = run_rotkit({"compose", r.out.substr(0, r.out.size() - 1), literal(given)});
     CHECK(rotation_angle(quat_at(rows_of(id.out).at(0))) < 1e-15);
   }
-  const Run s = run(cli::setup_inverse, {"inverse"}, {{"-", rows}});
+  const Run s = run_rotkit({"inverse"}, {{"-", rows}});
   const auto out = rows_of(s.out);
   REQUIRE(out.size() == want.size());
   for (size_t i = 0; i < out.size(); ++i)
@@ -40,8 +36,8 @@ TEST_CASE("inverse: scipy's inv, argument and stream", "[inverse][reference]") {
 }
 
 TEST_CASE("inverse: of a rigid motion", "[inverse][se3]") {
-  const Run r = run(cli::setup_inverse, {"inverse", "--to", "pose", "-p", "12",
-                                         "pose=1,2,3,0.7071067811865476,0,0,0.7071067811865476"});
+  const Run r = run_rotkit({"inverse", "--to", "pose", "-p", "12",
+                            "pose=1,2,3,0.7071067811865476,0,0,0.7071067811865476"});
   // [R^T, -R^T t] with R = 90 deg about z: -R^T (1, 2, 3) = (-2, 1, -3).
   const auto row = rows_of(r.out).at(0);
   CHECK(row[0] == Approx(-2.0));

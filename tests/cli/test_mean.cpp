@@ -1,23 +1,21 @@
 // rotkit mean through its runner: scipy's Rotation.mean with and without weights, poses, and
 // the errors.
 #include <cmath>
-#include <fstream>
 
+#include <fmt/format.h>
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
 #include "core/quaternion.hpp"
-#include "ops_harness.hpp"
+#include "support/output_rows.hpp"
+#include "support/reference.hpp"
+#include "support/run_rotkit.hpp"
 
 using namespace rotkit;
-using namespace rotkit::cli::ops_testing;
-using json = nlohmann::json;
+using namespace rotkit::testing;
 
 TEST_CASE("mean: scipy's mean, weighted and not", "[mean][reference]") {
-  std::ifstream in(ROTKIT_TEST_DIR "/reference/operations.json");
-  const json ops = json::parse(in);
-  REQUIRE(ops["mean"].size() >= 7);
-  for (const auto& c : ops["mean"]) {
+  for (const auto& c : operation_cases("mean", 7)) {
     const bool weighted = c.contains("weights");
     std::string rows = weighted ? "qw,qx,qy,qz,weight\n" : "";
     for (size_t i = 0; i < c["quats_wxyz"].size(); ++i) {
@@ -28,7 +26,7 @@ TEST_CASE("mean: scipy's mean, weighted and not", "[mean][reference]") {
     }
     std::vector<std::string> args = {"mean"};
     if (weighted) args.insert(args.end(), {"--weights-column", "weight"});
-    const Run r = run(cli::setup_mean, args, {{"-", rows}});
+    const Run r = run_rotkit(args, {{"-", rows}});
     REQUIRE(r.status == 0);
     if (weighted) CHECK(r.out.rfind("qw,qx,qy,qz\n", 0) == 0);
     const auto out = rows_of(weighted ? r.out.substr(r.out.find('\n') + 1) : r.out);
@@ -43,8 +41,8 @@ TEST_CASE("mean: poses average their translations; passed-through fields are dro
   const std::string tum =
       "0 1 0 0 0 0 0 1\n"
       "1 3 2 0 0 0 0.3826834323650898 0.9238795325112867\n";
-  const Run r = run(cli::setup_mean, {"mean", "--from", "pose:xyzw", "--to", "pose", "-p", "9"},
-                    {{"-", tum}});
+  const Run r =
+      run_rotkit({"mean", "--from", "pose:xyzw", "--to", "pose", "-p", "9"}, {{"-", tum}});
   REQUIRE(r.status == 0);
   const auto out = rows_of(r.out);
   REQUIRE(out.size() == 1);
@@ -55,13 +53,10 @@ TEST_CASE("mean: poses average their translations; passed-through fields are dro
 }
 
 TEST_CASE("mean: errors", "[mean][errors]") {
-  CHECK_THROWS_AS(run(cli::setup_mean, {"mean"}, {{"-", ""}}), io::ParseError);
-  CHECK_THROWS_AS(run(cli::setup_mean, {"mean", "-w", "5"}, {{"-", "1,0,0,0,-1\n"}}),
-                  io::ParseError);
-  CHECK_THROWS_AS(run(cli::setup_mean, {"mean", "-w", "5"}, {{"-", "1,0,0,0,0\n"}}),
-                  io::ParseError);
-  const Run skip =
-      run(cli::setup_mean, {"mean", "--skip-invalid"}, {{"-", "1,0,0,0\n1,0,x,0\n0,0,0,1\n"}});
+  CHECK(run_rotkit({"mean"}, {{"-", ""}}).status == 1);
+  CHECK(run_rotkit({"mean", "-w", "5"}, {{"-", "1,0,0,0,-1\n"}}).status == 1);
+  CHECK(run_rotkit({"mean", "-w", "5"}, {{"-", "1,0,0,0,0\n"}}).status == 1);
+  const Run skip = run_rotkit({"mean", "--skip-invalid"}, {{"-", "1,0,0,0\n1,0,x,0\n0,0,0,1\n"}});
   CHECK(skip.status == 1);
   CHECK(skip.err.find("<stdin>:2:3") != std::string::npos);
   CHECK(rows_of(skip.out).size() == 1);

@@ -1,8 +1,6 @@
 // --threads: the block-parallel engine must give byte-identical stdout and stderr to one thread,
 // on inputs of many blocks with warnings, comments, gimbal lock and errors, with and without
 // --skip-invalid.
-#include <map>
-#include <random>
 #include <string>
 #include <thread>
 #include <vector>
@@ -11,54 +9,21 @@
 
 #include <fmt/format.h>
 
-#include "cli/commands.hpp"
 #include "cli/parallel.hpp"
 #include "io/errors.hpp"
+#include "support/random.hpp"
+#include "support/run_rotkit.hpp"
 
+using namespace rotkit;
 using namespace rotkit::cli;
+using namespace rotkit::testing;
 
 namespace {
-
-struct Out {
-  int status = 0;
-  std::string out, err;
-  bool threw = false;
-};
-
-Out run(std::vector<std::string> args, const std::string& input) {
-  CLI::App app{"test", "rotkit"};
-  CLI::App* sub = app.add_subcommand(args.at(0), "");
-  const Runner runner = setup_convert(*sub);
-  std::vector<const char*> argv{"rotkit"};
-  for (const auto& a : args)
-    argv.push_back(a.c_str());
-  app.parse(static_cast<int>(argv.size()), argv.data());
-  Out r;
-  {
-    rotkit::io::OutputSink sink(&r.out);
-    Diagnostics diag(&r.err);
-    Context ctx{sink, diag};
-    ctx.open = [&](const std::string&) { return rotkit::io::string_source(input); };
-    try {
-      r.status = runner(ctx);
-    } catch (const rotkit::io::ParseError& e) {
-      r.threw = true;
-      sink.flush();
-      diag.finish();
-      r.err += e.located();
-      return r;
-    }
-    sink.flush();
-    diag.finish();
-  }
-  return r;
-}
 
 // ~80k rows (several 256 KiB blocks): quaternions, some not of unit norm (warnings), comments,
 // exact gimbal lock rows, and optionally bad rows.
 std::string make_input(bool with_errors) {
-  std::mt19937_64 rng(7);
-  std::normal_distribution<double> n(0, 1);
+  Random rng(7);
   std::string s = "#t,qw,qx,qy,qz\n";
   for (int i = 0; i < 80000; ++i) {
     if (i % 9973 == 5) s += "# a comment line\n";
@@ -66,13 +31,12 @@ std::string make_input(bool with_errors) {
       s += i == 31000 ? "1,2,3\n" : "7,abc,0,0,0\n";
       continue;
     }
-    double q[4] = {n(rng), n(rng), n(rng), n(rng)};
+    const Quat r = rng.quat();
+    double q[4] = {r.w(), r.x(), r.y(), r.z()};
     if (i % 5000 == 17) q[0] = q[1] = 0.5, q[2] = -0.5, q[3] = 0.5;  // pitch +-90: gimbal lock
-    if (i % 7000 != 3) {
-      const double k = 1.0 / std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+    if (i % 7000 == 3)
       for (double& c : q)
-        c *= k;
-    }
+        c *= 1.5;  // not of unit norm: a warning
     s += fmt::format("{},{},{},{},{}\n", 1700000000000000000LL + i * 5000000LL, q[0], q[1], q[2],
                      q[3]);
   }
@@ -94,14 +58,13 @@ TEST_CASE("threads: N workers give the same bytes as one (--threads)", "[paralle
         args.insert(args.end(), extra.begin(), extra.end());
         auto one = args;
         one.insert(one.end(), {"--threads", "1"});
-        const Out serial = run(one, input);
+        const Run serial = run_rotkit(one, {{"in.csv", input}});
         for (const char* t : {"2", "3"}) {
           auto many = args;
           many.insert(many.end(), {"--threads", t});
-          const Out parallel = run(many, input);
+          const Run parallel = run_rotkit(many, {{"in.csv", input}});
           INFO("errors " << errors << " to " << to << " threads " << t << " "
                          << (extra.empty() ? "" : extra[0]));
-          CHECK(parallel.threw == serial.threw);
           CHECK(parallel.status == serial.status);
           CHECK(parallel.err == serial.err);
           CHECK(parallel.out.size() == serial.out.size());
@@ -111,7 +74,11 @@ TEST_CASE("threads: N workers give the same bytes as one (--threads)", "[paralle
           // The run really met the bad rows and the warnings.
           INFO(serial.err.substr(0, 300));
           CHECK(serial.err.find("in.csv:31006") != std::string::npos);
-          if (extra.empty()) CHECK(serial.threw);
+          if (extra.empty()) {  // the run stopped at the first bad row: one error line
+            CHECK(serial.status == 1);
+            CHECK(serial.err.find("rotkit: error: in.csv:31006") ==
+                  serial.err.rfind("rotkit: error: "));
+          }
         } else {
           CHECK(serial.err.find("quaternion norm") != std::string::npos);
           if (to.rfind("euler", 0) == 0) CHECK(serial.err.find("gimbal lock") != std::string::npos);

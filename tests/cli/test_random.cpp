@@ -9,9 +9,10 @@
 #include "core/quaternion.hpp"
 #include "core/random.hpp"
 #include "core/representation.hpp"
-#include "run_subcommand.hpp"
+#include "support/run_rotkit.hpp"
 
-using rotkit::cli::testing::run_subcommand;
+using rotkit::testing::error_message;
+using rotkit::testing::run_rotkit;
 using namespace rotkit;
 
 TEST_CASE("random: uniform01 is in 0 (included) to 1 (excluded) with 53 random bits", "[random]") {
@@ -62,16 +63,15 @@ TEST_CASE("random: quaternions are unit and the rotations uniform", "[random]") 
 }
 
 TEST_CASE("random: the same seed gives the same rotations, another seed others", "[random]") {
-  const auto a = run_subcommand(cli::setup_random, {"random", "100", "--seed", "7"});
-  const auto b = run_subcommand(cli::setup_random, {"random", "100", "-s", "7"});
-  const auto c = run_subcommand(cli::setup_random, {"random", "100", "--seed", "8"});
+  const auto a = run_rotkit({"random", "100", "--seed", "7"});
+  const auto b = run_rotkit({"random", "100", "-s", "7"});
+  const auto c = run_rotkit({"random", "100", "--seed", "8"});
   CHECK(a.status == 0);
   CHECK(a.out == b.out);
   CHECK(a.out != c.out);
   CHECK(std::count(a.out.begin(), a.out.end(), '\n') == 100);
   // Seeds are unsigned 64-bit.
-  CHECK_NOTHROW(
-      run_subcommand(cli::setup_random, {"random", "1", "--seed", "18446744073709551615"}));
+  CHECK(run_rotkit({"random", "1", "--seed", "18446744073709551615"}).status == 0);
   // The output equals the sampler's quaternions, canonical.
   RotationSampler sampler(7);
   const Quat q = canonical(sampler.next());
@@ -86,16 +86,14 @@ TEST_CASE("random: the stream is fixed for a seed (platform-independent)", "[ran
   engine.discard(9999);
   CHECK(engine() == 9981545732273789042ULL);  // the value the C++ standard requires
   CHECK(std::abs(q.norm() - 1.0) < 1e-15);
-  const auto r = run_subcommand(cli::setup_random, {"random", "1", "--seed", "1"});
+  const auto r = run_rotkit({"random", "1", "--seed", "1"});
   CHECK(r.out == fmt::format("{},{},{},{}\n", canonical(q).w(), canonical(q).x(), canonical(q).y(),
                              canonical(q).z()));
 }
 
 TEST_CASE("random: --to, --format and --header", "[random]") {
-  const auto j =
-      nlohmann::json::parse(run_subcommand(cli::setup_random, {"random", "5", "--seed", "3", "--to",
-                                                               "euler:ZYX:deg", "-F", "json"})
-                                .out);
+  const auto j = nlohmann::json::parse(
+      run_rotkit({"random", "5", "--seed", "3", "--to", "euler:ZYX:deg", "-F", "json"}).out);
   REQUIRE(j.size() == 5);
   const auto names = field_names(*parse_representation("euler:ZYX").rep);
   for (const auto& row : j) {
@@ -104,14 +102,12 @@ TEST_CASE("random: --to, --format and --header", "[random]") {
       CHECK(row.contains(name));
     CHECK(std::abs(row[names[1]].get<double>()) <= 90.0);
   }
-  const auto h = run_subcommand(cli::setup_random,
-                                {"random", "2", "--seed", "3", "--to", "matrix", "--header"});
+  const auto h = run_rotkit({"random", "2", "--seed", "3", "--to", "matrix", "--header"});
   CHECK(h.out.starts_with("r11,r12,r13,r21,r22,r23,r31,r32,r33\n"));
   CHECK(std::count(h.out.begin(), h.out.end(), '\n') == 3);
-  const auto none = run_subcommand(cli::setup_random, {"random", "0", "--seed", "3", "-F", "json"});
+  const auto none = run_rotkit({"random", "0", "--seed", "3", "-F", "json"});
   CHECK(nlohmann::json::parse(none.out).empty());
-  CHECK_THROWS_WITH(run_subcommand(cli::setup_random, {"random", "1", "-F", "xml"}),
-                    Catch::Contains("--format"));
-  CHECK_THROWS_WITH(run_subcommand(cli::setup_random, {"random", "1", "--to", "quat:xyz"}),
-                    Catch::Contains("did you mean"));
+  CHECK_THAT(error_message(run_rotkit({"random", "1", "-F", "xml"})), Catch::Contains("--format"));
+  CHECK_THAT(error_message(run_rotkit({"random", "1", "--to", "quat:xyz"})),
+             Catch::Contains("did you mean"));
 }

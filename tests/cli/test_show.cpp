@@ -9,9 +9,10 @@
 #include "core/quaternion.hpp"
 #include "core/random.hpp"
 #include "core/representation.hpp"
-#include "run_subcommand.hpp"
+#include "support/run_rotkit.hpp"
 
-using rotkit::cli::testing::run_subcommand;
+using rotkit::testing::error_message;
+using rotkit::testing::run_rotkit;
 using namespace rotkit;
 
 namespace {
@@ -31,7 +32,7 @@ std::string literal_of(const Quat& q) {
 }  // namespace
 
 TEST_CASE("show: text lists every representation, labelled and aligned", "[show]") {
-  const auto r = run_subcommand(cli::setup_show, {"show", "euler:ZYX:deg=90,0,0"});
+  const auto r = run_rotkit({"show", "euler:ZYX:deg=90,0,0"});
   CHECK(r.status == 0);
   CHECK(r.err.empty());
   const auto lines = lines_of(r.out);
@@ -67,7 +68,7 @@ TEST_CASE("show: json values read back to the same rotation, for every represent
   RotationSampler sampler(11);
   for (int i = 0; i < 50; ++i) {
     const Quat q = sampler.next();
-    const auto r = run_subcommand(cli::setup_show, {"show", "--format", "json", literal_of(q)});
+    const auto r = run_rotkit({"show", "--format", "json", literal_of(q)});
     const auto j = nlohmann::json::parse(r.out);
     REQUIRE(j.contains("gimbal_lock"));
     int keys = 0;
@@ -87,7 +88,7 @@ TEST_CASE("show: json values read back to the same rotation, for every represent
 }
 
 TEST_CASE("show: quaternions in both orders and conventions", "[show]") {
-  const auto r = run_subcommand(cli::setup_show, {"show", "-F", "json", "quat=0.5,0.5,0.5,0.5"});
+  const auto r = run_rotkit({"show", "-F", "json", "quat=0.5,0.5,0.5,0.5"});
   const auto j = nlohmann::json::parse(r.out);
   CHECK(j["quat"] == nlohmann::json::parse("[0.5,0.5,0.5,0.5]"));
   CHECK(j["quat:xyzw"] == nlohmann::json::parse("[0.5,0.5,0.5,0.5]"));
@@ -97,48 +98,47 @@ TEST_CASE("show: quaternions in both orders and conventions", "[show]") {
 }
 
 TEST_CASE("show: the identity is at gimbal lock for the proper Euler sequences", "[show]") {
-  const auto r = run_subcommand(cli::setup_show, {"show", "-F", "json", "quat=1,0,0,0"});
+  const auto r = run_rotkit({"show", "-F", "json", "quat=1,0,0,0"});
   const auto j = nlohmann::json::parse(r.out);
   std::vector<std::string> locked = j["gimbal_lock"];
   CHECK(locked.size() == 12);
   for (const auto& l : locked)
     CHECK(parse_representation(l).rep->euler.proper());
-  const auto text = run_subcommand(cli::setup_show, {"show", "quat=1,0,0,0"});
+  const auto text = run_rotkit({"show", "quat=1,0,0,0"});
   CHECK(text.out.find("euler:ZXZ:deg") != std::string::npos);
   CHECK(text.err.empty());  // noted in the line, not warned about
 }
 
 TEST_CASE("show: numbers with --from equal the literal, and a pose shows its translation",
           "[show]") {
-  const auto a =
-      run_subcommand(cli::setup_show, {"show", "--from", "quat:xyzw", "0", "0", "0.6", "0.8"});
-  const auto b = run_subcommand(cli::setup_show, {"show", "quat:xyzw=0,0,0.6,0.8"});
+  const auto a = run_rotkit({"show", "--from", "quat:xyzw", "0", "0", "0.6", "0.8"});
+  const auto b = run_rotkit({"show", "quat:xyzw=0,0,0.6,0.8"});
   CHECK(a.out == b.out);
-  const auto p = run_subcommand(cli::setup_show, {"show", "-F", "json", "pose=1,2,3,1,0,0,0"});
+  const auto p = run_rotkit({"show", "-F", "json", "pose=1,2,3,1,0,0,0"});
   CHECK(nlohmann::json::parse(p.out)["pose"] == nlohmann::json::parse("[1,2,3,1,0,0,0]"));
 }
 
 TEST_CASE("show: --precision and degrees", "[show]") {
-  const auto r =
-      run_subcommand(cli::setup_show, {"show", "-p", "3", "-d", "--from", "rotvec", "0,0,90"});
+  const auto r = run_rotkit({"show", "-p", "3", "-d", "--from", "rotvec", "0,0,90"});
   const auto lines = lines_of(r.out);
   CHECK(lines[0].find("0.707") != std::string::npos);
   CHECK(lines[0].find("0.7071067") == std::string::npos);
 }
 
 TEST_CASE("show: bad input is a usage error naming ROT", "[show]") {
-  CHECK_THROWS_WITH(run_subcommand(cli::setup_show, {"show", "quat=1,0,0"}),
-                    Catch::Contains("ROT") && Catch::Contains("expected 4 numbers"));
-  CHECK_THROWS_WITH(run_subcommand(cli::setup_show, {"show", "quat=1,x,0,0"}),
-                    Catch::Contains("'x' is not a number"));
-  CHECK_THROWS_WITH(run_subcommand(cli::setup_show, {"show", "quat:xyz=0,0,0,1"}),
-                    Catch::Contains("did you mean"));
-  CHECK_THROWS_AS(run_subcommand(cli::setup_show, {"show", "-F", "csv", "quat=1,0,0,0"}),
-                  CLI::ValidationError);
+  CHECK_THAT(error_message(run_rotkit({"show", "quat=1,0,0"})),
+             Catch::Contains("ROT") && Catch::Contains("expected 4 numbers"));
+  CHECK_THAT(error_message(run_rotkit({"show", "quat=1,x,0,0"})),
+             Catch::Contains("'x' is not a number"));
+  CHECK_THAT(error_message(run_rotkit({"show", "quat:xyz=0,0,0,1"})),
+             Catch::Contains("did you mean"));
+  const auto csv = run_rotkit({"show", "-F", "csv", "quat=1,0,0,0"});
+  CHECK(csv.status == 2);
+  CHECK(csv.err.ends_with("\nRun 'rotkit --help' for usage.\n"));  // CLI11's check of -F
 }
 
 TEST_CASE("show: a quaternion that is not unit is normalized with a warning", "[show]") {
-  const auto r = run_subcommand(cli::setup_show, {"show", "quat=2,0,0,0"});
+  const auto r = run_rotkit({"show", "quat=2,0,0,0"});
   CHECK(r.err.find("warning: ROT: quaternion norm 2") != std::string::npos);
-  CHECK_THROWS(run_subcommand(cli::setup_show, {"show", "--strict", "quat=2,0,0,0"}));
+  CHECK(run_rotkit({"show", "--strict", "quat=2,0,0,0"}).status == 2);
 }

@@ -1,0 +1,39 @@
+#include "support/output_rows.hpp"
+
+#include <sstream>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "cli/literal.hpp"
+
+namespace rotkit::testing {
+
+std::vector<std::vector<double>> rows_of(const std::string& text) {
+  std::vector<std::vector<double>> rows;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<double> v;
+    std::string bad;
+    if (!cli::parse_number_list(line, v, bad)) throw std::runtime_error("not numbers: " + line);
+    rows.push_back(v);
+  }
+  return rows;
+}
+
+Quat quat_at(const std::vector<double>& row, size_t at) {
+  return Quat(row.at(at), row.at(at + 1), row.at(at + 2), row.at(at + 3));
+}
+
+std::string literal(const Quat& q) {
+  return fmt::format("quat={},{},{},{}", q.w(), q.x(), q.y(), q.z());
+}
+
+std::string literal(const Pose& p) {
+  return fmt::format("pose={},{},{},{},{},{},{}", p.translation.x(), p.translation.y(),
+                     p.translation.z(), p.rotation.w(), p.rotation.x(), p.rotation.y(),
+                     p.rotation.z());
+}
+
+}  // namespace rotkit::testing

@@ -1,0 +1,23 @@
+#pragma once
+/// Reading rotkit's text output back into numbers, and writing rotations as command-line
+/// literals with every digit, for tests that check results numerically.
+#include <string>
+#include <vector>
+
+#include "core/types.hpp"
+
+namespace rotkit::testing {
+
+/// The numbers of each output line (comma-separated); blank lines and '#' comments are skipped.
+/// Throws std::runtime_error for a line that is not numbers.
+std::vector<std::vector<double>> rows_of(const std::string& text);
+
+/// The Hamilton quaternion of the w x y z numbers of `row` starting at `at`.
+Quat quat_at(const std::vector<double>& row, size_t at = 0);
+
+/// "quat=w,x,y,z" with every digit.
+std::string literal(const Quat& q);
+/// "pose=tx,ty,tz,w,x,y,z" with every digit.
+std::string literal(const Pose& p);
+
+}  // namespace rotkit::testing

@@ -1,0 +1,34 @@
+#include "support/reference.hpp"
+
+#include <fstream>
+#include <map>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+namespace rotkit::testing {
+
+const nlohmann::json& reference(const std::string& file) {
+  static std::map<std::string, nlohmann::json> cache;
+  const auto it = cache.find(file);
+  if (it != cache.end()) return it->second;
+  const std::string path = std::string(ROTKIT_TEST_DIR) + "/reference/" + file;
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot open " + path);
+  return cache.emplace(file, nlohmann::json::parse(in)).first->second;
+}
+
+const nlohmann::json& operation_cases(const std::string& op, size_t at_least) {
+  const nlohmann::json& cases = reference("operations.json").at(op);
+  if (cases.size() < at_least)
+    throw std::runtime_error("operations.json has " + std::to_string(cases.size()) + " cases of " +
+                             op + ", expected at least " + std::to_string(at_least));
+  return cases;
+}
+
+Quat quat_wxyz(const nlohmann::json& wxyz) {
+  return Quat(wxyz.at(0).get<double>(), wxyz.at(1).get<double>(), wxyz.at(2).get<double>(),
+              wxyz.at(3).get<double>());
+}
+
+}  // namespace rotkit::testing

@@ -1,0 +1,45 @@
+#include "support/run_rotkit.hpp"
+
+#include <cerrno>
+#include <cstring>
+
+#include "cli/app.hpp"
+#include "io/errors.hpp"
+#include "io/writer.hpp"
+
+namespace rotkit::testing {
+
+Run run_rotkit(const std::vector<std::string>& args, const Opener& open, Terminals terminals) {
+  Run r;
+  {  // the sink's destructor flushes what a usage error left unwritten, as at the process's exit
+    io::OutputSink out(&r.out);
+    out.set_line_buffered(terminals.out);
+    cli::Environment env{out};
+    env.err = &r.err;
+    env.stderr_is_terminal = terminals.err;
+    env.open = [&](const std::string& path) { return open(path, r.out); };
+    r.status = cli::run(args, env);
+  }
+  return r;
+}
+
+Run run_rotkit(const std::vector<std::string>& args, const Files& files, Terminals terminals) {
+  const Opener open = [&files](const std::string& path, const std::string&) {
+    const auto it = files.find(path);
+    if (it != files.end()) return io::string_source(it->second);
+    if (path == "-") return io::string_source("");
+    throw io::InputError(path + ": cannot open: " + std::strerror(ENOENT));
+  };
+  return run_rotkit(args, open, terminals);
+}
+
+std::string error_message(const Run& run) {
+  static const std::string prefix = "rotkit: error: ";
+  const size_t at = run.err.rfind(prefix);
+  if (at == std::string::npos || (at > 0 && run.err[at - 1] != '\n')) return "";
+  const size_t end = run.err.find('\n', at);
+  return run.err.substr(at + prefix.size(),
+                        end == std::string::npos ? end : end - at - prefix.size());
+}
+
+}  // namespace rotkit::testing
