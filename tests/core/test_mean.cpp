@@ -1,9 +1,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <fstream>
 #include <numbers>
 #include <optional>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -13,35 +11,14 @@
 #include "core/quaternion.hpp"
 #include "core/rotvec.hpp"
 #include "core/slerp.hpp"
+#include "support/quaternions.hpp"
+#include "support/random.hpp"
+#include "support/reference.hpp"
 
 namespace {
 
-using rotkit::angle_between;
-using rotkit::canonical;
-using rotkit::Pose;
-using rotkit::PoseMean;
-using rotkit::Quat;
-using rotkit::quat_from_rotvec;
-using rotkit::QuaternionMean;
-using rotkit::Vec3;
-
-Quat neg(const Quat& q) {
-  return Quat(-q.w(), -q.x(), -q.y(), -q.z());
-}
-
-double distance(const Quat& a, const Quat& b) {
-  return (a.coeffs() - b.coeffs()).cwiseAbs().maxCoeff();
-}
-
-Quat random_quat(std::mt19937& rng) {
-  std::normal_distribution<double> n(0.0, 1.0);
-  return Quat(n(rng), n(rng), n(rng), n(rng)).normalized();
-}
-
-Vec3 random_unit(std::mt19937& rng) {
-  std::normal_distribution<double> n(0.0, 1.0);
-  return Vec3(n(rng), n(rng), n(rng)).normalized();
-}
+using namespace rotkit;
+using namespace rotkit::testing;
 
 bool is_canonical(const Quat& q) {
   return distance(canonical(q), q) == 0.0;
@@ -78,9 +55,9 @@ TEST_CASE("mean rejects invalid samples", "[mean]") {
 }
 
 TEST_CASE("mean of one rotation is that rotation", "[mean]") {
-  std::mt19937 rng(1);
+  Random rng(1);
   for (int k = 0; k < 50; ++k) {
-    const Quat q = random_quat(rng);
+    const Quat q = rng.quat();
     QuaternionMean mean;
     CHECK(mean.add(q, 0.3));
     const std::optional<Quat> m = mean.result();
@@ -97,9 +74,9 @@ TEST_CASE("mean of one rotation is that rotation", "[mean]") {
 }
 
 TEST_CASE("mean does not depend on the signs of the samples", "[mean]") {
-  std::mt19937 rng(2);
+  Random rng(2);
   for (int k = 0; k < 20; ++k) {
-    const Quat q = random_quat(rng);
+    const Quat q = rng.quat();
     QuaternionMean copies;
     for (int i = 0; i < 5; ++i)
       copies.add(i % 2 ? neg(q) : q);
@@ -107,7 +84,7 @@ TEST_CASE("mean does not depend on the signs of the samples", "[mean]") {
 
     std::vector<Quat> samples;
     for (int i = 0; i < 7; ++i)
-      samples.push_back(q * quat_from_rotvec(0.3 * random_unit(rng)));
+      samples.push_back(q * quat_from_rotvec(0.3 * rng.unit_vector()));
     QuaternionMean plain;
     QuaternionMean flipped;
     for (std::size_t i = 0; i < samples.size(); ++i) {
@@ -119,13 +96,13 @@ TEST_CASE("mean does not depend on the signs of the samples", "[mean]") {
 }
 
 TEST_CASE("mean of symmetric perturbations is the centre", "[mean]") {
-  std::mt19937 rng(3);
+  Random rng(3);
   for (double size : {1e-12, 1e-8, 1e-3, 0.5, 1.5}) {
     for (int k = 0; k < 10; ++k) {
-      const Quat q = random_quat(rng);
+      const Quat q = rng.quat();
       QuaternionMean mean;
       for (int i = 0; i < 4; ++i) {
-        const Vec3 d = size * random_unit(rng);
+        const Vec3 d = size * rng.unit_vector();
         const double w = 0.5 + i;
         // Right and left perturbations, each with its mirror image of the same weight.
         mean.add(q * quat_from_rotvec(d), w);
@@ -142,11 +119,11 @@ TEST_CASE("mean of symmetric perturbations is the centre", "[mean]") {
 }
 
 TEST_CASE("mean weights", "[mean]") {
-  std::mt19937 rng(4);
+  Random rng(4);
   for (int k = 0; k < 20; ++k) {
-    const Quat a = random_quat(rng);
+    const Quat a = rng.quat();
     const double theta = 0.2 + 0.1 * k;  // rotation angle between the two, up to 2.1 rad
-    const Quat b = a * quat_from_rotvec(theta * random_unit(rng));
+    const Quat b = a * quat_from_rotvec(theta * rng.unit_vector());
     const double w1 = 1.0 + k % 3;
     const double w2 = 0.5 + k % 4;
     QuaternionMean mean;
@@ -192,9 +169,9 @@ TEST_CASE("mean of rotations a half turn apart is flagged as ambiguous", "[mean]
 }
 
 TEST_CASE("pose mean averages rotations and translations", "[mean]") {
-  std::mt19937 rng(5);
-  const Quat q = random_quat(rng);
-  const Vec3 d = 0.2 * random_unit(rng);
+  Random rng(5);
+  const Quat q = rng.quat();
+  const Vec3 d = 0.2 * rng.unit_vector();
   PoseMean mean;
   CHECK(mean.add(Pose{q * quat_from_rotvec(d), Vec3(1.0, 2.0, 3.0)}, 1.0));
   CHECK(mean.add(Pose{q * quat_from_rotvec(-d), Vec3(-3.0, 0.0, 7.0)}, 1.0));
@@ -212,15 +189,7 @@ TEST_CASE("pose mean averages rotations and translations", "[mean]") {
 // scipy 1.10 reference vectors (tests/reference/operations.json, key "mean"): Rotation.mean of
 // 5 to 30 random rotations with and without weights, and a cluster of 15 around a centre.
 TEST_CASE("mean matches scipy's Rotation.mean", "[mean]") {
-  std::ifstream in(std::string(ROTKIT_TEST_DIR) + "/reference/operations.json");
-  REQUIRE(in.good());
-  const nlohmann::json ops = nlohmann::json::parse(in);
-  auto quat_wxyz = [](const nlohmann::json& j) {
-    return Quat(j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>(),
-                j.at(3).get<double>());
-  };
-  REQUIRE(ops.at("mean").size() >= 7);
-  for (const nlohmann::json& c : ops.at("mean")) {
+  for (const nlohmann::json& c : operation_cases("mean", 7)) {
     const nlohmann::json& quats = c.at("quats_wxyz");
     INFO(quats.size() << " rotations, weighted: " << c.contains("weights"));
     QuaternionMean mean;

@@ -10,7 +10,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <map>
 #include <numbers>
 #include <set>
@@ -26,9 +25,14 @@
 #include "core/representation.hpp"
 #include "core/rotvec.hpp"
 #include "core/types.hpp"
+#include "support/euler_ranges.hpp"
+#include "support/reference.hpp"
 
 using json = nlohmann::json;
 using namespace rotkit;
+using rotkit::testing::euler_range_error;
+using rotkit::testing::quat_wxyz;
+using rotkit::testing::reference;
 
 namespace {
 
@@ -85,21 +89,6 @@ MaxErrors& max_errors() {
   return m;
 }
 
-const json& load(const std::string& file) {
-  static std::map<std::string, json> cache;
-  auto it = cache.find(file);
-  if (it != cache.end()) return it->second;
-  const std::string path = std::string(ROTKIT_TEST_DIR) + "/reference/" + file;
-  std::ifstream in(path);
-  if (!in) FAIL("cannot open " << path);
-  json j = json::parse(in);
-  return cache.emplace(file, std::move(j)).first->second;
-}
-
-Quat quat_of(const json& a) {
-  return Quat(a.at(0).get<double>(), a.at(1).get<double>(), a.at(2).get<double>(),
-              a.at(3).get<double>());
-}
 Vec3 vec_of(const json& a) {
   return Vec3(a.at(0).get<double>(), a.at(1).get<double>(), a.at(2).get<double>());
 }
@@ -114,6 +103,24 @@ Mat4 mat4_of(const json& a) {
   for (int i = 0; i < 16; ++i)
     T(i / 4, i % 4) = a.at(i).get<double>();
   return T;
+}
+
+/// A case of rotations.json: scipy's quaternion, matrix, rotation vector and MRP of a rotation.
+struct RotationCase {
+  std::string name;
+  Quat q;
+  Mat3 R;
+  Vec3 rv, p;
+};
+RotationCase rotation_case(const json& c) {
+  return {c.at("name"), quat_wxyz(c.at("quat_wxyz")), mat_of(c.at("matrix")),
+          vec_of(c.at("rotvec")), vec_of(c.at("mrp"))};
+}
+std::vector<RotationCase> rotation_cases() {
+  std::vector<RotationCase> cases;
+  for (const auto& c : reference("rotations.json").at("cases"))
+    cases.push_back(rotation_case(c));
+  return cases;
 }
 
 double max_abs(const Mat3& a, const Mat3& b) {
@@ -189,20 +196,17 @@ constexpr double kDeg = pi / 180.0;
 
 TEST_CASE("reference files load", "[reference]") {
   for (const char* f : {"rotations.json", "from_euler.json", "transforms3d.json"})
-    CHECK(load(f).at("scipy") == "1.10.1");
+    CHECK(reference(f).at("scipy") == "1.10.1");
   for (const char* k : {"compose", "inverse", "apply", "slerp", "mean", "se3"})
-    CHECK(!load("operations.json").at(k).empty());
-  CHECK(load("rotations.json").at("cases").size() >= 100);
-  CHECK(load("from_euler.json").at("cases").size() == 24 * 12);
-  CHECK(load("transforms3d.json").at("cases").size() == 24 * 4);
+    CHECK(!reference("operations.json").at(k).empty());
+  CHECK(reference("rotations.json").at("cases").size() >= 100);
+  CHECK(reference("from_euler.json").at("cases").size() == 24 * 12);
+  CHECK(reference("transforms3d.json").at("cases").size() == 24 * 4);
 }
 
 TEST_CASE("reference rotations: matrix <-> quaternion", "[reference]") {
-  for (const auto& c : load("rotations.json").at("cases")) {
-    const std::string name = c.at("name");
+  for (const auto& [name, q, R, rv, p] : rotation_cases()) {
     INFO(name);
-    const Quat q = quat_of(c.at("quat_wxyz"));
-    const Mat3 R = mat_of(c.at("matrix"));
 
     const double em = max_abs(matrix_from_quat(q), R);
     max_errors().note("matrix_from_quat", em, name);
@@ -224,12 +228,8 @@ TEST_CASE("reference rotations: matrix <-> quaternion", "[reference]") {
 }
 
 TEST_CASE("reference rotations: rotation vector and MRP", "[reference]") {
-  for (const auto& c : load("rotations.json").at("cases")) {
-    const std::string name = c.at("name");
+  for (const auto& [name, q, R, rv, p] : rotation_cases()) {
     INFO(name);
-    const Quat q = quat_of(c.at("quat_wxyz"));
-    const Vec3 rv = vec_of(c.at("rotvec"));
-    const Vec3 p = vec_of(c.at("mrp"));
 
     // At exactly pi (w == 0), r and -r (p and -p) are the same rotation; scipy 1.10 keeps the
     // sign of the quaternion as given there, rotkit follows canonical(q) (rotvec.hpp, mrp.hpp).
@@ -267,9 +267,9 @@ TEST_CASE("reference rotations: rotation vector and MRP", "[reference]") {
 
 TEST_CASE("reference rotations: Euler angles in all 24 sequences", "[reference]") {
   int compared = 0, locked_checked = 0;
-  for (const auto& c : load("rotations.json").at("cases")) {
+  for (const auto& c : reference("rotations.json").at("cases")) {
     const std::string name = c.at("name");
-    const Quat q = quat_of(c.at("quat_wxyz"));
+    const Quat q = quat_wxyz(c.at("quat_wxyz"));
     const auto& euler = c.at("euler");
     std::set<std::string> locked;
     for (const auto& s : c.at("locked_seqs"))
@@ -281,15 +281,7 @@ TEST_CASE("reference rotations: Euler angles in all 24 sequences", "[reference]"
       INFO(name << " " << sn);
       const EulerAngles e = euler_from_quat(seq, q);
       const Vec3& a = e.angles_rad;
-      // ranges
-      CHECK(std::abs(a[0]) <= pi);
-      CHECK(std::abs(a[2]) <= pi);
-      if (seq.proper()) {
-        CHECK(a[1] >= 0.0);
-        CHECK(a[1] <= pi);
-      } else {
-        CHECK(std::abs(a[1]) <= pi / 2);
-      }
+      CHECK(euler_range_error(seq, a[0], a[1], a[2]).empty());
       // round trip, every sequence (also those scipy 1.10 cannot be compared on)
       const double rt = angle_between(quat_from_euler(seq, a), q);
       max_errors().note(locked.count(sn) ? "euler round trip (locked)" : "euler round trip", rt,
@@ -324,12 +316,12 @@ TEST_CASE("reference rotations: Euler angles in all 24 sequences", "[reference]"
 }
 
 TEST_CASE("reference from_euler: quat_from_euler", "[reference]") {
-  for (const auto& c : load("from_euler.json").at("cases")) {
+  for (const auto& c : reference("from_euler.json").at("cases")) {
     const std::string sn = c.at("seq");
     const bool deg = c.at("degrees");
     const Vec3 ang = vec_of(c.at("angles"));
     INFO(sn << " " << ang.transpose() << (deg ? " deg" : " rad"));
-    const Quat q = quat_of(c.at("quat_wxyz"));
+    const Quat q = quat_wxyz(c.at("quat_wxyz"));
     const Mat3 R = mat_of(c.at("matrix"));
     const Quat qe = quat_from_euler(seq_of(sn), deg ? Vec3(ang * kDeg) : ang);
     const double ea = angle_between(qe, q);
@@ -352,7 +344,7 @@ TEST_CASE("reference from_euler: quat_from_euler", "[reference]") {
             kQuatAngleTol);
     // encoded as a canonical quaternion, it is the reference one
     const auto qv = encode_values("quat", p.rotation);
-    const double eq = (quat_of(json(qv)).coeffs() - q.coeffs()).cwiseAbs().maxCoeff();
+    const double eq = (quat_wxyz(json(qv)).coeffs() - q.coeffs()).cwiseAbs().maxCoeff();
     if (std::abs(q.w()) > 1e-6) CHECK(eq <= kQuatComponentTol);
     const auto mv = encode_values("matrix", p.rotation);
     CHECK(max_abs(mat_of(json(mv)), R) <= 2 * kMatrixTol);
@@ -361,7 +353,7 @@ TEST_CASE("reference from_euler: quat_from_euler", "[reference]") {
 
 TEST_CASE("reference transforms3d: sxyz / rzyx spellings", "[reference]") {
   std::set<std::string> seen;
-  for (const auto& c : load("transforms3d.json").at("cases")) {
+  for (const auto& c : reference("transforms3d.json").at("cases")) {
     const std::string axes = c.at("axes"), scipy_seq = c.at("scipy_seq");
     const Vec3 ang = vec_of(c.at("angles"));
     INFO(axes << " (" << scipy_seq << ") " << ang.transpose());
@@ -370,7 +362,7 @@ TEST_CASE("reference transforms3d: sxyz / rzyx spellings", "[reference]") {
     REQUIRE(parsed);
     CHECK(*parsed == seq_of(scipy_seq));
     CHECK(parsed->name() == scipy_seq);
-    const Quat q = quat_of(c.at("quat_wxyz"));  // transforms3d's, not canonicalized
+    const Quat q = quat_wxyz(c.at("quat_wxyz"));  // transforms3d's, not canonicalized
     const Mat3 R = mat_of(c.at("matrix"));
     const Quat qe = quat_from_euler(*parsed, ang);
     const double ea = angle_between(qe, q);
@@ -398,13 +390,9 @@ TEST_CASE("reference transforms3d: sxyz / rzyx spellings", "[reference]") {
 }
 
 TEST_CASE("reference rotations: representation encode and decode", "[reference]") {
-  for (const auto& c : load("rotations.json").at("cases")) {
-    const std::string name = c.at("name");
+  for (const auto& c : reference("rotations.json").at("cases")) {
+    const auto [name, q, R, rv, p] = rotation_case(c);
     INFO(name);
-    const Quat q = quat_of(c.at("quat_wxyz"));
-    const Mat3 R = mat_of(c.at("matrix"));
-    const Vec3 rv = vec_of(c.at("rotvec"));
-    const Vec3 p = vec_of(c.at("mrp"));
     const bool at_pi = q.w() == 0.0;
 
     // decode each representation of the reference: same rotation
@@ -427,11 +415,11 @@ TEST_CASE("reference rotations: representation encode and decode", "[reference]"
 
     // encode the reference quaternion: the reference numbers
     const auto qv = encode_values("quat", q);
-    CHECK(quat_of(json(qv)).coeffs() == q.coeffs());  // already canonical: unchanged
+    CHECK(quat_wxyz(json(qv)).coeffs() == q.coeffs());  // already canonical: unchanged
     const auto qxv = encode_values("quat:xyzw", q);
     CHECK(Quat(qxv[3], qxv[0], qxv[1], qxv[2]).coeffs() == q.coeffs());
     const auto qmv = encode_values("quat", Quat(-q.w(), -q.x(), -q.y(), -q.z()));
-    CHECK(quat_of(json(qmv)).coeffs() == q.coeffs());  // -q encodes canonical
+    CHECK(quat_wxyz(json(qmv)).coeffs() == q.coeffs());  // -q encodes canonical
     CHECK(max_abs(mat_of(json(encode_values("matrix", q))), R) <= kMatrixTol);
     {
       Vec3 r = vec_of(encode_values("rotvec", q));
@@ -486,32 +474,32 @@ TEST_CASE("reference rotations: representation encode and decode", "[reference]"
 }
 
 TEST_CASE("reference operations: compose, inverse, apply, se3 with the core types", "[reference]") {
-  const json& ops = load("operations.json");
+  const json& ops = reference("operations.json");
   for (const auto& c : ops.at("compose")) {
     // scipy's r1 * r2 * r3 is the written-order product R1 R2 R3: so is the Hamilton product.
     Quat prod = Quat::Identity();
     Mat3 M = Mat3::Identity();
     for (const auto& qj : c.at("quats_wxyz")) {
-      prod = prod * quat_of(qj);
-      M = M * matrix_from_quat(quat_of(qj));
+      prod = prod * quat_wxyz(qj);
+      M = M * matrix_from_quat(quat_wxyz(qj));
     }
-    const Quat ref = quat_of(c.at("product_wxyz"));
+    const Quat ref = quat_wxyz(c.at("product_wxyz"));
     CHECK(angle_between(prod, ref) <= 4 * kQuatAngleTol);
     CHECK(quat_component_error(canonical(prod), ref) <= 4 * kQuatComponentTol);
     CHECK(max_abs(M, matrix_from_quat(ref)) <= 4 * kMatrixTol);
     // Pose composition agrees
     Pose p;
     for (const auto& qj : c.at("quats_wxyz"))
-      p = p * Pose{quat_of(qj), Vec3::Zero()};
+      p = p * Pose{quat_wxyz(qj), Vec3::Zero()};
     CHECK(angle_between(p.rotation, ref) <= 4 * kQuatAngleTol);
   }
   for (const auto& c : ops.at("inverse")) {
-    const Quat q = quat_of(c.at("quat_wxyz")), ref = quat_of(c.at("inverse_wxyz"));
+    const Quat q = quat_wxyz(c.at("quat_wxyz")), ref = quat_wxyz(c.at("inverse_wxyz"));
     CHECK(quat_component_error(q.conjugate(), ref) <= kQuatComponentTol);
     CHECK(angle_between(inverse(Pose{q, Vec3::Zero()}).rotation, ref) <= kQuatAngleTol);
   }
   for (const auto& c : ops.at("apply")) {
-    const Quat q = quat_of(c.at("quat_wxyz"));
+    const Quat q = quat_wxyz(c.at("quat_wxyz"));
     const Mat3 R = matrix_from_quat(q);
     const auto& vs = c.at("vectors");
     for (size_t i = 0; i < vs.size(); ++i) {

@@ -3,7 +3,6 @@
 // the source text's two world->camera Euler matrices reproduced with :passive; parse errors.
 #include <cmath>
 #include <numbers>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -13,6 +12,8 @@
 #include "core/quaternion.hpp"
 #include "core/representation.hpp"
 #include "core/rotvec.hpp"
+#include "support/euler_ranges.hpp"
+#include "support/random.hpp"
 
 using namespace rotkit;
 
@@ -48,13 +49,9 @@ std::vector<std::pair<std::string, Quat>> fixtures() {
                    quat_from_euler(seq, Vec3(-1.1, seq.proper() ? kPi : -kPi / 2, 0.7)));
     f.emplace_back("near lock " + seq.name(), quat_from_euler(seq, Vec3(0.3, mid + 1e-9, -0.4)));
   }
-  std::mt19937_64 rng(42);
-  std::normal_distribution<double> n(0, 1);
-  for (int i = 0; i < 40; ++i) {
-    Quat q(n(rng), n(rng), n(rng), n(rng));
-    q.normalize();
-    f.emplace_back("random " + std::to_string(i), q);
-  }
+  rotkit::testing::Random rng(42);
+  for (int i = 0; i < 40; ++i)
+    f.emplace_back("random " + std::to_string(i), rng.quat());
   return f;
 }
 
@@ -123,14 +120,7 @@ TEST_CASE("outputs are canonical", "[representation]") {
     for (const auto& seq : all_euler_sequences()) {
       Representation e = rep("euler:" + seq.name());
       encode(e, p, b);
-      CHECK(std::abs(b[0]) <= kPi);
-      CHECK(std::abs(b[2]) <= kPi);
-      if (seq.proper()) {
-        CHECK(b[1] >= 0);
-        CHECK(b[1] <= kPi);
-      } else {
-        CHECK(std::abs(b[1]) <= kPi / 2);
-      }
+      CHECK(rotkit::testing::euler_range_error(seq, b[0], b[1], b[2]).empty());
     }
   }
 }

@@ -1,10 +1,8 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <fstream>
 #include <numbers>
 #include <optional>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -13,64 +11,33 @@
 #include "core/quaternion.hpp"
 #include "core/rotvec.hpp"
 #include "core/slerp.hpp"
+#include "support/quaternions.hpp"
+#include "support/random.hpp"
+#include "support/reference.hpp"
 
 namespace {
 
-using rotkit::angle_between;
-using rotkit::Extrapolation;
-using rotkit::InterpolationMethod;
-using rotkit::Keyframe;
-using rotkit::KeyframeInterpolator;
-using rotkit::Pose;
-using rotkit::Quat;
-using rotkit::quat_from_rotvec;
-using rotkit::rotvec_from_quat;
-using rotkit::slerp;
-using rotkit::Vec3;
+using namespace rotkit;
+using namespace rotkit::testing;
 
 constexpr double kPi = std::numbers::pi;
 
-Quat neg(const Quat& q) {
-  return Quat(-q.w(), -q.x(), -q.y(), -q.z());
-}
-
-/// max |a - b| or max |a + b| over the components, whichever is smaller.
-double sign_free_distance(const Quat& a, const Quat& b) {
-  const double plus = (a.coeffs() - b.coeffs()).cwiseAbs().maxCoeff();
-  const double minus = (a.coeffs() + b.coeffs()).cwiseAbs().maxCoeff();
-  return std::min(plus, minus);
-}
-
-double distance(const Quat& a, const Quat& b) {
-  return (a.coeffs() - b.coeffs()).cwiseAbs().maxCoeff();
-}
-
-Quat random_quat(std::mt19937& rng) {
-  std::normal_distribution<double> n(0.0, 1.0);
-  return Quat(n(rng), n(rng), n(rng), n(rng)).normalized();
-}
-
-Vec3 random_unit(std::mt19937& rng) {
-  std::normal_distribution<double> n(0.0, 1.0);
-  return Vec3(n(rng), n(rng), n(rng)).normalized();
-}
-
 /// Pairs (q0, q1) whose relative rotation angles cover (0, pi), with q1 in either hemisphere.
 std::vector<std::pair<Quat, Quat>> fixture_pairs() {
-  std::mt19937 rng(12345);
+  Random rng(12345);
   std::vector<std::pair<Quat, Quat>> pairs;
   const double angles[] = {1e-12, 1e-8, 1e-4, 0.1, 1.0, 2.0, 3.0, kPi - 1e-6};
   for (double angle : angles) {
     for (int k = 0; k < 4; ++k) {
-      const Quat q0 = random_quat(rng);
-      Quat q1 = q0 * quat_from_rotvec(angle * random_unit(rng));
+      const Quat q0 = rng.quat();
+      Quat q1 = q0 * quat_from_rotvec(angle * rng.unit_vector());
       if (k % 2 == 1) q1 = neg(q1);
       pairs.emplace_back(q0, q1);
     }
   }
-  std::mt19937 rng2(777);
+  Random rng2(777);
   for (int k = 0; k < 20; ++k)
-    pairs.emplace_back(random_quat(rng2), random_quat(rng2));
+    pairs.emplace_back(rng2.quat(), rng2.quat());
   return pairs;
 }
 
@@ -131,9 +98,9 @@ TEST_CASE("slerp takes the shorter arc for antipodal inputs", "[slerp]") {
 }
 
 TEST_CASE("slerp of identical rotations is constant", "[slerp]") {
-  std::mt19937 rng(3);
+  Random rng(3);
   for (int k = 0; k < 20; ++k) {
-    const Quat q = random_quat(rng);
+    const Quat q = rng.quat();
     for (double t : {-3.0, 0.0, 0.3, 1.0, 7.0}) {
       CHECK(distance(slerp(q, q, t), q) <= 4e-16);
       CHECK(sign_free_distance(slerp(q, neg(q), t), q) <= 4e-16);
@@ -142,9 +109,9 @@ TEST_CASE("slerp of identical rotations is constant", "[slerp]") {
 }
 
 TEST_CASE("slerp keeps relative precision for rotations 1e-10 rad apart", "[slerp]") {
-  std::mt19937 rng(4);
+  Random rng(4);
   for (int k = 0; k < 20; ++k) {
-    const Vec3 delta = 1e-10 * random_unit(rng);
+    const Vec3 delta = 1e-10 * rng.unit_vector();
     // From the identity, the relative rotation is exact and the angle keeps ~1e-16 relative
     // precision (acos of a dot product would return 0 here, and sin(theta) division NaN).
     const Quat q1 = quat_from_rotvec(delta);
@@ -154,7 +121,7 @@ TEST_CASE("slerp keeps relative precision for rotations 1e-10 rad apart", "[sler
     }
     // From a generic rotation, the inputs themselves carry 1e-16 absolute error: the result is
     // on the arc to that absolute level, i.e. 1e-6 relative to the 1e-10 step.
-    const Quat q0 = random_quat(rng);
+    const Quat q0 = rng.quat();
     const Quat q0_q1 = q0 * q1;
     for (double t : {0.1, 0.5, 0.75, 2.0}) {
       const Quat expected = q0 * quat_from_rotvec(t * delta);
@@ -166,10 +133,10 @@ TEST_CASE("slerp keeps relative precision for rotations 1e-10 rad apart", "[sler
 }
 
 TEST_CASE("slerp extrapolates along the same great circle", "[slerp]") {
-  std::mt19937 rng(5);
+  Random rng(5);
   for (int k = 0; k < 20; ++k) {
-    const Quat q0 = random_quat(rng);
-    const Vec3 r = 1.2 * random_unit(rng);  // 2 * 1.2 < pi: the doubled angle is unambiguous
+    const Quat q0 = rng.quat();
+    const Vec3 r = 1.2 * rng.unit_vector();  // 2 * 1.2 < pi: the doubled angle is unambiguous
     const Quat q1 = q0 * quat_from_rotvec(r);
     const Quat q2 = slerp(q0, q1, 2.0);
     CHECK(angle_between(q0, q2) == Approx(2.4).margin(1e-15));
@@ -181,10 +148,10 @@ TEST_CASE("slerp extrapolates along the same great circle", "[slerp]") {
 }
 
 TEST_CASE("slerp long_path goes the other way round", "[slerp]") {
-  std::mt19937 rng(6);
+  Random rng(6);
   for (double theta : {0.3, 1.0, 2.5}) {
-    const Quat q0 = random_quat(rng);
-    const Vec3 axis = random_unit(rng);
+    const Quat q0 = rng.quat();
+    const Vec3 axis = rng.unit_vector();
     const Quat q1 = q0 * quat_from_rotvec(theta * axis);
     const double long_angle = 2.0 * kPi - theta;
     for (double t : {0.1, 0.25, 0.4}) {
@@ -201,16 +168,16 @@ TEST_CASE("slerp long_path goes the other way round", "[slerp]") {
     }
   }
   // Identical rotations: a full turn (about x).
-  const Quat q = random_quat(rng);
+  const Quat q = rng.quat();
   CHECK(angle_between(q, slerp(q, q, 0.5, true)) == Approx(kPi).margin(1e-15));
   CHECK(sign_free_distance(slerp(q, q, 1.0, true), q) <= 1e-15);
 }
 
 TEST_CASE("slerp through a half turn", "[slerp]") {
-  std::mt19937 rng(7);
+  Random rng(7);
   for (int k = 0; k < 10; ++k) {
-    const Quat q0 = random_quat(rng);
-    const Quat q1 = q0 * quat_from_rotvec(kPi * random_unit(rng));
+    const Quat q0 = rng.quat();
+    const Quat q1 = q0 * quat_from_rotvec(kPi * rng.unit_vector());
     CHECK(sign_free_distance(slerp(q0, q1, 1.0), q1) <= 6e-16);
     CHECK(angle_between(q0, slerp(q0, q1, 0.5)) == Approx(kPi / 2).margin(2e-15));
     CHECK(angle_between(q1, slerp(q0, q1, 0.5)) == Approx(kPi / 2).margin(2e-15));
@@ -218,9 +185,9 @@ TEST_CASE("slerp through a half turn", "[slerp]") {
 }
 
 TEST_CASE("interpolate poses: slerp rotation, linear translation", "[slerp]") {
-  std::mt19937 rng(8);
-  const Pose a{random_quat(rng), Vec3(1.0, -2.0, 0.1)};
-  const Pose b{random_quat(rng), Vec3(0.3, 5.0, -7.7)};
+  Random rng(8);
+  const Pose a{rng.quat(), Vec3(1.0, -2.0, 0.1)};
+  const Pose b{rng.quat(), Vec3(0.3, 5.0, -7.7)};
   CHECK(rotkit::interpolate(a, b, 0.0).translation == a.translation);
   CHECK(rotkit::interpolate(a, b, 1.0).translation == b.translation);
   const Pose m = rotkit::interpolate(a, b, 0.25);
@@ -229,9 +196,9 @@ TEST_CASE("interpolate poses: slerp rotation, linear translation", "[slerp]") {
 }
 
 TEST_CASE("squad of one segment is slerp when the controls are the ends", "[slerp]") {
-  std::mt19937 rng(9);
-  const Quat q0 = random_quat(rng);
-  const Quat q1 = q0 * quat_from_rotvec(1.3 * random_unit(rng));
+  Random rng(9);
+  const Quat q0 = rng.quat();
+  const Quat q1 = q0 * quat_from_rotvec(1.3 * rng.unit_vector());
   for (double u : {0.0, 0.2, 0.5, 1.0}) {
     CHECK(sign_free_distance(rotkit::squad(q0, q1, q0, q1, u), slerp(q0, q1, u)) <= 1e-15);
   }
@@ -242,17 +209,16 @@ TEST_CASE("squad of one segment is slerp when the controls are the ends", "[sler
 
 namespace {
 
-std::vector<Keyframe> random_keyframes(std::mt19937& rng, const std::vector<double>& times,
+std::vector<Keyframe> random_keyframes(Random& rng, const std::vector<double>& times,
                                        double step_angle) {
   std::vector<Keyframe> keys;
-  Quat q = random_quat(rng);
-  std::normal_distribution<double> n(0.0, 1.0);
-  Vec3 p(n(rng), n(rng), n(rng));
+  Quat q = rng.quat();
+  Vec3 p = rng.in_cube(1.0);
   for (std::size_t i = 0; i < times.size(); ++i) {
     // Alternate the stored sign, so sign alignment is exercised.
     keys.push_back(Keyframe{times[i], Pose{i % 2 ? neg(q) : q, p}});
-    q = q * quat_from_rotvec(step_angle * random_unit(rng));
-    p += Vec3(n(rng), n(rng), n(rng));
+    q = q * quat_from_rotvec(step_angle * rng.unit_vector());
+    p += rng.in_cube(1.0);
   }
   return keys;
 }
@@ -283,7 +249,7 @@ TEST_CASE("keyframes are validated", "[slerp]") {
 }
 
 TEST_CASE("keyframe interpolation returns the keyframes at their times", "[slerp]") {
-  std::mt19937 rng(10);
+  Random rng(10);
   const std::vector<double> times = {-1.0, 0.0, 0.1, 0.7, 2.0, 2.5, 10.0};
   const std::vector<Keyframe> keys = random_keyframes(rng, times, 1.0);
   for (auto method : {InterpolationMethod::slerp, InterpolationMethod::squad}) {
@@ -300,7 +266,7 @@ TEST_CASE("keyframe interpolation returns the keyframes at their times", "[slerp
 }
 
 TEST_CASE("piecewise slerp between keyframes", "[slerp]") {
-  std::mt19937 rng(11);
+  Random rng(11);
   const std::vector<double> times = {0.0, 0.5, 2.0, 2.1};
   const std::vector<Keyframe> keys = random_keyframes(rng, times, 2.0);
   const KeyframeInterpolator k = make(keys, InterpolationMethod::slerp);
@@ -319,7 +285,7 @@ TEST_CASE("piecewise slerp between keyframes", "[slerp]") {
 }
 
 TEST_CASE("keyframe queries out of range: none or hold", "[slerp]") {
-  std::mt19937 rng(12);
+  Random rng(12);
   const std::vector<Keyframe> keys = random_keyframes(rng, {1.0, 2.0, 3.0}, 0.5);
   for (auto method : {InterpolationMethod::slerp, InterpolationMethod::squad}) {
     const KeyframeInterpolator none = make(keys, method, Extrapolation::none);
@@ -345,13 +311,12 @@ TEST_CASE("keyframe queries out of range: none or hold", "[slerp]") {
 }
 
 TEST_CASE("keyframe cursor gives the same poses as binary search", "[slerp]") {
-  std::mt19937 rng(13);
+  Random rng(13);
   std::vector<double> times;
-  std::uniform_real_distribution<double> gap(0.01, 1.0);
   double t = 0.0;
   for (int i = 0; i < 200; ++i) {
     times.push_back(t);
-    t += gap(rng);
+    t += rng.uniform(0.01, 1.0);
   }
   const std::vector<Keyframe> keys = random_keyframes(rng, times, 0.7);
   for (auto method : {InterpolationMethod::slerp, InterpolationMethod::squad}) {
@@ -383,7 +348,7 @@ TEST_CASE("keyframe cursor gives the same poses as binary search", "[slerp]") {
 }
 
 TEST_CASE("keyframe interpolation output is sign-continuous", "[slerp]") {
-  std::mt19937 rng(14);
+  Random rng(14);
   const std::vector<double> times = {0.0, 1.0, 2.0, 3.0, 4.0};
   for (auto method : {InterpolationMethod::slerp, InterpolationMethod::squad}) {
     const KeyframeInterpolator k = make(random_keyframes(rng, times, 1.5), method);
@@ -397,7 +362,7 @@ TEST_CASE("keyframe interpolation output is sign-continuous", "[slerp]") {
 }
 
 TEST_CASE("squad is C1 through interior keyframes", "[slerp]") {
-  std::mt19937 rng(15);
+  Random rng(15);
   const std::vector<double> uniform = {0.0, 1.0, 2.0, 3.0, 4.0, 5.0};
   const std::vector<double> uneven = {0.0, 0.3, 1.5, 1.7, 3.9, 4.0};
   const std::vector<double> extreme = {0.0, 0.001, 5.0, 5.001, 20.0};
@@ -443,7 +408,7 @@ TEST_CASE("squad is C1 through interior keyframes", "[slerp]") {
 TEST_CASE("squad with uniform spacing uses Shoemake's control points", "[slerp]") {
   // For uniform spacing, the curve is squad(q_i, q_{i+1}, s_i, s_{i+1}, u) with
   // s_i = q_i Exp(-(Log(q_i^-1 q_{i+1}) + Log(q_i^-1 q_{i-1})) / 4), s_0 = q_0, s_n = q_n.
-  std::mt19937 rng(16);
+  Random rng(16);
   const std::vector<double> times = {0.0, 0.5, 1.0, 1.5, 2.0};
   const std::vector<Keyframe> raw = random_keyframes(rng, times, 1.0);
   const KeyframeInterpolator k = make(raw, InterpolationMethod::squad);
@@ -473,9 +438,9 @@ TEST_CASE("squad at constant angular velocity is slerp", "[slerp]") {
   // piecewise slerp, also for uneven spacing (the standard uniform-spacing control points
   // would not). With angles not proportional to the times, the curve stays on the circle but
   // the speed is smoothed, so it differs from piecewise slerp.
-  std::mt19937 rng(17);
-  const Quat q0 = random_quat(rng);
-  const Vec3 axis = random_unit(rng);
+  Random rng(17);
+  const Quat q0 = rng.quat();
+  const Vec3 axis = rng.unit_vector();
   const double omega_rad_s = 0.9;
   for (const std::vector<double>& times :
        {std::vector<double>{0.0, 1.0, 2.0, 3.0}, std::vector<double>{0.0, 0.2, 1.5, 1.9, 3.0}}) {
@@ -512,7 +477,7 @@ TEST_CASE("squad at constant angular velocity is slerp", "[slerp]") {
 }
 
 TEST_CASE("squad through two keyframes is slerp", "[slerp]") {
-  std::mt19937 rng(18);
+  Random rng(18);
   const std::vector<Keyframe> keys = random_keyframes(rng, {1.0, 3.0}, 2.0);
   const KeyframeInterpolator squad = make(keys, InterpolationMethod::squad);
   const KeyframeInterpolator piecewise = make(keys, InterpolationMethod::slerp);
@@ -526,25 +491,8 @@ TEST_CASE("squad through two keyframes is slerp", "[slerp]") {
 // scipy 1.10 reference vectors (tests/reference/operations.json, key "slerp"): Slerp over 2 to 6
 // keyframes, including two keys 1e-10 rad apart, keys given with either sign and 179 degrees.
 
-namespace {
-
-Quat quat_wxyz(const nlohmann::json& j) {
-  return Quat(j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>(),
-              j.at(3).get<double>());
-}
-
-nlohmann::json load_operations() {
-  std::ifstream in(std::string(ROTKIT_TEST_DIR) + "/reference/operations.json");
-  REQUIRE(in.good());
-  return nlohmann::json::parse(in);
-}
-
-}  // namespace
-
 TEST_CASE("slerp matches scipy's Slerp", "[slerp]") {
-  const nlohmann::json ops = load_operations();
-  REQUIRE(ops.at("slerp").size() >= 9);
-  for (const nlohmann::json& c : ops.at("slerp")) {
+  for (const nlohmann::json& c : operation_cases("slerp", 9)) {
     INFO(c.at("name").get<std::string>());
     std::vector<Keyframe> keys;
     const nlohmann::json& times = c.at("times");

@@ -1,17 +1,21 @@
 #pragma once
 /// Shared pieces of the fuzz harnesses: a reader of the fuzz input's bytes, a byte source that
-/// hands out its text in fuzz-chosen chunk sizes, and a check that aborts (so libFuzzer, and the
-/// corpus replay, report it as a crash).
+/// hands out its text in fuzz-chosen chunk sizes (tests/support/chunked_source.hpp), and a check
+/// that aborts (so libFuzzer, and the corpus replay, report it as a crash).
 #include <algorithm>
 #include <cstdarg>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <memory>
 #include <string>
 #include <string_view>
 
+#include "../support/chunked_source.hpp"
+#include "io/errors.hpp"
 #include "io/line_reader.hpp"
+#include "io/record_reader.hpp"
 
 namespace rotkit::fuzz {
 
@@ -69,24 +73,39 @@ class Bytes {
   size_t pos_ = 0;
 };
 
-/// Returns the text in chunks of 1 to `chunk` bytes, the sizes cycling through a pattern, so
-/// that lines and JSON values are split across reads everywhere.
-class ChunkedSource : public io::ByteSource {
- public:
-  ChunkedSource(std::string text, size_t chunk) : text_(std::move(text)), chunk_(chunk) {}
-  size_t read(char* buf, size_t n) override {
-    const size_t want = chunk_ == 0 ? n : 1 + (calls_++ * 7) % chunk_;
-    const size_t k = std::min({n, want, text_.size() - pos_});
-    std::memcpy(buf, text_.data() + pos_, k);
-    pos_ += k;
-    return k;
-  }
+/// The text in reads of 1 to `chunk` bytes, the sizes cycling through a pattern.
+inline std::unique_ptr<io::ByteSource> chunked(std::string text, size_t chunk) {
+  return std::make_unique<testing::ChunkedSource>(std::move(text), chunk,
+                                                  testing::ChunkedSource::Sizes::cycling);
+}
 
- private:
-  std::string text_;
-  size_t chunk_;
-  size_t pos_ = 0;
-  size_t calls_ = 0;
-};
+/// Reads every record of `reader` over `text_size` bytes of input: on_record(rec) for each record
+/// (whose line is checked to be 1 or more), on_error(e) for each io::ParseError. Every call
+/// consumes input or ends it, so more than 2 * text_size + 16 calls is a loop: a failed check.
+template <class OnRecord, class OnError>
+void read_records(io::RecordReader& reader, size_t text_size, OnRecord&& on_record,
+                  OnError&& on_error) {
+  io::Record rec;
+  const size_t max_calls = 2 * text_size + 16;
+  for (size_t calls = 0;; ++calls) {
+    FUZZ_CHECK(calls <= max_calls, "no end after %zu calls", calls);
+    try {
+      if (!reader.next(rec)) return;
+    } catch (const io::ParseError& e) {
+      on_error(e);
+      continue;
+    }
+    FUZZ_CHECK(rec.line >= 1);
+    on_record(rec);
+  }
+}
+
+/// The number of lines of a text, a last line without '\n' included.
+inline size_t count_lines(std::string_view text) {
+  size_t n = 0;
+  for (char c : text)
+    n += c == '\n';
+  return n + (!text.empty() && text.back() != '\n');
+}
 
 }  // namespace rotkit::fuzz

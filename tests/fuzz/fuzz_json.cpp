@@ -16,7 +16,9 @@
 #include "io/record_reader.hpp"
 
 using rotkit::fuzz::Bytes;
-using rotkit::fuzz::ChunkedSource;
+using rotkit::fuzz::chunked;
+using rotkit::fuzz::count_lines;
+using rotkit::fuzz::read_records;
 using namespace rotkit::io;
 using nlohmann::json;
 
@@ -36,50 +38,36 @@ struct Result {
 };
 
 Result read_all(const std::string& text, InputFormat format, size_t chunk) {
-  RecordReader reader(std::make_unique<ChunkedSource>(text, chunk), "fuzz", format);
+  RecordReader reader(chunked(text, chunk), "fuzz", format);
   Result res;
-  Record rec;
   size_t last_line = 0;
-  const size_t max_calls = 2 * text.size() + 16;
-  for (size_t calls = 0;; ++calls) {
-    FUZZ_CHECK(calls <= max_calls, "no end after %zu calls", calls);
-    try {
-      if (!reader.next(rec)) break;
-    } catch (const ParseError& e) {
-      res.errors.emplace_back(e.what());
-      continue;
-    }
-    ++res.records;
-    FUZZ_CHECK(rec.line >= 1);
-    if (rec.kind != Record::Kind::data) {
-      FUZZ_CHECK(rec.fields.empty());
-      continue;
-    }
-    FUZZ_CHECK(reader.is_json() || format == InputFormat::automatic);
-    if (!reader.is_json()) continue;
-    FUZZ_CHECK(rec.line >= last_line, "row at line %zu after %zu", rec.line, last_line);
-    last_line = rec.line;
-    Row row{rec.line, {}};
-    for (auto f : rec.fields) {
-      // nlohmann rejects a number beyond the range of a double (5E8888), which the JSON grammar
-      // allows and rotkit then reports as out of range where it needs the number.
-      FUZZ_CHECK(json::accept(f) || rotkit::io::is_json_number(f), "field is not JSON: %.*s",
-                 static_cast<int>(f.size()), f.data());
-      row.fields.emplace_back(f);
-    }
-    if (reader.json_objects()) FUZZ_CHECK(rec.fields.size() == reader.field_names().size());
-    res.rows.push_back(std::move(row));
-  }
+  read_records(
+      reader, text.size(),
+      [&](const Record& rec) {
+        ++res.records;
+        if (rec.kind != Record::Kind::data) {
+          FUZZ_CHECK(rec.fields.empty());
+          return;
+        }
+        FUZZ_CHECK(reader.is_json() || format == InputFormat::automatic);
+        if (!reader.is_json()) return;
+        FUZZ_CHECK(rec.line >= last_line, "row at line %zu after %zu", rec.line, last_line);
+        last_line = rec.line;
+        Row row{rec.line, {}};
+        for (auto f : rec.fields) {
+          // nlohmann rejects a number beyond the range of a double (5E8888), which the JSON
+          // grammar allows and rotkit then reports as out of range where it needs the number.
+          FUZZ_CHECK(json::accept(f) || rotkit::io::is_json_number(f), "field is not JSON: %.*s",
+                     static_cast<int>(f.size()), f.data());
+          row.fields.emplace_back(f);
+        }
+        if (reader.json_objects()) FUZZ_CHECK(rec.fields.size() == reader.field_names().size());
+        res.rows.push_back(std::move(row));
+      },
+      [&](const ParseError& e) { res.errors.emplace_back(e.what()); });
   res.objects = reader.json_objects();
   res.names = reader.field_names();
   return res;
-}
-
-size_t count_lines(std::string_view text) {
-  size_t n = 0;
-  for (char c : text)
-    n += c == '\n';
-  return n + (!text.empty() && text.back() != '\n');
 }
 
 // The document as nlohmann reads it, when it is an array whose elements are all arrays or all

@@ -12,7 +12,9 @@
 #include "io/record_reader.hpp"
 
 using rotkit::fuzz::Bytes;
-using rotkit::fuzz::ChunkedSource;
+using rotkit::fuzz::chunked;
+using rotkit::fuzz::count_lines;
+using rotkit::fuzz::read_records;
 using namespace rotkit::io;
 
 namespace {
@@ -20,13 +22,6 @@ namespace {
 bool is_text_format(InputFormat f) {
   return f == InputFormat::csv || f == InputFormat::semicolon || f == InputFormat::tsv ||
          f == InputFormat::whitespace;
-}
-
-size_t count_lines(std::string_view text) {
-  size_t n = 0;
-  for (char c : text)
-    n += c == '\n';
-  return n + (!text.empty() && text.back() != '\n');
 }
 
 }  // namespace
@@ -41,60 +36,54 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const size_t chunk = in.byte();
   const std::string text(in.rest());
 
-  RecordReader reader(std::make_unique<ChunkedSource>(text, chunk), "fuzz", format, header_lines);
-  Record rec;
+  RecordReader reader(chunked(text, chunk), "fuzz", format, header_lines);
   size_t records = 0, errors = 0, last_line = 0;
   bool counted_header_limit = false;
-  // Every call consumes input or ends it: more calls than bytes + errors means a loop.
-  const size_t max_calls = 2 * text.size() + 16;
-  for (size_t calls = 0;; ++calls) {
-    FUZZ_CHECK(calls <= max_calls, "no end after %zu calls", calls);
-    try {
-      if (!reader.next(rec)) break;
-    } catch (const ParseError& e) {
-      FUZZ_CHECK(!e.located().empty());
-      if (std::string_view(e.what()).starts_with("no numeric data")) {
-        counted_header_limit = true;  // reported before the line is consumed
-      } else {
-        ++errors;
-        if (is_text_format(format) && e.line() != 0) {
-          FUZZ_CHECK(e.line() > last_line, "error line %zu after %zu", e.line(), last_line);
-          last_line = e.line();
+  read_records(
+      reader, text.size(),
+      [&](const Record& rec) {
+        ++records;
+        if (is_text_format(reader.format())) {
+          FUZZ_CHECK(rec.line > last_line, "record line %zu after %zu", rec.line, last_line);
+        } else {
+          FUZZ_CHECK(rec.line >= last_line || rec.kind != Record::Kind::data);
         }
-      }
-      continue;
-    }
-    ++records;
-    FUZZ_CHECK(rec.line >= 1);
-    if (is_text_format(reader.format())) {
-      FUZZ_CHECK(rec.line > last_line, "record line %zu after %zu", rec.line, last_line);
-    } else {
-      FUZZ_CHECK(rec.line >= last_line || rec.kind != Record::Kind::data);
-    }
-    last_line = std::max(last_line, rec.line);
-    FUZZ_CHECK(rec.text.find('\n') == std::string_view::npos || reader.is_json());
-    if (rec.kind != Record::Kind::data) {
-      FUZZ_CHECK(rec.fields.empty());
-      continue;
-    }
-    if (reader.is_json()) continue;
-    // Blank lines are comments, never data rows.
-    FUZZ_CHECK(rec.text.find_first_not_of(" \t\r") != std::string_view::npos,
-               "blank data row at line %zu", rec.line);
-    FUZZ_CHECK(!rec.fields.empty());
-    if (reader.format() == InputFormat::whitespace) {
-      for (auto f : rec.fields)
-        FUZZ_CHECK(!f.empty() && f.find_first_of(" \t") == std::string_view::npos);
-    } else {
-      // Splitting loses no byte: the fields joined by the delimiter are the row.
-      std::string joined;
-      for (size_t i = 0; i < rec.fields.size(); ++i) {
-        if (i) joined += reader.delimiter();
-        joined += rec.fields[i];
-      }
-      FUZZ_CHECK(joined == rec.text);
-    }
-  }
+        last_line = std::max(last_line, rec.line);
+        FUZZ_CHECK(rec.text.find('\n') == std::string_view::npos || reader.is_json());
+        if (rec.kind != Record::Kind::data) {
+          FUZZ_CHECK(rec.fields.empty());
+          return;
+        }
+        if (reader.is_json()) return;
+        // Blank lines are comments, never data rows.
+        FUZZ_CHECK(rec.text.find_first_not_of(" \t\r") != std::string_view::npos,
+                   "blank data row at line %zu", rec.line);
+        FUZZ_CHECK(!rec.fields.empty());
+        if (reader.format() == InputFormat::whitespace) {
+          for (auto f : rec.fields)
+            FUZZ_CHECK(!f.empty() && f.find_first_of(" \t") == std::string_view::npos);
+        } else {
+          // Splitting loses no byte: the fields joined by the delimiter are the row.
+          std::string joined;
+          for (size_t i = 0; i < rec.fields.size(); ++i) {
+            if (i) joined += reader.delimiter();
+            joined += rec.fields[i];
+          }
+          FUZZ_CHECK(joined == rec.text);
+        }
+      },
+      [&](const ParseError& e) {
+        FUZZ_CHECK(!e.located().empty());
+        if (std::string_view(e.what()).starts_with("no numeric data")) {
+          counted_header_limit = true;  // reported before the line is consumed
+        } else {
+          ++errors;
+          if (is_text_format(format) && e.line() != 0) {
+            FUZZ_CHECK(e.line() > last_line, "error line %zu after %zu", e.line(), last_line);
+            last_line = e.line();
+          }
+        }
+      });
   (void)reader.field_names();
   if (is_text_format(format) && !counted_header_limit) {
     const size_t lines = count_lines(text);

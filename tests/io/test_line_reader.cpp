@@ -7,31 +7,14 @@
 
 #include "io/errors.hpp"
 #include "io/line_reader.hpp"
+#include "support/chunked_source.hpp"
 
 using rotkit::io::ByteSource;
 using rotkit::io::LineReader;
 using rotkit::io::string_source;
+using rotkit::testing::ChunkedSource;
 
 namespace {
-
-/// Hands out at most `chunk` bytes per read, as a pipe or a terminal may.
-class ChunkedSource : public ByteSource {
- public:
-  ChunkedSource(std::string text, size_t chunk) : text_(std::move(text)), chunk_(chunk) {}
-  size_t read(char* buf, size_t n) override {
-    const size_t k = std::min({n, chunk_, text_.size() - pos_});
-    std::copy_n(text_.data() + pos_, k, buf);
-    pos_ += k;
-    ++reads_;
-    return k;
-  }
-  size_t reads_ = 0;
-
- private:
-  std::string text_;
-  size_t chunk_;
-  size_t pos_ = 0;
-};
 
 std::vector<std::string> lines_of(std::unique_ptr<ByteSource> src, size_t block = 1 << 16) {
   LineReader r(std::move(src), block);
@@ -141,12 +124,12 @@ TEST_CASE("LineReader reads in blocks, not the whole input at once", "[line_read
   std::string_view line;
   REQUIRE(r.next(line));
   CHECK(line == "1,2,3,4");
-  CHECK(raw->reads_ == 1);  // the first line came from the first block
+  CHECK(raw->reads() == 1);  // the first line came from the first block
   size_t n = 1;
   while (r.next(line))
     ++n;
   CHECK(n == 1000);
-  CHECK(raw->reads_ > 10);
+  CHECK(raw->reads() > 10);
 }
 
 TEST_CASE("LineReader peek and consume give the raw bytes", "[line_reader]") {

@@ -2,15 +2,16 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
-#include <random>
 #include <string>
 
 #include <catch2/catch.hpp>
 
 #include "io/number.hpp"
+#include "support/random.hpp"
 
 using rotkit::io::append_number;
 using rotkit::io::parse_double;
+using rotkit::testing::Random;
 
 namespace {
 
@@ -33,47 +34,53 @@ double parsed(std::string_view text) {
 
 }  // namespace
 
-TEST_CASE("parse_double reads plain numbers", "[number]") {
-  CHECK(parsed("0") == 0.0);
-  CHECK(parsed("1") == 1.0);
-  CHECK(parsed("-2.5") == -2.5);
-  CHECK(parsed("+2.5") == 2.5);
-  CHECK(parsed(".5") == 0.5);
-  CHECK(parsed("5.") == 5.0);
-  CHECK(parsed("1e3") == 1000.0);
-  CHECK(parsed("1E-3") == 0.001);
-  CHECK(parsed("-1.5e+2") == -150.0);
-  CHECK(parsed("0.1") == 0.1);
-  CHECK(parsed("1700000000000000000") == 1.7e18);
-  CHECK(parsed("0.7071067811865476") == 0.7071067811865476);
-}
-
-TEST_CASE("parse_double ignores surrounding spaces and tabs", "[number]") {
-  CHECK(parsed("  1.5") == 1.5);
-  CHECK(parsed("1.5  ") == 1.5);
-  CHECK(parsed("\t-1.5\t") == -1.5);
-  CHECK(parsed(" +3 ") == 3.0);
-  CHECK(parsed("2\r") == 2.0);
+TEST_CASE("parse_double reads plain numbers, and ignores spaces and tabs around them", "[number]") {
+  const auto [text, want] = GENERATE(table<const char*, double>({
+      {"0", 0.0},
+      {"1", 1.0},
+      {"-2.5", -2.5},
+      {"+2.5", 2.5},
+      {".5", 0.5},
+      {"5.", 5.0},
+      {"1e3", 1000.0},
+      {"1E-3", 0.001},
+      {"-1.5e+2", -150.0},
+      {"0.1", 0.1},
+      {"1700000000000000000", 1.7e18},
+      {"0.7071067811865476", 0.7071067811865476},
+      // surrounding spaces and tabs
+      {"  1.5", 1.5},
+      {"1.5  ", 1.5},
+      {"\t-1.5\t", -1.5},
+      {" +3 ", 3.0},
+      {"2\r", 2.0},
+  }));
+  INFO(text);
+  CHECK(parsed(text) == want);
 }
 
 TEST_CASE("parse_double rejects what is not exactly one number", "[number]") {
-  CHECK_FALSE(parses(""));
-  CHECK_FALSE(parses("   "));
-  CHECK_FALSE(parses("+"));
-  CHECK_FALSE(parses("-"));
-  CHECK_FALSE(parses("abc"));
-  CHECK_FALSE(parses("1.5x"));
-  CHECK_FALSE(parses("1 2"));
-  CHECK_FALSE(parses("1,5"));
-  CHECK_FALSE(parses("+-1"));
-  CHECK_FALSE(parses("++1"));
-  CHECK_FALSE(parses("--1"));
-  CHECK_FALSE(parses("0x10"));
-  CHECK_FALSE(parses("0x1p3"));
-  CHECK_FALSE(parses("1e"));
-  CHECK_FALSE(parses("e5"));
-  CHECK_FALSE(parses("."));
-  CHECK_FALSE(parses("\"1\""));
+  const char* text = GENERATE(values<const char*>({
+      "",
+      "   ",
+      "+",
+      "-",
+      "abc",
+      "1.5x",
+      "1 2",
+      "1,5",
+      "+-1",
+      "++1",
+      "--1",
+      "0x10",
+      "0x1p3",
+      "1e",
+      "e5",
+      ".",
+      "\"1\"",
+  }));
+  INFO(text);
+  CHECK_FALSE(parses(text));
 }
 
 TEST_CASE("parse_double rejects values out of the double range", "[number]") {
@@ -173,19 +180,18 @@ TEST_CASE("write_shortest writes what fmt's {} writes", "[number]") {
     same(std::nextafter(x, HUGE_VAL));
     if (std::isfinite(3.0 * x)) same(-3.0 * x);
   }
-  std::mt19937_64 rng(7);
-  std::uniform_int_distribution<uint64_t> bits;
+  Random rng(7);
   for (int i = 0; i < 300000; ++i) {  // any finite double
-    const uint64_t u = bits(rng);
+    const uint64_t u = rng.bits();
     double x;
     std::memcpy(&x, &u, sizeof x);
     if (std::isfinite(x)) same(x);
   }
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  std::uniform_int_distribution<int> digits(1, 17), exp10(-8, 18);
   for (int i = 0; i < 300000; ++i) {  // values of rotations, and short decimals as in real logs
-    same(unit(rng));
-    same(std::round(unit(rng) * std::pow(10.0, digits(rng))) * std::pow(10.0, exp10(rng) - 9));
+    same(rng.uniform(-1.0, 1.0));
+    const double mantissa = rng.uniform(-1.0, 1.0);
+    const int digits = rng.integer(1, 17), exp10 = rng.integer(-8, 18);
+    same(std::round(mantissa * std::pow(10.0, digits)) * std::pow(10.0, exp10 - 9));
   }
 }
 
@@ -213,11 +219,10 @@ TEST_CASE("append_number with a precision never prints a negative zero", "[numbe
 }
 
 TEST_CASE("shortest text parses back to the same double", "[number]") {
-  std::mt19937_64 rng(42);
-  std::uniform_int_distribution<uint64_t> bits;
+  Random rng(42);
   int checked = 0;
   for (int i = 0; i < 20000; ++i) {
-    uint64_t u = bits(rng);
+    uint64_t u = rng.bits();
     double x;
     std::memcpy(&x, &u, sizeof x);
     if (!std::isfinite(x)) continue;
@@ -235,9 +240,8 @@ TEST_CASE("shortest text parses back to the same double", "[number]") {
   }
   CHECK(checked > 19000);
   // Values typical of rotations.
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
   for (int i = 0; i < 20000; ++i) {
-    const double x = unit(rng);
+    const double x = rng.uniform(-1.0, 1.0);
     double y = 0;
     REQUIRE(parse_double(print(x), y));
     CHECK(y == x);

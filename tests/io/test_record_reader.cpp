@@ -8,6 +8,7 @@
 
 #include "io/errors.hpp"
 #include "io/record_reader.hpp"
+#include "support/chunked_source.hpp"
 
 using rotkit::io::ByteSource;
 using rotkit::io::InputFormat;
@@ -15,27 +16,12 @@ using rotkit::io::ParseError;
 using rotkit::io::Record;
 using rotkit::io::RecordReader;
 using rotkit::io::string_source;
+using rotkit::testing::ChunkedSource;
 
 namespace {
 
 using Kind = Record::Kind;
 using V = std::vector<std::string>;
-
-class ChunkedSource : public ByteSource {
- public:
-  ChunkedSource(std::string text, size_t chunk) : text_(std::move(text)), chunk_(chunk) {}
-  size_t read(char* buf, size_t n) override {
-    const size_t k = std::min({n, chunk_, text_.size() - pos_});
-    std::copy_n(text_.data() + pos_, k, buf);
-    pos_ += k;
-    return k;
-  }
-
- private:
-  std::string text_;
-  size_t chunk_;
-  size_t pos_ = 0;
-};
 
 /// A record copied out of the reader.
 struct Rec {
@@ -175,38 +161,47 @@ TEST_CASE("fields are untrimmed and empty fields are kept", "[record_reader]") {
   CHECK(h.names == V{"", "qw"});
 }
 
-TEST_CASE("semicolon-separated input", "[record_reader]") {
-  const Read r = read_text("1;2,5;3\n4;5;6\n");
-  CHECK(r.format == InputFormat::semicolon);
-  CHECK(r.delimiter == ';');
-  CHECK(r.data(0) == V{"1", "2,5", "3"});
-  CHECK(r.data(1) == V{"4", "5", "6"});
+TEST_CASE("semicolon-, tab- and whitespace-separated input", "[record_reader]") {
+  struct Case {
+    std::string text;
+    InputFormat format;
+    char delimiter;
+    V first, second;
+  };
+  const Case c = GENERATE(values<Case>({
+      {"1;2,5;3\n4;5;6\n", InputFormat::semicolon, ';', {"1", "2,5", "3"}, {"4", "5", "6"}},
+      {"1\t2\t3\n4\t\t6\n", InputFormat::tsv, '\t', {"1", "2", "3"}, {"4", "", "6"}},
+      {"1 2  3\n  4 5 \t 6  \n", InputFormat::whitespace, ' ', {"1", "2", "3"}, {"4", "5", "6"}},
+  }));
+  INFO(c.text);
+  const Read r = read_text(c.text);
+  CHECK(r.format == c.format);
+  CHECK(r.delimiter == c.delimiter);
+  CHECK(r.data(0) == c.first);
+  CHECK(r.data(1) == c.second);
 }
 
-TEST_CASE("tab-separated input", "[record_reader]") {
-  const Read r = read_text("1\t2\t3\n4\t\t6\n");
-  CHECK(r.format == InputFormat::tsv);
-  CHECK(r.delimiter == '\t');
-  CHECK(r.data(0) == V{"1", "2", "3"});
-  CHECK(r.data(1) == V{"4", "", "6"});
-}
-
-TEST_CASE("whitespace-separated input", "[record_reader]") {
-  const Read r = read_text("1 2  3\n  4 5 \t 6  \n");
-  CHECK(r.format == InputFormat::whitespace);
-  CHECK(r.delimiter == ' ');
-  CHECK(r.data(0) == V{"1", "2", "3"});
-  CHECK(r.data(1) == V{"4", "5", "6"});
+TEST_CASE("whitespace-separated input of one field", "[record_reader]") {
   const Read one = read_text("42\n");
   CHECK(one.format == InputFormat::whitespace);
   CHECK(one.data(0) == V{"42"});
 }
 
-TEST_CASE("the given input format overrides detection", "[record_reader]") {
-  const Read r = read_text("1,5 2,5\n", InputFormat::whitespace);
-  CHECK(r.data(0) == V{"1,5", "2,5"});
-  const Read c = read_text("1;2,3\n", InputFormat::csv);
-  CHECK(c.data(0) == V{"1;2", "3"});
+TEST_CASE("the given input format overrides detection", "[record_reader][json]") {
+  struct Case {
+    std::string text;
+    InputFormat format;
+    size_t row;
+    V fields;
+  };
+  const Case c = GENERATE(values<Case>({
+      {"1,5 2,5\n", InputFormat::whitespace, 0, {"1,5", "2,5"}},
+      {"1;2,3\n", InputFormat::csv, 0, {"1;2", "3"}},
+      {"[[1,2]]", InputFormat::json, 0, {"1", "2"}},
+      {"[1,2]\n[3,4]\n", InputFormat::jsonl, 1, {"3", "4"}},
+  }));
+  INFO(c.text);
+  CHECK(read_text(c.text, c.format).data(c.row) == c.fields);
 }
 
 TEST_CASE("CRLF line ends and a BOM are not part of the data", "[record_reader]") {
@@ -432,34 +427,32 @@ TEST_CASE("a header run without data is bounded", "[record_reader]") {
 
 // ---------------------------------------------------------------------------------------- JSON
 
-TEST_CASE("JSON array of arrays on one line", "[record_reader][json]") {
-  const Read r = read_text("[[1,0,0,0],[0.5, 0.5, 0.5, 0.5]]\n");
-  CHECK(r.format == InputFormat::json);
-  CHECK_FALSE(r.objects);
-  REQUIRE(r.count(Kind::data) == 2);
-  CHECK(r.data(0) == V{"1", "0", "0", "0"});
-  CHECK(r.data(1) == V{"0.5", "0.5", "0.5", "0.5"});
-  CHECK(r.recs[0].line == 1);
-  CHECK(r.recs[1].line == 1);
-}
-
-TEST_CASE("JSON array of arrays pretty-printed", "[record_reader][json]") {
-  const std::string text =
-      "[\n"
-      "  [\n"
-      "    1,\n"
-      "    0, 0, 0\n"
-      "  ],\n"
-      "  [0.5, 0.5, 0.5, 0.5]\n"
-      "]\n";
+TEST_CASE("JSON array of arrays, on one line or pretty-printed", "[record_reader][json]") {
+  struct Case {
+    std::string text;
+    size_t first_line, second_line;  // of the two rows
+  };
+  const Case c = GENERATE(values<Case>({
+      {"[[1,0,0,0],[0.5, 0.5, 0.5, 0.5]]\n", 1, 1},
+      {"[\n"
+       "  [\n"
+       "    1,\n"
+       "    0, 0, 0\n"
+       "  ],\n"
+       "  [0.5, 0.5, 0.5, 0.5]\n"
+       "]\n",
+       2, 6},
+  }));
   for (size_t chunk : {0, 1, 2, 7}) {
-    INFO("chunk " << chunk);
-    const Read r = read_text(text, InputFormat::automatic, -1, chunk);
+    INFO(c.text << "chunk " << chunk);
+    const Read r = read_text(c.text, InputFormat::automatic, -1, chunk);
     CHECK(r.format == InputFormat::json);
+    CHECK_FALSE(r.objects);
     REQUIRE(r.count(Kind::data) == 2);
     CHECK(r.data(0) == V{"1", "0", "0", "0"});
-    CHECK(r.recs[0].line == 2);
-    CHECK(r.recs[1].line == 6);
+    CHECK(r.data(1) == V{"0.5", "0.5", "0.5", "0.5"});
+    CHECK(r.recs[0].line == c.first_line);
+    CHECK(r.recs[1].line == c.second_line);
   }
 }
 
@@ -547,10 +540,6 @@ TEST_CASE("JSON with a BOM, CRLF and leading blank lines", "[record_reader][json
 }
 
 TEST_CASE("JSON given as the input format", "[record_reader][json]") {
-  const Read r = read_text("[[1,2]]", InputFormat::json);
-  CHECK(r.data(0) == V{"1", "2"});
-  const Read l = read_text("[1,2]\n[3,4]\n", InputFormat::jsonl);
-  CHECK(l.data(1) == V{"3", "4"});
   CHECK(error_of("", InputFormat::json).what() == std::string("empty JSON input"));
   // A BOM also when the document is read as raw bytes, however they arrive.
   for (size_t chunk : {0, 1, 2}) {

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -29,6 +30,17 @@ OutputOptions opts(OutputFormat f, int precision = -1, char delimiter = ',') {
   o.precision = precision;
   o.delimiter = delimiter;
   return o;
+}
+
+/// What `write` writes through a RecordWriter with options `o`, when the sink has gone.
+std::string written(const OutputOptions& o, const std::function<void(RecordWriter&)>& write) {
+  std::string out;
+  {
+    OutputSink sink(&out);
+    RecordWriter w(sink, o);
+    write(w);
+  }
+  return out;
 }
 
 /// Two rows: a passed-through timestamp and a quaternion.
@@ -156,10 +168,7 @@ TEST_CASE("JSON output of no rows is an empty array", "[writer]") {
 }
 
 TEST_CASE("JSON output: passed-through fields become valid JSON", "[writer]") {
-  std::string out;
-  {
-    OutputSink sink(&out);
-    RecordWriter w(sink, opts(OutputFormat::jsonl));
+  const std::string out = written(opts(OutputFormat::jsonl), [&](RecordWriter& w) {
     w.set_names({"id", "n", "s", "q\"k", "x", "t"});
     w.begin_row();
     w.raw_field("cam0", false);            // a word: a JSON string
@@ -178,7 +187,7 @@ TEST_CASE("JSON output: passed-through fields become valid JSON", "[writer]") {
       w.raw_field(f, false);  // not JSON numbers
     w.end_row();
     w.finish();
-  }
+  });
   CHECK(
       out ==
       "{\"id\":\"cam0\",\"n\":-1.5e3,\"s\":\"say \\\"hi\\\"\\\\\\u0009\",\"q\\\"k\":\"007\","
@@ -191,67 +200,49 @@ TEST_CASE("JSON output: passed-through fields become valid JSON", "[writer]") {
 }
 
 TEST_CASE("JSON output: non-finite numbers are null", "[writer]") {
-  std::string out;
-  {
-    OutputSink sink(&out);
-    RecordWriter w(sink, opts(OutputFormat::jsonl));
+  const std::string out = written(opts(OutputFormat::jsonl), [&](RecordWriter& w) {
     w.begin_row();
     w.number_field(std::numeric_limits<double>::quiet_NaN());
     w.number_field(std::numeric_limits<double>::infinity());
     w.end_row();
-  }
+  });
   CHECK(out == "[null,null]\n");
 }
 
 TEST_CASE("text formats: JSON string fields lose their quotes", "[writer]") {
-  std::string out;
-  {
-    OutputSink sink(&out);
-    RecordWriter w(sink, opts(OutputFormat::csv));
+  const std::string out = written(opts(OutputFormat::csv), [&](RecordWriter& w) {
     w.begin_row();
     w.raw_field("\"cam0\"", true);
     w.raw_field("12", true);
     w.raw_field("\"x\"", false);  // from text input: byte for byte
     w.end_row();
-  }
+  });
   CHECK(out == "cam0,12,\"x\"\n");
 }
 
 TEST_CASE("raw lines and names lines", "[writer]") {
-  std::string out;
-  {
-    OutputSink sink(&out);
-    RecordWriter w(sink, opts(OutputFormat::csv));
+  const std::string out = written(opts(OutputFormat::csv), [&](RecordWriter& w) {
     w.raw_line("# a comment, kept");
     w.raw_line("");
     w.names_line("#", {"timestamp [ns]", "qw", "qx"});
     w.names_line("", {"a"});
     w.names_line("# ", {});
-  }
+  });
   CHECK(out == "# a comment, kept\n\n#timestamp [ns],qw,qx\na\n# \n");
-  std::string t;
-  {
-    OutputSink sink(&t);
-    RecordWriter w(sink, opts(OutputFormat::tsv));
+  const std::string t = written(opts(OutputFormat::tsv), [&](RecordWriter& w) {
     w.names_line("# ", {"t", "qw"});
-  }
+  });
   CHECK(t == "# t\tqw\n");
-  std::string j;
-  {
-    OutputSink sink(&j);
-    RecordWriter w(sink, opts(OutputFormat::json));
+  const std::string j = written(opts(OutputFormat::json), [&](RecordWriter& w) {
     w.raw_line("# dropped");
     w.names_line("#", {"a"});
-  }
+  });
   CHECK(j.empty());
 }
 
 TEST_CASE("text output: aligned columns, 6 decimals by default", "[writer]") {
   const V names{"t", "qw", "qx", "qy", "a_long_field_name"};
-  std::string out;
-  {
-    OutputSink sink(&out);
-    RecordWriter w(sink, opts(OutputFormat::text));
+  const std::string out = written(opts(OutputFormat::text), [&](RecordWriter& w) {
     w.set_names(names);
     w.names_line("#", names);
     w.begin_row();
@@ -262,38 +253,32 @@ TEST_CASE("text output: aligned columns, 6 decimals by default", "[writer]") {
     w.number_field(0.7071067811865476);
     w.end_row();
     w.finish();
-  }
+  });
   const std::string want =
       "#          t           qw           qx           qy a_long_field_name\n"
       "1700000000000000000     1.000000     0.000000    -0.500000          0.707107\n";
   CHECK(out == want);
   // Every field right-aligned at the end of its column, except where a field is wider.
-  std::string aligned;
-  {
-    OutputSink sink(&aligned);
-    RecordWriter w(sink, opts(OutputFormat::text));
+  const std::string aligned = written(opts(OutputFormat::text), [&](RecordWriter& w) {
     w.set_names({"a", "b"});
     w.names_line("", {"a", "b"});
     w.begin_row();
     w.raw_field("1", false);
     w.number_field(2.0);
     w.end_row();
-  }
+  });
   CHECK(aligned ==
         "           a            b\n"
         "           1     2.000000\n");
 }
 
 TEST_CASE("text output keeps a given precision", "[writer]") {
-  std::string out;
-  {
-    OutputSink sink(&out);
-    RecordWriter w(sink, opts(OutputFormat::text, 2));
+  const std::string out = written(opts(OutputFormat::text, 2), [&](RecordWriter& w) {
     w.begin_row();
     w.number_field(1.0);
     w.number_field(-0.25);
     w.end_row();
-  }
+  });
   CHECK(out == "        1.00        -0.25\n");
 }
 
@@ -338,26 +323,42 @@ TEST_CASE("OutputSink to a file descriptor", "[writer]") {
   ::close(fds[1]);
 }
 
-TEST_CASE("OutputSink: a closed pipe is BrokenPipe, a full disk a WriteError", "[writer]") {
+namespace {
+
+/// Runs `write` on the write end of a pipe whose read end is closed, SIGPIPE ignored (as rotkit's
+/// main does) so that write(2) returns EPIPE.
+void on_closed_pipe(const std::function<void(int fd)>& write) {
   int fds[2];
   REQUIRE(::pipe(fds) == 0);
   ::close(fds[0]);
-  // SIGPIPE is ignored by rotkit's main; here too, so that write(2) returns EPIPE.
   struct sigaction sa {
   }, old{};
   sa.sa_handler = SIG_IGN;
   ::sigaction(SIGPIPE, &sa, &old);
-  {
-    OutputSink sink(fds[1]);
+  write(fds[1]);
+  ::sigaction(SIGPIPE, &old, nullptr);
+  ::close(fds[1]);
+}
+
+/// Runs `write` on /dev/full, where write(2) fails with ENOSPC (when the system has one).
+void on_full_disk(const std::function<void(int fd)>& write) {
+  const int full = ::open("/dev/full", O_WRONLY);
+  if (full < 0) return;
+  write(full);
+  ::close(full);
+}
+
+}  // namespace
+
+TEST_CASE("OutputSink: a closed pipe is BrokenPipe, a full disk a WriteError", "[writer]") {
+  on_closed_pipe([](int fd) {
+    OutputSink sink(fd);
     sink.buffer().push_back('x');
     CHECK_THROWS_AS(sink.flush(), rotkit::io::BrokenPipe);
     sink.buffer().push_back('y');
-  }  // the destructor does not throw
-  ::sigaction(SIGPIPE, &old, nullptr);
-  ::close(fds[1]);
-  const int full = ::open("/dev/full", O_WRONLY);
-  if (full >= 0) {
-    OutputSink sink(full);
+  });  // the destructor does not throw
+  on_full_disk([](int fd) {
+    OutputSink sink(fd);
     sink.buffer().push_back('x');
     try {
       sink.flush();
@@ -365,8 +366,7 @@ TEST_CASE("OutputSink: a closed pipe is BrokenPipe, a full disk a WriteError", "
     } catch (const rotkit::io::WriteError& e) {
       CHECK(std::string(e.what()) == "write error: No space left on device");
     }
-    ::close(full);
-  }
+  });
 }
 
 namespace {
@@ -427,26 +427,16 @@ TEST_CASE("OutputSink async: the same bytes as synchronous, in every format", "[
 }
 
 TEST_CASE("OutputSink async: the writer thread's errors reach the caller", "[writer]") {
-  struct sigaction sa {
-  }, old{};
-  sa.sa_handler = SIG_IGN;
-  ::sigaction(SIGPIPE, &sa, &old);
-  int fds[2];
-  REQUIRE(::pipe(fds) == 0);
-  ::close(fds[0]);
-  {
-    OutputSink sink(fds[1]);
+  on_closed_pipe([](int fd) {
+    OutputSink sink(fd);
     sink.set_async(true);
     sink.buffer().push_back('x');
     sink.number(1.5, -1);
     CHECK_THROWS_AS(sink.flush(), rotkit::io::BrokenPipe);
     CHECK_THROWS_AS(sink.flush(), rotkit::io::BrokenPipe);  // and again: nothing is lost quietly
-  }                                                         // the destructor does not throw
-  ::sigaction(SIGPIPE, &old, nullptr);
-  ::close(fds[1]);
-  const int full = ::open("/dev/full", O_WRONLY);
-  if (full >= 0) {
-    OutputSink sink(full);
+  });                                                       // the destructor does not throw
+  on_full_disk([](int fd) {
+    OutputSink sink(fd);
     sink.set_async(true);
     // Rows until a block is handed over: its error shows up at a later row_done or the flush.
     bool thrown = false;
@@ -462,8 +452,7 @@ TEST_CASE("OutputSink async: the writer thread's errors reach the caller", "[wri
       CHECK(std::string(e.what()) == "write error: No space left on device");
     }
     CHECK(thrown);
-    ::close(full);
-  }
+  });
 }
 
 TEST_CASE("OutputSink async is ignored for a string target", "[writer]") {
