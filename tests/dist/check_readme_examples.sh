@@ -15,14 +15,11 @@
 #     block without a "$ " command is an error, so that no example goes unchecked.
 # Usage: check_readme_examples.sh ROTKIT README SOURCE_DIR
 set -u
-bin=$1
+# shellcheck source=example_checks.sh
+source "$(dirname "$0")/example_checks.sh"
 readme=$2
 src=$3
-export PATH="$(cd "$(dirname "$bin")" && pwd):$PATH"
-export NO_COLOR=1
-unset ROTKIT_THREADS
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+start_example_check "$1"
 mkdir "$tmp/ex"
 # Splits the examples into $tmp/ex/N.cmd and N.out; a line "BAD <line>" on stdout for each
 # unmarked block without a command.
@@ -49,7 +46,6 @@ awk -v dir="$tmp/ex" '
   cmds { print $0 >> (dir "/" n ".out"); next }
   { print "BAD " start; skip = 1 }
 ' "$readme" >"$tmp/bad"
-fail=0
 while read -r _ line; do
   echo "FAIL: $readme:$line: a \`\`\`sh block with text that is not a \"\$ \" command or its output;"
   echo "      write examples as \"\$ COMMAND\" then the output, or put <!-- not run: REASON --> before it"
@@ -58,16 +54,7 @@ done <"$tmp/bad"
 count=$(find "$tmp/ex" -name '*.cmd' | wc -l)
 if [[ $count == 0 ]]; then echo "FAIL: no examples in $readme"; exit 1; fi
 for ((i = 1; i <= count; i++)); do
-  cmd=$(cat "$tmp/ex/$i.cmd")
-  if ! (cd "$src" && timeout 120 bash -o pipefail -c "$cmd" </dev/null >"$tmp/got"); then
-    echo "FAIL: the example '$cmd' fails"
-    fail=1
-  fi
-  if ! diff -u "$tmp/ex/$i.out" "$tmp/got" >"$tmp/diff"; then
-    echo "FAIL: the example '$cmd' prints (+) not what README.md shows (-):"
-    cat "$tmp/diff"
-    fail=1
-  fi
+  run_example "$src" "$(cat "$tmp/ex/$i.cmd")" "$tmp/ex/$i.out" "README.md"
 done
 [[ $fail == 0 ]] && echo "$count README examples: ok"
 exit $fail

@@ -5,30 +5,10 @@
 # that `rotkit __commands` lists must complete. Skips (77) when zsh is not installed.
 # Usage: check_zsh.sh ROTKIT COMPLETIONS_DIR
 set -u
-bin=$1
-dir=$(cd "$2" && pwd)
-if ! command -v zsh >/dev/null; then
-  echo "zsh is not installed: skipped (apt-get install zsh)"
-  exit 77
-fi
-listing=$("$bin" __commands) || exit 1
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-touch "$tmp/poses.csv" "$tmp/poses.json"
-queries=()
-while IFS=$'\t' read -r type a b c _; do
-  case $type in
-    command) queries+=("rotkit " "rotkit ${a:0:2}" "rotkit help ") ;;
-    option)
-      [[ $a == - ]] && pre="rotkit " || pre="rotkit $a "
-      [[ $c != - ]] && queries+=("$pre--")
-      [[ $b != - ]] && queries+=("$pre-")
-      ;;
-  esac
-done <<<"$listing"
-queries+=("rotkit conv" "rotkit convert --to euler:ZY" "rotkit convert --to euler:ZYX:"
-  "rotkit convert --to " "rotkit convert --format " "rotkit show --format "
-  "rotkit show euler:ZYX:d" "rotkit help sh" "rotkit convert -i $tmp/po")
+# shellcheck source=completion_checks.sh
+source "$(dirname "$0")/completion_checks.sh"
+start_completion_check zsh "$1" "$2"
+candidates_sort=-u
 printf '%s\n' "${queries[@]}" | awk '!seen[$0]++' >"$tmp/queries"
 
 # The driver: one interactive zsh; for each query, type it and TAB, wait until the completion
@@ -68,41 +48,7 @@ done < $queries
 zpty -d z
 ZSH
 (cd "$tmp" && zsh -f "$tmp/driver.zsh" "$dir" "$tmp/log" "$tmp/queries" "$tmp/got") || exit 1
-fail=0
-candidates() { awk -F'\t' -v q="$1" '$1 == q { print $2 }' "$tmp/got"; }
-expect() {  # expect "WANT..." QUERY
-  local w got
-  got=$(candidates "$2")
-  for w in $1; do
-    grep -qxF -- "$w" <<<"$got" || { echo "FAIL: '$2' does not offer '$w': $(echo $got)"; fail=1; }
-  done
-}
-exactly() {
-  local got want
-  got=$(candidates "$2" | sort -u | tr '\n' ' ')
-  want=$(tr ' ' '\n' <<<"$1" | grep . | sort | tr '\n' ' ')
-  [[ $got == "$want" ]] || { echo "FAIL: '$2' offers '$got', expected '$want'"; fail=1; }
-}
-while IFS=$'\t' read -r type a b c _; do
-  case $type in
-    command) expect "$a" "rotkit "; expect "$a" "rotkit ${a:0:2}"; expect "$a" "rotkit help " ;;
-    option)
-      [[ $a == - ]] && pre="rotkit " || pre="rotkit $a "
-      [[ $c != - ]] && expect "$c" "$pre--"
-      [[ $b != - ]] && expect "$b" "$pre-"
-      ;;
-  esac
-done <<<"$listing"
-exactly "convert" "rotkit conv"
-exactly "euler:ZYX euler:ZYX:deg euler:ZYZ euler:ZYZ:deg" "rotkit convert --to euler:ZY"
-exactly "euler:ZYX:deg euler:ZYX:rad euler:ZYX:passive euler:ZYX:inv" "rotkit convert --to euler:ZYX:"
-for seq in XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz; do
-  expect "euler:$seq euler:$seq:deg" "rotkit convert --to "
-done
-exactly "csv tsv ssv json jsonl text" "rotkit convert --format "
-exactly "text json" "rotkit show --format "
+check_common_completions
 expect "euler:ZYX:deg" "rotkit show euler:ZYX:d"
-exactly "show" "rotkit help sh"
 expect "poses.csv poses.json" "rotkit convert -i $tmp/po"
-[[ $fail == 0 ]] && echo "zsh completion: ok"
-exit $fail
+finish_completion_check
