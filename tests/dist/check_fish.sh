@@ -3,7 +3,7 @@
 # that `rotkit __commands` lists must complete. Skips (77) when fish is not installed.
 # Usage: check_fish.sh ROTKIT COMPLETIONS_DIR
 set -u
-# shellcheck source=completion_checks.sh
+# shellcheck source-path=SCRIPTDIR source=completion_checks.sh
 source "$(dirname "$0")/completion_checks.sh"
 start_completion_check fish "$1" "$2"
 queries+=("rotkit convert --to=qua" "rotkit random 3 --seed ")

@@ -5,7 +5,7 @@
 # (example_checks.sh).
 # Usage: check_man_examples.sh ROTKIT MANPAGE SOURCE_DIR
 set -u
-# shellcheck source=example_checks.sh
+# shellcheck source-path=SCRIPTDIR source=example_checks.sh
 source "$(dirname "$0")/example_checks.sh"
 man=$2
 src=$3

@@ -15,7 +15,7 @@
 #     block without a "$ " command is an error, so that no example goes unchecked.
 # Usage: check_readme_examples.sh ROTKIT README SOURCE_DIR
 set -u
-# shellcheck source=example_checks.sh
+# shellcheck source-path=SCRIPTDIR source=example_checks.sh
 source "$(dirname "$0")/example_checks.sh"
 readme=$2
 src=$3

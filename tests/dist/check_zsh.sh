@@ -5,7 +5,7 @@
 # that `rotkit __commands` lists must complete. Skips (77) when zsh is not installed.
 # Usage: check_zsh.sh ROTKIT COMPLETIONS_DIR
 set -u
-# shellcheck source=completion_checks.sh
+# shellcheck source-path=SCRIPTDIR source=completion_checks.sh
 source "$(dirname "$0")/completion_checks.sh"
 start_completion_check zsh "$1" "$2"
 candidates_sort=-u
