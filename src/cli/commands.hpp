@@ -7,7 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "cli/common.hpp"
+#include "cli/options.hpp"
 
 namespace rotkit::cli {
 

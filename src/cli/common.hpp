@@ -1,12 +1,11 @@
 #pragma once
-/// What every stream subcommand shares: the input, output and representation options, the
-/// usage-error type, and the run context (where output and diagnostics go).
+/// What every subcommand shares, without CLI11: the values of the input, output and
+/// representation options, the usage-error type, and the run context (where output and
+/// diagnostics go). The functions that register the options on CLI11 are in cli/options.hpp.
 #include <functional>
 #include <memory>
 #include <stdexcept>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 #include "cli/diagnostics.hpp"
 #include "core/representation.hpp"
@@ -37,20 +36,6 @@ struct CommonOptions {
   bool skip_invalid = false;
   int threads = 0;  ///< 0: one per core
 };
-
-/// --from, --to, --degrees.
-void add_representation_options(CLI::App& app, CommonOptions& o, const std::string& from_default,
-                                const std::string& to_default);
-/// -i/--input, --input-format, --header-lines, --columns.
-void add_input_options(CLI::App& app, CommonOptions& o);
-/// --format, --precision, --line-buffered.
-void add_output_options(CLI::App& app, CommonOptions& o);
-/// --quiet, --strict, --skip-invalid.
-void add_check_options(CLI::App& app, CommonOptions& o);
-
-/// A CLI11 check (named POSITIVE) for a finite number > 0, with a message that says so:
-/// CLI::PositiveNumber's "Value 0 not in range 0.000000 to 1797...(309 digits)" does not.
-CLI::Validator positive_number();
 
 /// Throws UsageError "<command>: give either <what> or -i/--input, not both" when -i names an
 /// input although `what` (rotations or values on the command line) replaces the input.

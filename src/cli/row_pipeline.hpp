@@ -1,0 +1,50 @@
+#pragma once
+/// The row loop of the subcommands whose rows are written in place (convert, compose, apply,
+/// inverse) or summarized in one row (mean): a RowSource, a per-row step and a RowSink, with
+/// --skip-invalid, and block-parallel (--threads, cli/parallel.hpp) when the step keeps no
+/// state across rows. Subcommands whose output rows are not the input's (slerp, integrate,
+/// diff) drive a RowSource and a RowSink themselves.
+#include <cstddef>
+#include <functional>
+#include <string>
+
+#include "cli/row_sink.hpp"
+#include "cli/row_source.hpp"
+#include "core/types.hpp"
+
+namespace rotkit::cli {
+
+/// Why a step rejects its row.
+struct RowError {
+  std::string what;
+  /// The extra number (Row::number) whose field the error is about; npos: the whole row.
+  size_t number = RowLayout::npos;
+};
+
+/// A subcommand's step on one decoded data row: may change row.pose and the row's numbers;
+/// returns false with `error` set to reject the row.
+using RowStep = std::function<bool(Row& row, RowError& error)>;
+
+/// What run_rows writes.
+struct RowRun {
+  bool write_rotation = true;  ///< false: the rotation's fields pass through as read
+  bool write_numbers = false;  ///< the extra numbers are written back to their fields
+  /// false: no output per row (nor headers or comments); `summary` gives the one output row.
+  bool write_rows = true;
+  /// The step keeps no state across rows and may run on several threads at once: the rows are
+  /// transformed block-parallel with --threads (an empty step always is).
+  bool parallel = false;
+  /// Called once at the end of the input when set: its pose is written as the only data row,
+  /// just --to's fields (after a names line of them when the input's names fit its rows).
+  /// Returns false with `error` set for an error about the whole input (exit status 1).
+  std::function<bool(Pose& pose, std::string& error)> summary;
+};
+
+/// Reads every row of `source`, applies `step` (may be empty) and writes the rows in place
+/// (in_place_layout) or the summary. Returns the exit status: 0, or 1 after --skip-invalid
+/// errors. Throws io::ParseError for the first bad row without --skip-invalid (the rows before
+/// it are written; a result that is not finite is kOverflow), UsageError for options that do
+/// not fit the input.
+int run_rows(RowSource& source, RowSink& sink, const RowStep& step, const RowRun& run);
+
+}  // namespace rotkit::cli

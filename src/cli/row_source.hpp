@@ -1,0 +1,261 @@
+#pragma once
+/// The one row source of every subcommand that reads rows (convert, compose, apply, inverse,
+/// mean, slerp's keyframes and --at, integrate, diff's A and B, and the trajectory commands):
+/// reads records in any input format (io::RecordReader), decides on the first data row which
+/// fields are the rotation, the time and the extra numbers (the layout: --columns and the
+/// subcommand's own options), and decodes each data row into a pose, its numbers and its time
+/// text, with warnings and errors located as input:line:field. Every other field stays available
+/// as raw text, to pass through.
+///
+/// The order of calls for each input (RowSource::next returns every record after the headers):
+///   while (source.next(row)) {
+///     if (row.kind == Row::Kind::comment) { ...the comment's text, in input order...; continue; }
+///     if (!source.has_layout()) source.resolve_layout(row);   // first data row; may throw
+///     source.decode(row);                                      // may throw io::ParseError
+///     ...row.pose, row.number(j), row.time_text, row.fields...
+///   }
+/// Headers before the first data row are held (held_headers()) until the sink writes them.
+/// io::ParseError from resolve_layout or decode rejects that row: with --skip-invalid the caller
+/// reports it (ctx.diag.error(e.located())) and calls next() again; a row whose layout failed
+/// leaves the source without layout, and the next data row tries again.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "cli/common.hpp"
+#include "cli/timestamp.hpp"
+#include "core/representation.hpp"
+#include "core/types.hpp"
+#include "io/line_reader.hpp"
+#include "io/writer.hpp"
+
+namespace rotkit::io {
+class RecordReader;
+struct Record;
+}  // namespace rotkit::io
+
+namespace rotkit::cli {
+
+struct BlockResult;
+
+/// Where a source reads from: a file or stdin, or values given on the command line.
+struct RowInput {
+  std::unique_ptr<io::ByteSource> bytes;
+  std::string name;             ///< for messages: a path, "<stdin>" or "<args>"
+  bool from_arguments = false;  ///< values from the command line: CSV, no header lines
+};
+
+/// Opens `path` ("-" is stdin) through ctx.open; named as Context::display_name(path).
+RowInput open_row_input(const std::string& path, Context& ctx);
+
+/// One line of values from the command line, named "<args>": read as CSV without header lines,
+/// and written as CSV unless --format (RowSink::open).
+RowInput argument_input(std::string line);
+
+/// The most numbers a row's rotation or its extra numbers can have (a 4x4 transform: 16).
+inline constexpr size_t kMaxRowNumbers = 16;
+
+/// What a layout rule sees of the first data row.
+struct LayoutInput {
+  const std::string& input;               ///< the input's name, for messages
+  size_t line;                            ///< the first data row's line
+  const std::vector<std::string>& names;  ///< the header's field names (or JSON keys)
+  size_t field_count;                     ///< fields of the first data row
+  size_t effective_count;                 ///< fields up to its last non-empty one
+  const Representation& from;             ///< the rotation's representation (--from)
+};
+
+/// The fields of the rows of one input, fixed on the first data row.
+struct RowLayout {
+  static constexpr size_t npos = static_cast<size_t>(-1);
+  size_t field_count = 0;             ///< fields of the first data row
+  size_t effective_count = 0;         ///< ...up to its last non-empty one
+  size_t first_line = 0;              ///< the first data row's line
+  std::vector<size_t> rotation_cols;  ///< 0-based, in --from's order; empty: no rotation
+  size_t time_col = npos;             ///< npos: no time field
+  std::vector<size_t> number_cols;    ///< the extra numbers' fields, in RowSpec order
+  /// --from with a transform's automatic rows decided (16 fields: 4x4, 12: 3x4).
+  Representation from;
+  /// The header's names (or JSON keys) name the fields of the rows: an output may rewrite them.
+  bool names_fit = false;
+};
+
+/// Which fields of a row are what: the rules RowSource applies on the first data row. The
+/// default rules (resolve_default_layout) are the stream subcommands':
+/// - extra numbers (number_count > 0): number_columns, default the last number_count fields;
+/// - the time (time = true): time_column (one field, index or name), default field 1;
+/// - the rotation (rotation = true): rotation_columns (with --from's count; a transform with
+///   automatic rows takes 16 or 12), default the last fields that are neither numbers nor the
+///   time; with a time and no rotation_columns, exactly the fields after the time.
+struct RowSpec {
+  bool rotation = true;                       ///< false: no rotation; Row::pose is the identity
+  std::string rotation_columns;               ///< a --columns spec; empty: the default above
+  std::string rotation_option = "--columns";  ///< the option named in messages
+
+  bool time = false;                          ///< a time field (Row::time_text, time())
+  std::string time_column;                    ///< empty: the first field
+  std::string time_option = "--time-column";  ///< the option named in messages
+
+  int number_count = 0;                     ///< extra numbers read besides the rotation
+  std::string number_columns;               ///< a --columns spec of them (see above)
+  std::string number_option = "--columns";  ///< the option named in messages
+
+  /// Every data row has as many fields as the first one ("expected 8 fields as in line 3, got
+  /// 7"); false: a row only needs the fields the layout reads ("missing field").
+  bool same_field_count = true;
+  /// A JSON string holding a number ("1.5") is read as the number (diff, integrate, slerp);
+  /// false: it is "not a number" (the stream subcommands).
+  bool json_strings_are_numbers = false;
+
+  /// A subcommand's own layout rules instead of the default ones (integrate's T,X,Y,Z, diff's
+  /// optional time): called on the first data row; sets rotation_cols, time_col and
+  /// number_cols of the layout. Throws UsageError for options that do not fit the input, or
+  /// io::ParseError for a row that does not fit (the next data row tries again).
+  std::function<void(const LayoutInput& input, RowLayout& layout)> layout_rule;
+};
+
+/// The rules of the stream subcommands (RowSpec's comment); what layout_rule replaces. Throws
+/// UsageError for options that do not fit the input, io::ParseError for a row with too few
+/// fields.
+void resolve_default_layout(const RowSpec& spec, const LayoutInput& input, RowLayout& layout);
+
+/// One record of an input after its headers: a data row or a comment. Reused from row to row
+/// (nothing is allocated per row); its views are valid until the next call to next().
+class Row {
+ public:
+  enum class Kind : std::uint8_t { data, comment };
+
+  Row();
+  ~Row();
+  Row(Row&&) noexcept;
+  Row& operator=(Row&&) noexcept;
+
+  Kind kind = Kind::data;
+  size_t line = 0;        ///< 1-based input line
+  std::string_view text;  ///< a comment: the whole line; a data row: its text
+  /// A data row: the raw text of every field (text formats: between delimiters; JSON: the
+  /// value's JSON text, strings with their quotes), to pass through.
+  std::span<const std::string_view> fields;
+
+  /// decode(): the rotation as a pose (a transform's or pose's translation included); the
+  /// identity without a rotation. A step may replace it.
+  Pose pose;
+  /// decode(): the time field without the quotes of a quoted CSV field or JSON string.
+  std::string_view time_text;
+
+  /// decode(): extra number j (RowLayout::number_cols[j]). A step may change it; an in-place
+  /// sink writes it back to its field.
+  double& number(size_t j) { return numbers_[j]; }
+  double number(size_t j) const { return numbers_[j]; }
+  size_t number_count() const { return number_count_; }
+  std::span<double> numbers() { return {numbers_.data(), number_count_}; }
+
+ private:
+  friend class RowSource;
+  std::unique_ptr<io::Record> record_;
+  std::array<double, kMaxRowNumbers> numbers_;
+  size_t number_count_ = 0;
+};
+
+class RowSource {
+ public:
+  /// Reads `input` with o.input_format (UsageError for an unknown one; CSV for arguments) and
+  /// o.header_lines (none for arguments); decodes rotations with `from`, with o.strict turning
+  /// decode warnings into errors. `o` is copied (a temporary is fine).
+  RowSource(RowInput input, const CommonOptions& o, const Representation& from, RowSpec spec,
+            Context& ctx);
+  ~RowSource();
+  RowSource(const RowSource&) = delete;
+  RowSource& operator=(const RowSource&) = delete;
+
+  /// The next data row or comment after the headers; false at the end of the input. Records
+  /// before the layout is known (headers, and comments before the first good data row) are held
+  /// instead. Throws io::ParseError for input the reader cannot read (binary data, malformed
+  /// JSON); after an error it cannot read past, the next call returns false.
+  bool next(Row& row);
+
+  bool has_layout() const { return has_layout_; }
+  /// Decides the layout on `row`, the first data row (RowSpec). Throws as
+  /// resolve_default_layout.
+  void resolve_layout(const Row& row);
+  /// The layout (after resolve_layout).
+  const RowLayout& layout() const { return layout_; }
+
+  /// Decodes a data row with the layout: the field count (RowSpec::same_field_count), the
+  /// rotation's and extra numbers (finite, else io::ParseError at their field), the rotation
+  /// with the layout's --from (a correction is a warning "input:line: what", its repeats counted
+  /// as "input: what" without the row's number; an invalid rotation, or any correction with
+  /// --strict, is an error at the rotation's first field), the time text.
+  /// Warnings go to `block` when given (a worker thread), else to ctx.diag. Thread-safe with a
+  /// block: changes no member.
+  void decode(Row& row, BlockResult* block = nullptr) const;
+
+  /// The check of decode's first step: the row has the first data row's field count
+  /// (RowSpec::same_field_count), else io::ParseError "expected 8 fields as in line 3, got 7".
+  void check_field_count(const Row& row) const;
+  /// The time field of a data row read exactly. Throws io::ParseError at the time field with
+  /// timestamp_error's message. Reads row.fields: usable before decode (a subcommand that
+  /// reports a bad time before a bad rotation).
+  Timestamp time(const Row& row) const;
+  /// Field `col` of a data row as a finite number ("empty field, expected a number", "'abc' is
+  /// not a number", "'nan' is not a finite number", "missing field: the row has 3 fields").
+  /// Reads row.fields: usable before decode.
+  double number(const Row& row, size_t col) const;
+  /// An io::ParseError at `row`'s line and field `col` (RowLayout::npos: the whole row).
+  [[noreturn]] void fail(const Row& row, size_t col, const std::string& what) const;
+
+  /// How messages name field `col` (0-based): its 1-based index, or its key for JSON objects.
+  std::string field_label(size_t col) const;
+  const std::string& input_name() const;
+  bool from_arguments() const { return from_arguments_; }
+  /// The input is JSON or JSON Lines: raw fields are JSON text.
+  bool is_json() const;
+  /// The header's field names (or the keys of JSON objects); known after the first data row.
+  const std::vector<std::string>& field_names() const;
+
+  /// A held header line or comment (see next()), in input order.
+  struct HeldLine {
+    bool header = false;  ///< a header line (not a comment)
+    size_t line = 0;
+    std::string text;
+  };
+  const std::vector<HeldLine>& held_lines() const { return held_; }
+  /// The line of the header line that names the fields (0: none), known after the first data
+  /// row, and its prefix ("#", "# " or ""), kept when the line is rewritten.
+  size_t names_line() const;
+  const std::string& names_prefix() const;
+
+  /// The options the source was made with (--skip-invalid, --threads, ...), and its context.
+  const CommonOptions& options() const { return o_; }
+  Context& context() const { return ctx_; }
+
+  /// The output options of --format and --precision; without --format the input's format and
+  /// delimiter (CSV stays CSV with its ';' or ','), or CSV for arguments. Known after the first
+  /// data row. Throws UsageError for an unknown --format.
+  io::OutputOptions output_options() const;
+
+  /// Block-parallel reading after the first data row (text input only, not JSON): whole lines
+  /// into `chunk`; false at the end of the input.
+  bool read_block(std::string& chunk, size_t& first_line);
+  /// Makes `row` the record of one line of a block (text formats, after the headers): a data
+  /// row or a comment. Thread-safe. Throws io::ParseError for binary data.
+  void classify(std::string_view line, size_t line_no, Row& row) const;
+
+ private:
+  std::unique_ptr<io::RecordReader> reader_;
+  CommonOptions o_;
+  RowSpec spec_;
+  Context& ctx_;
+  bool from_arguments_ = false;
+  bool has_layout_ = false;
+  RowLayout layout_;
+  std::vector<HeldLine> held_;
+};
+
+}  // namespace rotkit::cli
