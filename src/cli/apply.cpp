@@ -6,7 +6,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/literal.hpp"
-#include "cli/stream.hpp"
+#include "cli/row_pipeline.hpp"
 
 namespace rotkit::cli {
 
@@ -44,14 +44,15 @@ int run(const ApplyOptions& o, const std::vector<std::string>& values, Context& 
   const Representation from = resolve_representation(o.common.from, o.common.degrees, "--from");
   ctx.diag.set_quiet(o.common.quiet);
   configure_output(o.common, ctx);
-  StreamSpec spec;
-  spec.extra_count = 3;
-  spec.extra_columns = o.vector_columns;
-  spec.extra_option = "--vector-columns";
-  spec.write_extra = true;
+  RowSpec spec;
+  spec.rotation_columns = o.common.columns;
+  spec.number_count = 3;
+  spec.number_columns = o.vector_columns;
+  spec.number_option = "--vector-columns";
+  RowRun run;
+  run.write_numbers = true;
+  run.parallel = true;  // the step only reads what it captured: rows can run on several threads
   Pose fixed;
-  StreamInput input;
-  CommonOptions common = o.common;
   if (!o.rotation.empty()) {
     if (!o.common.columns.empty())
       throw UsageError(
@@ -60,40 +61,41 @@ int run(const ApplyOptions& o, const std::vector<std::string>& values, Context& 
     fixed = parse_rotation_literal(o.rotation, from, o.common.degrees, "rotation", ctx.diag,
                                    o.common.strict)
                 .pose;
-    spec.read_rotation = false;
+    spec.rotation = false;
   } else {
     if (o.vector_columns.empty())
       throw UsageError(
           "apply: give a rotation ROT, or --vector-columns (with --columns) to use the rotation "
           "on each row");
-    spec.write_rotation = o.to_option && o.to_option->count() > 0;
+    run.write_rotation = o.to_option && o.to_option->count() > 0;
   }
+  RowInput input;
   if (!values.empty()) {
     // A vector on the command line.
     reject_input_with_arguments(o.common, "apply", "a VECTOR");
     std::string joined;
     for (const auto& v : values)
       joined += (joined.empty() ? "" : ",") + v;
-    input.source = io::string_source(joined + "\n");
-    input.name = "<args>";
-    input.from_arguments = true;
+    input = argument_input(std::move(joined));
   } else {
-    input = open_stream_input(o.common, ctx);
+    input = open_row_input(o.common.input, ctx);
   }
-  const RowFn fn = [&](Pose& pose, RowData& row, std::string&) {
-    const Pose& p = spec.read_rotation ? pose : fixed;
-    const Vec3 v(row.extra[0], row.extra[1], row.extra[2]);
+  const bool per_row = spec.rotation;
+  const RowStep step = [&](Row& row, RowError&) {
+    const Pose& p = per_row ? row.pose : fixed;
+    const Vec3 v(row.number(0), row.number(1), row.number(2));
     Vec3 out;
     if (o.frame)
       out = rotate(p.rotation.conjugate(), o.direction ? v : Vec3(v - p.translation));
     else
       out = rotate(p.rotation, v) + (o.direction ? Vec3::Zero() : p.translation);
     for (int i = 0; i < 3; ++i)
-      row.extra[i] = out[i];
+      row.number(i) = out[i];
     return true;
   };
-  spec.parallel = true;  // fn only reads what it captured: rows can run on several threads
-  return run_row_stream(common, from, to, std::move(input), ctx, spec, fn);
+  RowSource source(std::move(input), o.common, from, std::move(spec), ctx);
+  RowSink sink(o.common, to, ctx);
+  return run_rows(source, sink, step, run);
 }
 
 }  // namespace

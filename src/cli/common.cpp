@@ -59,6 +59,15 @@ void configure_output(const CommonOptions& o, Context& ctx) {
   ctx.out.set_async(!ctx.out.line_buffered() && resolve_threads(o.threads) > 1);
 }
 
+io::OutputOptions output_format_option(const CommonOptions& o) {
+  io::OutputOptions out;
+  out.precision = o.precision;
+  if (!o.format.empty() && !io::parse_output_format(o.format, out.format))
+    throw UsageError(
+        fmt::format("--format: unknown format '{}' (csv, tsv, ssv, json, jsonl, text)", o.format));
+  return out;
+}
+
 std::string describe_check(const DecodeResult& d, const Representation& rep, bool strict) {
   if (strict && d.check != Check::ok && !is_error(d.check))
     return describe(d, rep, false) + " (--strict)";

@@ -64,6 +64,10 @@ struct Context {
 /// formatted and written by a second thread (io::OutputSink::set_async), same bytes.
 void configure_output(const CommonOptions& o, Context& ctx);
 
+/// --format and --precision of `o`: the output options of --format, or CSV without it. Throws
+/// UsageError for an unknown --format.
+io::OutputOptions output_format_option(const CommonOptions& o);
+
 /// What a decode check says about a row or value: describe(d, rep), or for a warning that
 /// --strict turns into an error, the problem without the correction that was not made:
 /// "quaternion norm 2 is not 1 (--strict)".

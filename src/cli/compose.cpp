@@ -7,7 +7,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/literal.hpp"
-#include "cli/stream.hpp"
+#include "cli/row_pipeline.hpp"
 
 namespace rotkit::cli {
 
@@ -59,18 +59,15 @@ int run(const ComposeOptions& o, Context& ctx) {
     for (size_t i = 0; i < o.rotations.size(); ++i)
       product =
           product * literal_pose(o.rotations[i], from, o, fmt::format("rotation {}", i + 1), ctx);
-    bool done = false;
-    return run_generated(o.common, to, "<args>", ctx, [&](std::string& line) {
-      if (done) return false;
-      append_pose_fields(line, product);
-      done = true;
-      return true;
-    });
+    RowSink sink(o.common, to, ctx);
+    return write_argument_rows(sink, o.common, ctx, 1,
+                               [&](size_t, std::string&) { return product; });
   }
   const Pose left = o.left.empty() ? Pose{} : literal_pose(o.left, from, o, "--left", ctx);
   const Pose right = o.right.empty() ? Pose{} : literal_pose(o.right, from, o, "--right", ctx);
   std::optional<Pose> previous;  // --relative: the previous row, after --invert
-  const PoseFn fn = [&](Pose& pose, std::string&) {
+  const RowStep step = [&](Row& row, RowError&) {
+    Pose& pose = row.pose;
     if (o.invert) pose = inverse(pose);
     if (o.relative) {
       const Pose current = pose;
@@ -80,9 +77,13 @@ int run(const ComposeOptions& o, Context& ctx) {
     pose = left * pose * right;
     return true;
   };
-  // Rows are independent (block-parallel with --threads) unless --relative links them.
-  return run_pose_stream(o.common, from, to, open_stream_input(o.common, ctx), ctx, fn,
-                         !o.relative);
+  RowSpec spec;
+  spec.rotation_columns = o.common.columns;
+  RowSource source(open_row_input(o.common.input, ctx), o.common, from, std::move(spec), ctx);
+  RowSink sink(o.common, to, ctx);
+  RowRun run;
+  run.parallel = !o.relative;  // rows are independent unless --relative links them
+  return run_rows(source, sink, step, run);
 }
 
 }  // namespace

@@ -5,7 +5,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/literal.hpp"
-#include "cli/stream.hpp"
+#include "cli/row_pipeline.hpp"
 
 namespace rotkit::cli {
 
@@ -30,27 +30,31 @@ int run(const ConvertOptions& o, Context& ctx) {
   Representation from = resolve_representation(o.common.from, o.common.degrees, "--from");
   configure_output(o.common, ctx);
   ctx.diag.set_quiet(o.common.quiet);
-  if (o.values.empty())
-    return run_pose_stream(o.common, from, to, open_stream_input(o.common, ctx), ctx, nullptr);
-  // Values on the command line: a literal REP=NUMBERS, or bare numbers read with --from.
-  reject_input_with_arguments(o.common, "convert", "VALUES");
-  std::string joined;
-  for (const auto& v : o.values) {
-    if (!joined.empty()) joined += ',';
-    joined += v;
-  }
-  const size_t eq = joined.find('=');
-  if (eq != std::string::npos) {
-    from = resolve_representation(joined.substr(0, eq), o.common.degrees, "value");
-    joined = joined.substr(eq + 1);
-  }
-  StreamInput in;
-  in.source = io::string_source(joined + "\n");
-  in.name = "<args>";
-  in.from_arguments = true;
   CommonOptions common = o.common;
-  common.columns.clear();
-  return run_pose_stream(common, from, to, std::move(in), ctx, nullptr);
+  RowInput input;
+  if (o.values.empty()) {
+    input = open_row_input(o.common.input, ctx);
+  } else {
+    // Values on the command line: a literal REP=NUMBERS, or bare numbers read with --from.
+    reject_input_with_arguments(o.common, "convert", "VALUES");
+    std::string joined;
+    for (const auto& v : o.values) {
+      if (!joined.empty()) joined += ',';
+      joined += v;
+    }
+    const size_t eq = joined.find('=');
+    if (eq != std::string::npos) {
+      from = resolve_representation(joined.substr(0, eq), o.common.degrees, "value");
+      joined = joined.substr(eq + 1);
+    }
+    input = argument_input(std::move(joined));
+    common.columns.clear();
+  }
+  RowSpec spec;
+  spec.rotation_columns = common.columns;
+  RowSource source(std::move(input), common, from, std::move(spec), ctx);
+  RowSink sink(common, to, ctx);
+  return run_rows(source, sink, nullptr, RowRun{});
 }
 
 }  // namespace

@@ -19,14 +19,8 @@ io::InputFormat input_format_option(const CommonOptions& o) {
 }
 
 io::OutputOptions output_options_like(const CommonOptions& o, const io::RecordReader& reader) {
-  io::OutputOptions out;
-  out.precision = o.precision;
-  if (!o.format.empty()) {
-    if (!io::parse_output_format(o.format, out.format))
-      throw UsageError(fmt::format(
-          "--format: unknown format '{}' (csv, tsv, ssv, json, jsonl, text)", o.format));
-    return out;
-  }
+  io::OutputOptions out = output_format_option(o);
+  if (!o.format.empty()) return out;
   switch (reader.format()) {
     case io::InputFormat::semicolon:
       out.delimiter = ';';

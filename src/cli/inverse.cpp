@@ -3,7 +3,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/literal.hpp"
-#include "cli/stream.hpp"
+#include "cli/row_pipeline.hpp"
 
 namespace rotkit::cli {
 
@@ -35,20 +35,21 @@ int run(const InverseOptions& o, Context& ctx) {
     const Pose pose = parse_rotation_literal(o.rotation, from, o.common.degrees, "rotation",
                                              ctx.diag, o.common.strict)
                           .pose;
-    bool done = false;
-    return run_generated(o.common, to, "<args>", ctx, [&](std::string& line) {
-      if (done) return false;
-      append_pose_fields(line, inverse(pose));
-      done = true;
-      return true;
-    });
+    RowSink sink(o.common, to, ctx);
+    return write_argument_rows(sink, o.common, ctx, 1,
+                               [&](size_t, std::string&) { return inverse(pose); });
   }
-  const PoseFn fn = [](Pose& pose, std::string&) {
-    pose = inverse(pose);
+  const RowStep step = [](Row& row, RowError&) {
+    row.pose = inverse(row.pose);
     return true;
   };
-  return run_pose_stream(o.common, from, to, open_stream_input(o.common, ctx), ctx, fn,
-                         /*parallel=*/true);
+  RowSpec spec;
+  spec.rotation_columns = o.common.columns;
+  RowSource source(open_row_input(o.common.input, ctx), o.common, from, std::move(spec), ctx);
+  RowSink sink(o.common, to, ctx);
+  RowRun run;
+  run.parallel = true;
+  return run_rows(source, sink, step, run);
 }
 
 }  // namespace

@@ -6,7 +6,7 @@
 #include <fmt/format.h>
 
 #include "cli/commands.hpp"
-#include "cli/stream.hpp"
+#include "cli/row_pipeline.hpp"
 #include "core/mean.hpp"
 
 namespace rotkit::cli {
@@ -34,30 +34,33 @@ int run(const MeanOptions& o, Context& ctx) {
   const Representation to = resolve_representation(o.common.to, o.common.degrees, "--to");
   const Representation from = resolve_representation(o.common.from, o.common.degrees, "--from");
   ctx.diag.set_quiet(o.common.quiet);
-  StreamSpec spec;
-  spec.write_rows = false;
+  RowSpec spec;
+  spec.rotation_columns = o.common.columns;
   if (!o.weights_column.empty()) {
-    spec.extra_count = 1;
-    spec.extra_columns = o.weights_column;
-    spec.extra_option = "--weights-column";
+    spec.number_count = 1;
+    spec.number_columns = o.weights_column;
+    spec.number_option = "--weights-column";
   }
+  RowRun run;
+  run.write_rows = false;
   PoseMean mean;
   size_t rows = 0;
-  const RowFn fn = [&](Pose& pose, RowData& row, std::string& error) {
-    const double weight = row.extra.empty() ? 1.0 : row.extra[0];
-    if (!row.extra.empty()) row.error_extra = 0;  // an error is about the weight's field
+  const RowStep step = [&](Row& row, RowError& error) {
+    const bool weighted = row.number_count() > 0;
+    const double weight = weighted ? row.number(0) : 1.0;
+    if (weighted) error.number = 0;  // an error is about the weight's field
     if (!std::isfinite(mean.rotation_mean().total_weight() + weight) && weight >= 0.0) {
-      error = fmt::format("weight {} makes the sum of the weights overflow", weight);
+      error.what = fmt::format("weight {} makes the sum of the weights overflow", weight);
       return false;
     }
-    if (!mean.add(pose, weight)) {
-      error = fmt::format("weight {} is not a finite number >= 0", weight);
+    if (!mean.add(row.pose, weight)) {
+      error.what = fmt::format("weight {} is not a finite number >= 0", weight);
       return false;
     }
     ++rows;
     return true;
   };
-  spec.summary = [&](Pose& pose, std::string& error) {
+  run.summary = [&](Pose& pose, std::string& error) {
     const std::optional<Pose> result = mean.result();
     if (!result) {
       error = rows == 0 ? "no rotations to average" : "the weights sum to zero";
@@ -72,7 +75,9 @@ int run(const MeanOptions& o, Context& ctx) {
           1.0 - ratio));
     return true;
   };
-  return run_row_stream(o.common, from, to, open_stream_input(o.common, ctx), ctx, spec, fn);
+  RowSource source(open_row_input(o.common.input, ctx), o.common, from, std::move(spec), ctx);
+  RowSink sink(o.common, to, ctx);
+  return run_rows(source, sink, step, run);
 }
 
 }  // namespace

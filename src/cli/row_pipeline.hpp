@@ -47,4 +47,16 @@ struct RowRun {
 /// not fit the input.
 int run_rows(RowSource& source, RowSink& sink, const RowStep& step, const RowRun& run);
 
+/// Gives computed row i (from 0) of write_argument_rows: sets `leading` to the text of a field
+/// before the pose (slerp's t) or leaves it empty (no such field), and returns the pose.
+using ArgumentRow = std::function<Pose(size_t i, std::string& leading)>;
+
+/// Writes `count` rows computed from command-line arguments (compose A B, inverse ROT, slerp's
+/// two rotations) with `sink`, opened with open_arguments ("<args>", row i is line i + 1 in
+/// messages): each row's pose as_decoded, so that it is written as a row of its text would be.
+/// Errors as run_rows: the first bad row is thrown after the rows before it (o.skip_invalid:
+/// reported, left out, exit status 1). Returns the exit status.
+int write_argument_rows(RowSink& sink, const CommonOptions& o, Context& ctx, size_t count,
+                        const ArgumentRow& row);
+
 }  // namespace rotkit::cli

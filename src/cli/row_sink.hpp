@@ -142,11 +142,8 @@ class RowSink {
   void finish(bool close_document = true);
 
  private:
-  /// Encodes into `out`; throws or counts (into `gimbal_rows`) as encode.
-  int encode_into(const Pose& pose, std::string_view input, size_t line, std::string_view field,
-                  std::array<double, kMaxRowNumbers>& out, size_t& gimbal_rows) const;
-  void write_fields(const Row& row, const std::array<double, kMaxRowNumbers>& rotation,
-                    int rotation_count, io::RecordWriter& w) const;
+  void write_in_place(const RowSource& source, const Row& row, io::RecordWriter& w,
+                      size_t& gimbal_rows) const;
 
   const CommonOptions& o_;
   Representation to_;
@@ -155,6 +152,7 @@ class RowSink {
   std::string input_name_;
   bool json_fields_ = false;  ///< input fields are JSON text
   InPlaceLayout in_place_;
+  bool in_place_rotation_ = false;  ///< in_place_ has the rotation's fields
   std::array<double, kMaxRowNumbers> encoded_{};
   int encoded_count_ = 0;
   size_t gimbal_rows_ = 0;

@@ -66,6 +66,7 @@ struct LayoutInput {
   const std::string& input;               ///< the input's name, for messages
   size_t line;                            ///< the first data row's line
   const std::vector<std::string>& names;  ///< the header's field names (or JSON keys)
+  bool json_objects;                      ///< JSON objects: fields are named by their keys
   size_t field_count;                     ///< fields of the first data row
   size_t effective_count;                 ///< fields up to its last non-empty one
   const Representation& from;             ///< the rotation's representation (--from)

@@ -1,5 +1,5 @@
 // rotkit convert through the library: the convert runner (CLI11 parsing included) and
-// run_pose_stream, on string inputs and a string output, with numeric checks of the results.
+// run_rows, on string inputs and a string output, with numeric checks of the results.
 #include <cmath>
 #include <map>
 #include <string>
@@ -8,7 +8,7 @@
 #include <catch2/catch.hpp>
 
 #include "cli/commands.hpp"
-#include "cli/stream.hpp"
+#include "cli/row_pipeline.hpp"
 #include "io/errors.hpp"
 #include "io/number.hpp"
 
@@ -429,28 +429,30 @@ TEST_CASE("convert: a missing input file", "[convert]") {
   CHECK_THROWS_AS(convert({"-i", "nope.csv"}), io::InputError);
 }
 
-TEST_CASE("run_pose_stream: a per-row operation", "[convert][stream]") {
+TEST_CASE("run_rows: a per-row operation", "[convert][stream]") {
   CommonOptions o;
   std::string out, err;
   io::OutputSink sink(&out);
   Diagnostics diag(&err);
   Context ctx{sink, diag};
-  StreamInput in;
-  in.source = io::string_source("t,qw,qx,qy,qz\n1,0.5,0.5,0.5,0.5\n2,1,0,0,0\n");
+  RowInput in;
+  in.bytes = io::string_source("t,qw,qx,qy,qz\n1,0.5,0.5,0.5,0.5\n2,1,0,0,0\n");
   in.name = "rows.csv";
   const Representation quat = resolve_representation("quat", false, "--from");
   const Representation rv = resolve_representation("rotvec", false, "--to");
   // The inverse of every row; the second row is rejected.
-  const PoseFn fn = [](Pose& pose, std::string& error) {
-    if (pose.rotation.w() == 1.0) {
-      error = "identity not allowed";
+  const RowStep step = [](Row& row, RowError& error) {
+    if (row.pose.rotation.w() == 1.0) {
+      error.what = "identity not allowed";
       return false;
     }
-    pose = inverse(pose);
+    row.pose = inverse(row.pose);
     return true;
   };
   try {
-    run_pose_stream(o, quat, rv, std::move(in), ctx, fn);
+    RowSource source(std::move(in), o, quat, RowSpec{}, ctx);
+    RowSink rows(o, rv, ctx);
+    run_rows(source, rows, step, RowRun{});
     FAIL("no error");
   } catch (const io::ParseError& e) {
     CHECK(e.located() == "rows.csv:3: identity not allowed");
@@ -464,25 +466,27 @@ TEST_CASE("run_pose_stream: a per-row operation", "[convert][stream]") {
   check_close(numbers(l[1]), {1, a, a, a}, 1e-15);
 }
 
-TEST_CASE("run_pose_stream: --skip-invalid with a per-row operation", "[convert][stream]") {
+TEST_CASE("run_rows: --skip-invalid with a per-row operation", "[convert][stream]") {
   CommonOptions o;
   o.skip_invalid = true;
   std::string out, err;
   io::OutputSink sink(&out);
   Diagnostics diag(&err);
   Context ctx{sink, diag};
-  StreamInput in;
-  in.source = io::string_source("1,0,0,0\n0,1,0,0\n1,0,0,0\n");
+  RowInput in;
+  in.bytes = io::string_source("1,0,0,0\n0,1,0,0\n1,0,0,0\n");
   in.name = "x";
   const Representation quat = resolve_representation("quat", false, "--from");
-  const PoseFn fn = [](Pose& pose, std::string& error) {
-    if (pose.rotation.w() == 0.0) {
-      error = "no half turns";
+  const RowStep step = [](Row& row, RowError& error) {
+    if (row.pose.rotation.w() == 0.0) {
+      error.what = "no half turns";
       return false;
     }
     return true;
   };
-  CHECK(run_pose_stream(o, quat, quat, std::move(in), ctx, fn) == 1);
+  RowSource source(std::move(in), o, quat, RowSpec{}, ctx);
+  RowSink rows(o, quat, ctx);
+  CHECK(run_rows(source, rows, step, RowRun{}) == 1);
   sink.flush();
   CHECK(out == "1,0,0,0\n1,0,0,0\n");
   CHECK(err == "rotkit: error: x:2: no half turns\n");

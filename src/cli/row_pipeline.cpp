@@ -1,0 +1,215 @@
+#include "cli/row_pipeline.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "cli/parallel.hpp"
+#include "io/errors.hpp"
+
+namespace rotkit::cli {
+
+namespace {
+
+bool finite(const Pose& pose) {
+  return pose.translation.allFinite() && pose.rotation.coeffs().allFinite();
+}
+
+// The step on a decoded row, then the check that its result can be written: a product or a
+// rotated vector can overflow (translations near 1e308), an error and not inf.
+void step_row(const RowSource& source, const RowStep& step, const RowRun& run, Row& row) {
+  const RowLayout& layout = source.layout();
+  if (step) {
+    RowError error;
+    if (!step(row, error))
+      source.fail(row,
+                  error.number == RowLayout::npos ? error.number : layout.number_cols[error.number],
+                  error.what);
+  }
+  bool numbers_finite = true;
+  for (double x : row.numbers())
+    numbers_finite = numbers_finite && std::isfinite(x);
+  if (numbers_finite && finite(row.pose)) return;
+  size_t col = RowLayout::npos;
+  if (!numbers_finite && run.write_numbers)
+    col = layout.number_cols[0];
+  else if (!layout.rotation_cols.empty())
+    col = layout.rotation_cols[0];
+  source.fail(row, col, kOverflow);
+}
+
+// Block-parallel mode after the first data row: text input, rows independent of each other, an
+// output format without state across rows, and not line-buffered (which wants each row now).
+bool parallel_ok(const RowSource& source, const RowSink& sink, const RowStep& step,
+                 const RowRun& run) {
+  return resolve_threads(source.options().threads) > 1 && (run.parallel || !step) &&
+         run.write_rows && !run.summary && !source.is_json() &&
+         sink.writer().options().format != io::OutputFormat::json &&
+         !source.context().out.line_buffered();
+}
+
+// One block of whole lines on a worker thread: the work of the sequential loop on each line,
+// into the block's own output. Changes neither the source nor the sink.
+void process_block(const RowSource& source, const RowSink& sink, const RowStep& step,
+                   const RowRun& run, const std::string& chunk, size_t first_line, BlockResult& r) {
+  io::OutputSink out(&r.out);
+  io::RecordWriter w(out, sink.writer().options());
+  w.set_names(sink.writer().names());
+  Row row;
+  size_t line_no = first_line;
+  size_t start = 0;
+  while (start < chunk.size()) {
+    const size_t nl = chunk.find('\n', start);
+    std::string_view line(chunk.data() + start, nl - start);
+    start = nl + 1;
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    try {
+      source.classify(line, line_no, row);
+      if (row.kind == Row::Kind::data) {
+        source.decode(row, &r);
+        step_row(source, step, run, row);
+        sink.write_in_place(source, row, w, r);
+      } else {
+        w.raw_line(row.text);
+      }
+    } catch (const io::ParseError& e) {
+      if (!source.options().skip_invalid) {
+        r.error = e;
+        break;
+      }
+      r.events.push_back({true, e.located(), {}});
+    }
+    ++line_no;
+  }
+  out.flush();
+}
+
+int run_parallel(RowSource& source, RowSink& sink, const RowStep& step, const RowRun& run) {
+  Context& ctx = source.context();
+  int status = 0;
+  std::optional<io::ParseError> stop;
+  run_blocks(
+      resolve_threads(source.options().threads),
+      [&](std::string& chunk, size_t& first_line) { return source.read_block(chunk, first_line); },
+      [&](const std::string& chunk, size_t first_line, BlockResult& r) {
+        process_block(source, sink, step, run, chunk, first_line, r);
+      },
+      [&](BlockResult& r) {
+        auto& b = ctx.out.buffer();
+        b.append(r.out.data(), r.out.data() + r.out.size());
+        ctx.out.row_done();
+        for (const auto& ev : r.events) {
+          if (ev.is_error) {
+            ctx.diag.error(ev.text);
+            status = 1;
+          } else {
+            ctx.diag.warn(ev.text, ev.group);
+          }
+        }
+        sink.add_gimbal_rows(r.gimbal_rows);
+        if (r.error) {
+          stop = r.error;
+          return false;
+        }
+        return true;
+      });
+  if (stop) throw *stop;
+  return status;
+}
+
+// The first data row's layout is known: the output's fields and header.
+void start_rows(const RowSource& source, RowSink& sink, const RowRun& run) {
+  if (!run.write_rows) return;
+  InPlaceLayout layout = in_place_layout(source, sink.to(), run.write_rotation, run.write_numbers);
+  sink.write_headers(source, layout.names, HeaderLines::all);
+  sink.set_in_place(std::move(layout));
+}
+
+// After the last row: the held lines of an input without data rows, or the summary row.
+void end_rows(const RowSource& source, RowSink& sink, const RowRun& run) {
+  sink.open(source);
+  if (!source.has_layout() && run.write_rows) sink.write_headers(source, {}, HeaderLines::all);
+  if (run.summary) {
+    Pose pose;
+    std::string error;
+    if (!run.summary(pose, error)) throw io::ParseError(source.input_name(), 0, "", error);
+    sink.write_headers(source, field_names(sink.to()), HeaderLines::names_only);
+    sink.write_pose(pose, source.input_name(), 0);
+  }
+  sink.finish();
+}
+
+}  // namespace
+
+int run_rows(RowSource& source, RowSink& sink, const RowStep& step, const RowRun& run) {
+  int status = 0;
+  bool parallel_decided = false;
+  Row row;
+  while (true) {
+    try {
+      if (!source.next(row)) break;
+      sink.open(source);
+      if (row.kind == Row::Kind::comment) {
+        if (run.write_rows) sink.write_comment(row.text);
+        continue;
+      }
+      if (!source.has_layout()) {
+        source.resolve_layout(row);
+        start_rows(source, sink, run);
+      }
+      source.decode(row);
+      step_row(source, step, run, row);
+      if (run.write_rows) sink.write_in_place(source, row);
+      // Decided once, after the first good data row: nothing it depends on changes later.
+      if (!parallel_decided) {
+        parallel_decided = true;
+        if (parallel_ok(source, sink, step, run)) {
+          status = std::max(status, run_parallel(source, sink, step, run));
+          break;
+        }
+      }
+    } catch (const io::ParseError& e) {
+      if (!source.options().skip_invalid) {
+        // A summary (mean) writes nothing before its row: no empty JSON document either.
+        sink.finish(!run.summary);
+        throw;
+      }
+      // The reader stops by itself after an error it cannot read past (a truncated document).
+      source.context().diag.error(e.located());
+      status = 1;
+    }
+  }
+  end_rows(source, sink, run);
+  return status;
+}
+
+int write_argument_rows(RowSink& sink, const CommonOptions& o, Context& ctx, size_t count,
+                        const ArgumentRow& row) {
+  sink.open_arguments();
+  int status = 0;
+  std::string leading;
+  for (size_t i = 0; i < count; ++i) {
+    try {
+      leading.clear();
+      const Pose computed = row(i, leading);
+      const size_t line = i + 1;
+      const Pose pose = as_decoded(computed, sink.to(), "<args>", line, leading.empty() ? 0 : 1);
+      sink.encode(pose, "<args>", line, leading.empty() ? "1" : "2");
+      sink.begin_row();
+      if (!leading.empty()) sink.text_field(leading, false);
+      sink.rotation_fields();
+      sink.end_row();
+    } catch (const io::ParseError& e) {
+      if (!o.skip_invalid) {
+        sink.finish();
+        throw;
+      }
+      ctx.diag.error(e.located());
+      status = 1;
+    }
+  }
+  sink.finish();
+  return status;
+}
+
+}  // namespace rotkit::cli

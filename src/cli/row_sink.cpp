@@ -1,0 +1,227 @@
+#include "cli/row_sink.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "cli/parallel.hpp"
+#include "io/errors.hpp"
+
+namespace rotkit::cli {
+
+namespace {
+
+bool finite(const Pose& pose) {
+  return pose.translation.allFinite() && pose.rotation.coeffs().allFinite();
+}
+
+std::string gimbal_lock_error(const Representation& to) {
+  return fmt::format("gimbal lock in {}: the third angle is not determined", to_string(to));
+}
+
+// What encoding a pose gave: the numbers, or why they cannot be written.
+enum class Encoded { ok, not_finite, gimbal_lock_strict };
+
+Encoded checked_encode(const Representation& to, bool strict, const Pose& pose,
+                       std::array<double, kMaxRowNumbers>& out, int& count, size_t& gimbal_rows) {
+  if (!finite(pose)) return Encoded::not_finite;
+  const EncodeResult e = encode(to, pose, out.data());
+  if (!e.finite) return Encoded::not_finite;
+  if (e.gimbal_lock) {
+    if (strict) return Encoded::gimbal_lock_strict;
+    ++gimbal_rows;
+  }
+  count = e.count;
+  return Encoded::ok;
+}
+
+}  // namespace
+
+InPlaceLayout in_place_layout(const RowSource& source, const Representation& to,
+                              bool write_rotation, bool write_numbers) {
+  const RowLayout& layout = source.layout();
+  const std::vector<size_t>& rot = layout.rotation_cols;
+  const std::vector<size_t>& numbers = layout.number_cols;
+  write_rotation = write_rotation && !rot.empty();
+  const size_t insert_at =
+      write_rotation ? *std::min_element(rot.begin(), rot.end()) : layout.field_count;
+  InPlaceLayout out;
+  for (size_t i = 0; i < layout.field_count; ++i) {
+    const auto number = std::find(numbers.begin(), numbers.end(), i);
+    if (i == insert_at) {
+      out.fields.push_back({OutputField::Kind::rotation, 0});
+    } else if (write_numbers && number != numbers.end()) {
+      out.fields.push_back(
+          {OutputField::Kind::number, static_cast<std::uint32_t>(number - numbers.begin())});
+    } else if (!write_rotation || std::find(rot.begin(), rot.end(), i) == rot.end()) {
+      out.fields.push_back({OutputField::Kind::input, static_cast<std::uint32_t>(i)});
+    }
+  }
+  // Output names: the header's (or JSON keys), with the rotation's replaced.
+  if (!layout.names_fit) return out;
+  const std::vector<std::string>& names = source.field_names();
+  const auto name_of = [&names](size_t col) { return col < names.size() ? names[col] : ""; };
+  for (const OutputField& f : out.fields) {
+    if (f.kind == OutputField::Kind::rotation) {
+      for (auto& n : field_names(to))
+        out.names.push_back(std::move(n));
+    } else if (f.kind == OutputField::Kind::number) {
+      out.names.push_back(name_of(numbers[f.index]));
+    } else {
+      out.names.push_back(name_of(f.index));
+    }
+  }
+  return out;
+}
+
+Pose as_decoded(const Pose& pose, const Representation& to, std::string_view input, size_t line,
+                size_t leading_fields) {
+  const Vec3& t = pose.translation;
+  const Quat& q = pose.rotation;
+  const std::array<double, 7> v = {t.x(), t.y(), t.z(), q.w(), q.x(), q.y(), q.z()};
+  Representation rep;
+  rep.kind = to.has_translation() ? RepKind::pose : RepKind::quat;
+  const size_t first = to.has_translation() ? 0 : 3;
+  for (size_t i = first; i < v.size(); ++i)
+    if (!std::isfinite(v[i]))
+      throw io::ParseError(std::string(input), line, std::to_string(leading_fields + i - first + 1),
+                           fmt::format("'{}' is not a finite number", v[i]));
+  Pose out;
+  rotkit::decode(rep, std::span<const double>(v.data() + first, v.size() - first), out);
+  return out;
+}
+
+RowSink::RowSink(const CommonOptions& o, const Representation& to, Context& ctx)
+    : o_(o), to_(to), ctx_(ctx) {}
+
+RowSink::~RowSink() = default;
+
+void RowSink::open(const RowSource& source) {
+  if (writer_) return;
+  writer_ = std::make_unique<io::RecordWriter>(ctx_.out, source.output_options());
+  input_name_ = source.input_name();
+  json_fields_ = source.is_json();
+}
+
+void RowSink::open_arguments(std::string name) {
+  if (writer_) return;
+  writer_ = std::make_unique<io::RecordWriter>(ctx_.out, output_format_option(o_));
+  input_name_ = std::move(name);
+}
+
+void RowSink::write_headers(const RowSource& source, const std::vector<std::string>& names,
+                            HeaderLines which) {
+  open(source);
+  const bool fit = source.has_layout() && source.layout().names_fit && !names.empty();
+  if (fit && writer_->is_json()) writer_->set_names(names);
+  for (const RowSource::HeldLine& h : source.held_lines()) {
+    if (h.header && h.line == source.names_line() && fit && !source.is_json())
+      writer_->names_line(source.names_prefix(), names);
+    else if (which == HeaderLines::all)
+      writer_->raw_line(h.text);
+  }
+}
+
+void RowSink::write_names(const std::vector<std::string>& names) {
+  if (writer_->is_json())
+    writer_->set_names(names);
+  else
+    writer_->names_line("", names);
+}
+
+void RowSink::write_comment(std::string_view line) {
+  writer_->raw_line(line);
+}
+
+void RowSink::set_in_place(InPlaceLayout layout) {
+  in_place_ = std::move(layout);
+  in_place_rotation_ =
+      std::any_of(in_place_.fields.begin(), in_place_.fields.end(),
+                  [](const OutputField& f) { return f.kind == OutputField::Kind::rotation; });
+}
+
+void RowSink::write_in_place(const RowSource& source, const Row& row) {
+  write_in_place(source, row, *writer_, gimbal_rows_);
+}
+
+void RowSink::write_in_place(const RowSource& source, const Row& row, io::RecordWriter& w,
+                             BlockResult& block) const {
+  write_in_place(source, row, w, block.gimbal_rows);
+}
+
+void RowSink::write_in_place(const RowSource& source, const Row& row, io::RecordWriter& w,
+                             size_t& gimbal_rows) const {
+  std::array<double, kMaxRowNumbers> rotation;
+  int count = 0;
+  if (in_place_rotation_) {
+    const Encoded e = checked_encode(to_, o_.strict, row.pose, rotation, count, gimbal_rows);
+    if (e == Encoded::not_finite) source.fail(row, source.layout().rotation_cols[0], kOverflow);
+    if (e == Encoded::gimbal_lock_strict) source.fail(row, RowLayout::npos, gimbal_lock_error(to_));
+  }
+  w.begin_row();
+  for (const OutputField& f : in_place_.fields) {
+    switch (f.kind) {
+      case OutputField::Kind::rotation:
+        for (int i = 0; i < count; ++i)
+          w.number_field(rotation[i]);
+        break;
+      case OutputField::Kind::number:
+        w.number_field(row.number(f.index));
+        break;
+      case OutputField::Kind::input:
+        w.raw_field(row.fields[f.index], json_fields_);
+        break;
+    }
+  }
+  w.end_row();
+}
+
+void RowSink::encode(const Pose& pose, std::string_view input, size_t line,
+                     std::string_view field) {
+  const Encoded e = checked_encode(to_, o_.strict, pose, encoded_, encoded_count_, gimbal_rows_);
+  if (e == Encoded::not_finite)
+    throw io::ParseError(std::string(input), line, std::string(field), kOverflow);
+  if (e == Encoded::gimbal_lock_strict)
+    throw io::ParseError(std::string(input), line, "", gimbal_lock_error(to_));
+}
+
+void RowSink::begin_row() {
+  writer_->begin_row();
+}
+
+void RowSink::text_field(std::string_view text, bool json) {
+  writer_->raw_field(text, json);
+}
+
+void RowSink::number_field(double x) {
+  writer_->number_field(x);
+}
+
+void RowSink::rotation_fields() {
+  for (int i = 0; i < encoded_count_; ++i)
+    writer_->number_field(encoded_[i]);
+}
+
+void RowSink::end_row() {
+  writer_->end_row();
+}
+
+void RowSink::write_pose(const Pose& pose, std::string_view input, size_t line) {
+  encode(pose, input, line);
+  begin_row();
+  rotation_fields();
+  end_row();
+}
+
+void RowSink::finish(bool close_document) {
+  if (writer_ && close_document) writer_->finish();
+  if (gimbal_rows_ > 0 && !noted_) {
+    noted_ = true;
+    ctx_.diag.note(fmt::format("{}: {} row{} at gimbal lock for {}: third angle set to 0",
+                               input_name_, gimbal_rows_, gimbal_rows_ == 1 ? "" : "s",
+                               to_string(to_)));
+  }
+}
+
+}  // namespace rotkit::cli
