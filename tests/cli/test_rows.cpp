@@ -1,0 +1,182 @@
+// The row source and row sink (cli/row_source.hpp, cli/row_sink.hpp) through their API, the way
+// the subcommands that drive them themselves use them: a time field read exactly, a
+// subcommand's own layout rule, computed rows under the input's names line, poses from
+// arguments, the gimbal-lock note.
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include <catch2/catch.hpp>
+
+#include "cli/row_pipeline.hpp"
+#include "io/errors.hpp"
+
+using namespace rotkit;
+using namespace rotkit::cli;
+
+namespace {
+
+struct Run {
+  std::string out, err;
+  io::OutputSink sink{&out};
+  Diagnostics diag{&err};
+  Context ctx{sink, diag};
+};
+
+RowInput text_input(const std::string& text, const std::string& name) {
+  RowInput in;
+  in.bytes = io::string_source(text);
+  in.name = name;
+  return in;
+}
+
+std::string parse_error(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const io::ParseError& e) {
+    return e.located();
+  }
+  return "no error";
+}
+
+}  // namespace
+
+TEST_CASE("row source: a time field read exactly, the rotation after it", "[rows]") {
+  Run r;
+  RowSpec spec;
+  spec.time = true;
+  spec.json_strings_are_numbers = true;
+  const Representation quat = resolve_representation("quat", false, "--from");
+  RowSource source(text_input("# t,qw,qx,qy,qz\n1403636579758555648,1,0,0,0\n# gap\n"
+                              "1403636579763555584,0,2,0,0\n",
+                              "k.csv"),
+                   CommonOptions{}, quat, spec, r.ctx);
+  Row row;
+  REQUIRE(source.next(row));
+  REQUIRE(row.kind == Row::Kind::data);
+  source.resolve_layout(row);
+  CHECK(source.layout().time_col == 0);
+  CHECK(source.layout().rotation_cols == std::vector<size_t>{1, 2, 3, 4});
+  CHECK(source.layout().names_fit);
+  REQUIRE(source.held_lines().size() == 1);
+  CHECK(source.held_lines()[0].header);
+  source.decode(row);
+  const Timestamp first = source.time(row);
+  CHECK(first.whole == 1403636579758555648);
+  CHECK(row.time_text == "1403636579758555648");
+  REQUIRE(source.next(row));
+  CHECK(row.kind == Row::Kind::comment);
+  CHECK(row.text == "# gap");
+  REQUIRE(source.next(row));
+  source.decode(row);
+  double dt_s = 0.0;
+  REQUIRE(seconds_since(source.time(row), first, 1e9, dt_s));
+  CHECK(dt_s == 0.004999936);  // 4999936 ns: exact, where doubles of the stamps are 256 ns apart
+  CHECK(row.pose.rotation.x() == 1.0);  // normalized, with a warning at its line
+  CHECK(r.err == "rotkit: warning: k.csv:4: quaternion norm 2 is not 1 (normalized)\n");
+  CHECK_FALSE(source.next(row));
+}
+
+TEST_CASE("row source: a row with a time and too few rotation fields", "[rows]") {
+  Run r;
+  RowSpec spec;
+  spec.time = true;
+  const Representation quat = resolve_representation("quat", false, "--from");
+  RowSource source(text_input("0.5,1,0,0\n", "k.csv"), CommonOptions{}, quat, spec, r.ctx);
+  Row row;
+  REQUIRE(source.next(row));
+  CHECK(parse_error([&] { source.resolve_layout(row); }) ==
+        "k.csv:1: expected a time and 4 numbers for quat, got 4 fields");
+  CHECK_FALSE(source.has_layout());
+}
+
+TEST_CASE("row source: a subcommand's own layout rule, rows of any length", "[rows]") {
+  Run r;
+  RowSpec spec;
+  spec.rotation = false;
+  spec.same_field_count = false;
+  spec.json_strings_are_numbers = true;
+  spec.layout_rule = [](const LayoutInput& in, RowLayout& layout) {
+    CHECK(in.field_count == 5);
+    layout.time_col = 0;
+    layout.number_cols = {2, 3, 4};  // a time and three rates, field 2 skipped
+  };
+  RowSource source(text_input("1,x,0.1,0.2,0.3\n2,x,0.4\n", "imu.csv"), CommonOptions{},
+                   resolve_representation("quat", false, "--from"), spec, r.ctx);
+  Row row;
+  REQUIRE(source.next(row));
+  source.resolve_layout(row);
+  source.decode(row);
+  REQUIRE(row.number_count() == 3);
+  CHECK(row.number(0) == 0.1);
+  CHECK(row.number(2) == 0.3);
+  REQUIRE(source.next(row));
+  CHECK(parse_error([&] { source.decode(row); }) ==
+        "imu.csv:2:4: missing field: the row has 3 fields");
+}
+
+TEST_CASE("row sink: computed rows under the input's names line", "[rows]") {
+  Run r;
+  CommonOptions o;
+  RowSpec spec;
+  spec.time = true;
+  RowSource source(text_input("% a comment header\n#t,qw,qx,qy,qz\n0,1,0,0,0\n", "k.csv"), o,
+                   resolve_representation("quat", false, "--from"), spec, r.ctx);
+  Row row;
+  REQUIRE(source.next(row));
+  source.resolve_layout(row);
+  RowSink sink(o, resolve_representation("rotvec", false, "--to"), r.ctx);
+  sink.write_headers(source, {"t", "rx", "ry", "rz"}, HeaderLines::names_only);
+  Pose half_turn;
+  half_turn.rotation = Quat(0.0, 0.0, 0.0, 1.0);
+  sink.encode(half_turn, "--times", 1);
+  sink.begin_row();
+  sink.text_field("0.5", false);
+  sink.rotation_fields();
+  sink.end_row();
+  sink.finish();
+  r.sink.flush();
+  CHECK(r.out == "#t,rx,ry,rz\n0.5,0,0,3.141592653589793\n");
+}
+
+TEST_CASE("row sink: gimbal lock noted once, or an error with --strict", "[rows]") {
+  const Representation zyx = resolve_representation("euler:ZYX", false, "--to");
+  Pose pitch_up;
+  pitch_up.rotation = Quat(std::sqrt(0.5), 0.0, std::sqrt(0.5), 0.0);
+  {
+    Run r;
+    CommonOptions o;
+    RowSink sink(o, zyx, r.ctx);
+    sink.open_arguments("q.csv");
+    sink.write_pose(pitch_up, "q.csv", 1);
+    sink.write_pose(pitch_up, "q.csv", 2);
+    sink.finish();
+    sink.finish();
+    CHECK(r.err ==
+          "rotkit: warning: q.csv: 2 rows at gimbal lock for euler:ZYX: third angle "
+          "set to 0\n");
+  }
+  Run r;
+  CommonOptions o;
+  o.strict = true;
+  RowSink sink(o, zyx, r.ctx);
+  sink.open_arguments();
+  CHECK(parse_error([&] { sink.write_pose(pitch_up, "q.csv", 7); }) ==
+        "q.csv:7: gimbal lock in euler:ZYX: the third angle is not determined");
+}
+
+TEST_CASE("as_decoded: a computed pose as its text would be read", "[rows]") {
+  const Representation pose_rep = resolve_representation("pose", false, "--to");
+  const Representation quat = resolve_representation("quat", false, "--to");
+  Pose p;
+  p.translation = Vec3(1.0, 2.0, 3.0);
+  p.rotation = Quat(1.0 + 1e-12, 0.0, 0.0, 0.0);
+  const Pose d = as_decoded(p, quat, "<args>", 1);
+  CHECK(d.rotation.w() == 1.0);
+  CHECK(d.translation == Vec3::Zero());  // a rotation-only output has no translation to read
+  CHECK(as_decoded(p, pose_rep, "<args>", 1).translation == p.translation);
+  p.translation.x() = std::numeric_limits<double>::infinity();
+  CHECK(parse_error([&] { as_decoded(p, pose_rep, "<args>", 3, 1); }) ==
+        "<args>:3:2: 'inf' is not a finite number");
+  CHECK(as_decoded(p, quat, "<args>", 3, 1).translation == Vec3::Zero());
+}
