@@ -69,9 +69,8 @@ TEST_CASE("row source: a time field read exactly, the rotation after it", "[rows
   CHECK(row.text == "# gap");
   REQUIRE(source.next(row));
   source.decode(row);
-  double dt_s = 0.0;
-  REQUIRE(seconds_since(source.time(row), first, 1e9, dt_s));
-  CHECK(dt_s == 0.004999936);  // 4999936 ns: exact, where doubles of the stamps are 256 ns apart
+  // 4999936 ns later: exact, where the doubles of such stamps are 256 ns apart.
+  CHECK(source.time(row).whole - first.whole == 4999936);
   CHECK(row.pose.rotation.x() == 1.0);  // normalized, with a warning at its line
   CHECK(r.err == "rotkit: warning: k.csv:4: quaternion norm 2 is not 1 (normalized)\n");
   CHECK_FALSE(source.next(row));
