@@ -23,9 +23,9 @@ std::string gimbal_lock_error(const Representation& to) {
 // What encoding a pose gave: the numbers, or why they cannot be written.
 enum class Encoded { ok, not_finite, gimbal_lock_strict };
 
+// Precondition: `pose` is finite.
 Encoded checked_encode(const Representation& to, bool strict, const Pose& pose,
                        std::array<double, kMaxRowNumbers>& out, int& count, size_t& gimbal_rows) {
-  if (!finite(pose)) return Encoded::not_finite;
   const EncodeResult e = encode(to, pose, out.data());
   if (!e.finite) return Encoded::not_finite;
   if (e.gimbal_lock) {
@@ -179,7 +179,9 @@ void RowSink::write_in_place(const RowSource& source, const Row& row, io::Record
 
 void RowSink::encode(const Pose& pose, std::string_view input, size_t line,
                      std::string_view field) {
-  const Encoded e = checked_encode(to_, o_.strict, pose, encoded_, encoded_count_, gimbal_rows_);
+  const Encoded e =
+      finite(pose) ? checked_encode(to_, o_.strict, pose, encoded_, encoded_count_, gimbal_rows_)
+                   : Encoded::not_finite;
   if (e == Encoded::not_finite)
     throw io::ParseError(std::string(input), line, std::string(field), kOverflow);
   if (e == Encoded::gimbal_lock_strict)

@@ -110,9 +110,10 @@ class RowSink {
   /// Sets the fields of write_in_place (in_place_layout); JSON output takes its names as keys
   /// when they fit.
   void set_in_place(InPlaceLayout layout);
-  /// Writes a decoded row in place: its fields per set_in_place, the rotation `row.pose` with
-  /// --to. Throws io::ParseError at the row (input `source`'s name, the rotation's first field)
-  /// for an encoding that is not finite, or gimbal lock with --strict; counts gimbal lock.
+  /// Writes a decoded row in place: its fields per set_in_place, the rotation `row.pose` (finite:
+  /// run_rows checks it) with --to. Throws io::ParseError at the row (input `source`'s name, the
+  /// rotation's first field) for an encoding that is not finite, or gimbal lock with --strict;
+  /// counts gimbal lock.
   void write_in_place(const RowSource& source, const Row& row);
   /// The same into `w` on a worker thread: gimbal lock is counted in `block`. Thread-safe:
   /// changes no member.

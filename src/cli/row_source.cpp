@@ -206,6 +206,7 @@ void RowSource::resolve_layout(const Row& row) {
                      (names.size() == layout.field_count || names.size() == layout.effective_count);
   layout_ = std::move(layout);
   has_layout_ = true;
+  unquote_numbers_ = spec_.json_strings_are_numbers || !reader_->is_json();
 }
 
 void RowSource::check_field_count(const Row& row) const {
@@ -216,7 +217,7 @@ void RowSource::check_field_count(const Row& row) const {
 }
 
 void RowSource::decode(Row& row, BlockResult* block) const {
-  check_field_count(row);
+  if (spec_.same_field_count && row.fields.size() != layout_.field_count) check_field_count(row);
   // Not zero-filled (a rep stos per row): only the first rotation_cols.size() numbers are read,
   // and they are set here.
   std::array<double, kMaxRowNumbers> in;
@@ -263,7 +264,7 @@ double RowSource::number(const Row& row, size_t col) const {
          fmt::format("missing field: the row has {} field{}", row.fields.size(),
                      row.fields.size() == 1 ? "" : "s"));
   std::string_view text = row.fields[col];
-  if (spec_.json_strings_are_numbers || !reader_->is_json()) text = unquote(text);
+  if (unquote_numbers_) text = unquote(text);
   double x;
   if (!io::parse_double(text, x))
     fail(row, col,

@@ -206,7 +206,7 @@ class RowSource {
   Timestamp time(const Row& row) const;
   /// Field `col` of a data row as a finite number ("empty field, expected a number", "'abc' is
   /// not a number", "'nan' is not a finite number", "missing field: the row has 3 fields").
-  /// Reads row.fields: usable before decode.
+  /// Reads row.fields: usable before decode, after resolve_layout.
   double number(const Row& row, size_t col) const;
   /// An io::ParseError at `row`'s line and field `col` (RowLayout::npos: the whole row).
   [[noreturn]] void fail(const Row& row, size_t col, const std::string& what) const;
@@ -255,6 +255,8 @@ class RowSource {
   Context& ctx_;
   bool from_arguments_ = false;
   bool has_layout_ = false;
+  bool unquote_numbers_ =
+      true;  ///< numbers may be quoted (text input, or json_strings_are_numbers)
   RowLayout layout_;
   std::vector<HeldLine> held_;
 };
