@@ -7,6 +7,7 @@
 #include "cli/commands.hpp"
 #include "cli/literal.hpp"
 #include "cli/row_pipeline.hpp"
+#include "core/pose.hpp"
 
 namespace rotkit::cli {
 
@@ -86,9 +87,9 @@ int run(const ApplyOptions& o, const std::vector<std::string>& values, Context& 
     const Vec3 v(row.number(0), row.number(1), row.number(2));
     Vec3 out;
     if (o.frame)
-      out = rotate(p.rotation.conjugate(), o.direction ? v : Vec3(v - p.translation));
+      out = o.direction ? inverse_transform_direction(p, v) : inverse_transform_point(p, v);
     else
-      out = rotate(p.rotation, v) + (o.direction ? Vec3::Zero() : p.translation);
+      out = o.direction ? transform_direction(p, v) : transform_point(p, v);
     for (int i = 0; i < 3; ++i)
       row.number(i) = out[i];
     return true;
