@@ -48,8 +48,9 @@ Quat slerp(const Quat& q0_in, const Quat& q1_in, double t, bool long_path) {
   return (q0 * quat_from_rotvec(t * r)).normalized();
 }
 
-Pose interpolate(const Pose& a, const Pose& b, double t) {
-  return Pose{slerp(a.rotation, b.rotation, t), (1.0 - t) * a.translation + t * b.translation};
+Pose interpolate(const Pose& a, const Pose& b, double t, bool long_path) {
+  return Pose{slerp(a.rotation, b.rotation, t, long_path),
+              (1.0 - t) * a.translation + t * b.translation};
 }
 
 Quat slerp_on_sphere(const Quat& q0, const Quat& q1, double t) {
@@ -205,6 +206,27 @@ std::optional<Pose> KeyframeInterpolator::evaluate(double time_s, std::size_t& c
   const Vec3 p = h00 * k0.pose.translation + (h10 * h) * velocity_[i] + h01 * k1.pose.translation +
                  (h11 * h) * velocity_[i + 1];
   return Pose{q, p};
+}
+
+bool StreamingInterpolator::push(double time_s, const Pose& pose) {
+  if (std::isnan(time_s) || (has_last_ && !(time_s > last_.time_s))) return false;
+  if (has_last_) {
+    previous_ = last_;
+    has_previous_ = true;
+  }
+  last_ = Keyframe{time_s, pose};
+  has_last_ = true;
+  ++count_;
+  return true;
+}
+
+StreamingInterpolator::Result StreamingInterpolator::at(double time_s) const {
+  if (needs_sample(time_s) || std::isnan(time_s)) return Result{Where::after, Pose{}};
+  if (time_s == last_.time_s) return Result{Where::inside, last_.pose};
+  if (!has_previous_ || time_s < previous_.time_s) return Result{Where::before, Pose{}};
+  if (time_s == previous_.time_s) return Result{Where::inside, previous_.pose};
+  const double u = (time_s - previous_.time_s) / (last_.time_s - previous_.time_s);
+  return Result{Where::inside, interpolate(previous_.pose, last_.pose, u)};
 }
 
 }  // namespace rotkit

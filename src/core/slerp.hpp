@@ -23,11 +23,12 @@ namespace rotkit {
 /// t). Precondition: q0, q1 non-zero (they are normalized); t finite.
 Quat slerp(const Quat& q0, const Quat& q1, double t, bool long_path = false);
 
-/// Interpolation of rigid motions: slerp of the rotations (shorter arc) and linear interpolation
-/// (1 - t) a.t + t b.t of the translations, exact at t = 0 and t = 1. This is the decoupled
-/// (R3 x SO(3)) interpolation of scipy and ROS tf, not the SE(3) screw motion.
-/// Precondition: as slerp.
-Pose interpolate(const Pose& a, const Pose& b, double t);
+/// Interpolation of rigid motions: slerp(a.rotation, b.rotation, t, long_path) of the rotations
+/// (the shorter arc, or with `long_path` the other one) and linear interpolation
+/// (1 - t) a.t + t b.t of the translations, exact at t = 0 and t = 1; t outside [0, 1]
+/// extrapolates both. This is the decoupled (R3 x SO(3)) interpolation of scipy and ROS tf, not
+/// the SE(3) screw motion. Precondition: as slerp.
+Pose interpolate(const Pose& a, const Pose& b, double t, bool long_path = false);
 
 /// Slerp along the great circle of the unit sphere S3 through q0 and q1, without the hemisphere
 /// flip: the path from q0 to q1 itself (rotation angle up to 2 pi), so the signs of q0 and q1
@@ -124,6 +125,45 @@ class KeyframeInterpolator {
   std::vector<Quat> control_start_;
   std::vector<Quat> control_end_;
   std::vector<Vec3> velocity_;
+};
+
+/// Interpolation of a stream of timed poses at increasing query times, holding only the two
+/// samples around the query: associates one trajectory with another's times (diff --by-time) in
+/// constant memory. Between the samples (t0, pose0) and (t1, pose1) with t0 < t <= t1 the pose
+/// is interpolate(pose0, pose1, (t - t0) / (t1 - t0)), the shorter arc (as KeyframeInterpolator's
+/// slerp method); at a sample's time it is that sample as pushed. No extrapolation.
+/// Use: for each query time, push samples while needs_sample(time) and the stream has more, then
+/// call at(time). Precondition: query times non-decreasing; rotations non-zero.
+class StreamingInterpolator {
+ public:
+  enum class Where {
+    before,  ///< before the earlier held sample: with increasing queries, the stream's first
+    inside,  ///< between two samples or at a sample's time: `pose` is set
+    after,   ///< after the last sample pushed (none pushed yet included)
+  };
+  struct Result {
+    Where where = Where::after;
+    Pose pose;
+  };
+
+  /// Whether a query at `time_s` needs the next sample: no sample yet, or the last one is
+  /// before `time_s`.
+  bool needs_sample(double time_s) const { return !has_last_ || last_.time_s < time_s; }
+
+  /// Adds the next sample, which becomes the last; the previous last becomes the earlier one.
+  /// False, and nothing changes, when `time_s` is not after the last sample's time (or is NaN).
+  bool push(double time_s, const Pose& pose);
+
+  /// The pose at `time_s` (see Where).
+  Result at(double time_s) const;
+
+  /// The number of samples pushed.
+  std::size_t count() const { return count_; }
+
+ private:
+  Keyframe previous_, last_;
+  bool has_previous_ = false, has_last_ = false;
+  std::size_t count_ = 0;
 };
 
 }  // namespace rotkit
