@@ -3,7 +3,6 @@
 #include <array>
 #include <cmath>
 #include <functional>
-#include <limits>
 #include <memory>
 #include <numbers>
 #include <optional>
@@ -17,6 +16,7 @@
 #include "cli/timestamp.hpp"
 #include "core/quaternion.hpp"
 #include "core/slerp.hpp"
+#include "core/statistics.hpp"
 #include "io/errors.hpp"
 #include "io/record_reader.hpp"
 
@@ -181,21 +181,6 @@ class RotationRows {
   Quat q_ = Quat::Identity();
 };
 
-/// Count, mean, RMS and max of the angles.
-struct Summary {
-  size_t count = 0;
-  double sum = 0.0;
-  double sum_sq = 0.0;
-  double max = 0.0;
-
-  void add(double angle) {
-    ++count;
-    sum += angle;
-    sum_sq += angle * angle;
-    max = std::max(max, angle);
-  }
-};
-
 class Diff {
  public:
   Diff(const DiffOptions& o, Context& ctx, RotationRows& a, RotationRows& b)
@@ -223,7 +208,7 @@ class Diff {
       if (writer_) writer_->finish();
       throw;
     }
-    if (o_.summary && summary_.count == 0)  // no mean, RMS or max to print (not nan)
+    if (o_.summary && summary_.count() == 0)  // no mean, RMS or max to print (not nan)
       throw io::ParseError(a_.name(), 0, "",
                            fmt::format("--summary: no row was compared with {}, no angles to "
                                        "summarize",
@@ -282,12 +267,12 @@ class Diff {
 
   /// A time relative to A's first time, in A's unit (`t` in A's unit).
   double relative(const RotationRows& rows, const Timestamp& t) const {
-    double x;
-    if (!seconds_since(t, origin_, 1.0, x))
+    const std::optional<double> x = axis_.relative(t);
+    if (!x)
       throw io::ParseError(
           rows.name(), rows.line(), field_label(rows.reader(), 0),
           fmt::format("time {} is too far from {}'s first time", rows.time_text(), a_.name()));
-    return x;
+    return *x;
   }
 
   void require_time_field(const RotationRows& rows) const {
@@ -306,30 +291,21 @@ class Diff {
     const Timestamp stamp = b_time();
     if (b_.rows() == 1) check_units(stamp);
     const double t = relative(b_, stamp);
-    if (have1_ && !(t > t1_))
+    if (!b_interp_.push(t, Pose{b_.rotation(), Vec3::Zero()}))
       throw io::ParseError(
           b_.name(), b_.line(), field_label(b_.reader(), 0),
           fmt::format("time {} is not after the previous row's (line {})", b_.time_text(), line1_));
-    if (have1_) {
-      have0_ = true;
-      t0_ = t1_;
-      q0_ = q1_;
-    }
-    have1_ = true;
-    t1_ = t;
-    q1_ = b_.rotation();
     line1_ = b_.line();
     return true;
   }
 
   /// B's time in A's unit.
   Timestamp b_time() const {
-    Timestamp t;
-    if (!convert_time_unit(b_.time(), ups_b_, ups_a_, t))
-      throw io::ParseError(b_.name(), b_.line(), field_label(b_.reader(), 0),
-                           fmt::format("time {} {} does not fit in {} (|t| < 9e18)", b_.time_text(),
-                                       time_unit_name(ups_b_), time_unit_name(ups_a_)));
-    return t;
+    const std::optional<Timestamp> t = convert_time_unit(b_.time(), ups_b_, ups_a_);
+    if (t) return *t;
+    throw io::ParseError(b_.name(), b_.line(), field_label(b_.reader(), 0),
+                         fmt::format("time {} {} does not fit in {} (|t| < 9e18)", b_.time_text(),
+                                     time_unit_name(ups_b_), time_unit_name(ups_a_)));
   }
 
   /// B's first time (in A's unit) against A's: first times whose magnitudes differ by a factor
@@ -337,29 +313,17 @@ class Diff {
   /// then about -1.7e18 relative to A's first, all equal in a double). An error that says so
   /// and which options to give, instead of "not after the previous row's" or every row outside.
   void check_units(const Timestamp& b_first) const {
-    const double a = std::abs(static_cast<double>(origin_.whole) + origin_.frac);
-    const double b = std::abs(static_cast<double>(b_first.whole) + b_first.frac);
-    if (a < 1.0 || b < 1.0) return;
-    const double decades = std::log10(std::max(a, b) / std::min(a, b));
-    const int k = static_cast<int>(std::lround(decades / 3.0));
-    if (k < 1 || k > 3 || std::abs(decades - 3.0 * k) > 0.5) return;
-    const double factor = std::pow(1000.0, k);
-    // The finer unit goes to the input with the larger numbers: keep one input's unit.
-    double ups_a = ups_a_, ups_b = ups_b_;
-    const bool a_larger = a > b;
-    double& finer = a_larger ? ups_a : ups_b;
-    double& coarser = a_larger ? ups_b : ups_a;
-    if (coarser * factor <= 1e9)
-      finer = coarser * factor;
-    else
-      coarser = finer / factor;
+    const std::optional<UnitMismatch> m =
+        detect_unit_mismatch(axis_.origin(), b_first, ups_a_, ups_b_);
+    if (!m) return;
     const std::string what = fmt::format(
         "--by-time: the first time {} (in {}) is about {:.0e} times {} than {}'s {} (in {}): "
         "the inputs' times look like different units; give each its unit with --time-unit (A) "
         "and --time-unit-b (B), e.g. --time-unit {} --time-unit-b {}",
-        unquote(b_.time_text()), time_unit_name(ups_b_), factor, a_larger ? "smaller" : "larger",
-        a_.name(), format_timestamp(origin_), time_unit_name(ups_a_), time_unit_name(ups_a),
-        time_unit_name(ups_b));
+        unquote(b_.time_text()), time_unit_name(ups_b_), m->factor,
+        m->a_larger ? "smaller" : "larger", a_.name(), format_timestamp(axis_.origin()),
+        time_unit_name(ups_a_), time_unit_name(m->units_per_second_a),
+        time_unit_name(m->units_per_second_b));
     throw io::ParseError(b_.name(), b_.line(), field_label(b_.reader(), 0), what);
   }
 
@@ -376,7 +340,7 @@ class Diff {
     while (a_.next()) {
       require_time_field(a_);
       const Timestamp ta_stamp = a_.time();
-      if (a_.rows() == 1) origin_ = ta_stamp;
+      if (a_.rows() == 1) axis_.set_origin(ta_stamp);
       const double ta = relative(a_, ta_stamp);
       if (a_.rows() > 1 && !(ta > prev_a))
         throw io::ParseError(a_.name(), a_.line(), field_label(a_.reader(), 0),
@@ -384,18 +348,15 @@ class Diff {
                                          a_.time_text(), prev_line));
       prev_a = ta;
       prev_line = a_.line();
-      while (!b_done_ && (!have1_ || t1_ < ta))
+      while (!b_done_ && b_interp_.needs_sample(ta))
         advance_b();
-      if (!have1_ || t1_ < ta) {
+      const StreamingInterpolator::Result b = b_interp_.at(ta);
+      if (b.where == StreamingInterpolator::Where::after)
         outside("after");
-      } else if (t1_ == ta) {
-        emit(angle_between(a_.rotation(), q1_));
-      } else if (!have0_) {
+      else if (b.where == StreamingInterpolator::Where::before)
         outside("before");
-      } else {
-        const Quat qb = slerp(q0_, q1_, (ta - t0_) / (t1_ - t0_));
-        emit(angle_between(a_.rotation(), qb));
-      }
+      else
+        emit(angle_between(a_.rotation(), b.pose.rotation));
     }
   }
 
@@ -406,13 +367,11 @@ class Diff {
       writer_->set_names(names);
     else
       writer_->names_line("", names);
-    const double n = static_cast<double>(summary_.count);
-    const double nan = std::numeric_limits<double>::quiet_NaN();
     writer_->begin_row();
-    writer_->raw_field(std::to_string(summary_.count), false);
-    writer_->number_field(summary_.count ? summary_.sum / n : nan);
-    writer_->number_field(summary_.count ? std::sqrt(summary_.sum_sq / n) : nan);
-    writer_->number_field(summary_.count ? summary_.max : nan);
+    writer_->raw_field(std::to_string(summary_.count()), false);
+    writer_->number_field(summary_.mean());
+    writer_->number_field(summary_.rms());
+    writer_->number_field(summary_.max());
     writer_->end_row();
   }
 
@@ -423,15 +382,13 @@ class Diff {
   std::unique_ptr<io::RecordWriter> writer_;
   double scale_ = 1.0;
   std::string unit_;
-  Summary summary_;
-  // --by-time: the units per second of A's and B's times, A's first time, and B's two rows
-  // around A's time (t0 < tA <= t1), relative to A's first time in A's unit.
+  RunningStatistics summary_;
+  // --by-time: the units per second of A's and B's times, the times relative to A's first time
+  // in A's unit, and B's rows around A's time (line1_: the line of the last one).
   double ups_a_ = 1.0, ups_b_ = 1.0;
-  Timestamp origin_;
+  TimeAxis axis_;
   bool b_done_ = false;
-  bool have0_ = false, have1_ = false;
-  double t0_ = 0.0, t1_ = 0.0;
-  Quat q0_ = Quat::Identity(), q1_ = Quat::Identity();
+  StreamingInterpolator b_interp_;
   size_t line1_ = 0;
 };
 

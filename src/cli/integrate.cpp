@@ -3,7 +3,6 @@
 #include <charconv>
 #include <cmath>
 #include <memory>
-#include <numbers>
 #include <optional>
 #include <vector>
 
@@ -14,6 +13,7 @@
 #include "cli/fields.hpp"
 #include "cli/literal.hpp"
 #include "cli/timestamp.hpp"
+#include "core/gyro_bias.hpp"
 #include "core/kinematics.hpp"
 #include "io/errors.hpp"
 #include "io/record_reader.hpp"
@@ -91,9 +91,8 @@ struct Settings {
   Representation to;
   double units_per_second = 1.0;
   bool time_unit_given = false;
-  double rad_per_gyro_unit = 1.0;
-  Vec3 bias = Vec3::Zero();  ///< in the input's gyro unit
-  size_t bias_mean_count = 0;
+  GyroCorrection correction;   ///< --bias X,Y,Z (zero with mean:N) and --gyro-unit
+  size_t bias_mean_count = 0;  ///< --bias mean:N: N
   IntegratorOptions integrator;
   size_t every = 1;
   double max_gap_s = 0.0;
@@ -117,7 +116,7 @@ Settings make_settings(const IntegrateOptions& o, Context& ctx) {
     throw UsageError(fmt::format("--time-unit: unknown unit '{}' (s, ms, us, ns)", o.time_unit));
   s.time_unit_given = o.time_unit_option && o.time_unit_option->count() > 0;
   if (o.gyro_unit == "deg/s")
-    s.rad_per_gyro_unit = std::numbers::pi / 180.0;
+    s.correction.rad_s_per_unit = kRadPerDegree;
   else if (o.gyro_unit != "rad/s")
     throw UsageError(fmt::format("--gyro-unit: unknown unit '{}' (rad/s, deg/s)", o.gyro_unit));
   if (o.bias.starts_with("mean:")) {
@@ -135,7 +134,7 @@ Settings make_settings(const IntegrateOptions& o, Context& ctx) {
     if (v.size() != 3)
       throw UsageError(
           fmt::format("--bias: expected X,Y,Z (3 numbers) or mean:N, got {} numbers", v.size()));
-    s.bias = Vec3(v[0], v[1], v[2]);
+    s.correction.bias = Vec3(v[0], v[1], v[2]);
   }
   s.integrator.method = parse_method(o.method);
   if (o.interp == "linear")
@@ -224,7 +223,10 @@ class Integration {
         ctx_(ctx),
         reader_(ctx.open(o.common.input), Context::display_name(o.common.input),
                 input_format_option(o.common), o.common.header_lines),
-        integrator_(s.integrator) {}
+        integrator_(s.integrator),
+        axis_(s.units_per_second),
+        bias_estimator_(s.bias_mean_count),
+        correction_(s.correction) {}
 
   int run() {
     int status = 0;
@@ -357,10 +359,12 @@ class Integration {
                          rec.fields.size() == 1 ? "" : "s"));
       time_text = unquote(rec.fields[c]);
       if (!parse_timestamp(time_text, stamp)) fail(rec, c, timestamp_error(time_text));
-      if (!seconds_since(stamp, index == 0 ? stamp : origin_, s_.units_per_second, t_s))
+      const std::optional<double> relative = index == 0 ? 0.0 : axis_.relative(stamp);
+      if (!relative)
         fail(rec, c,
              fmt::format("time {} is too far from the first sample's {}", time_text,
                          first_time_text_));
+      t_s = *relative;
     } else {
       t_s = static_cast<double>(row) / s_.rate_hz;
     }
@@ -382,12 +386,10 @@ class Integration {
                        fmt::format("{}: step exceeds --max-gap", reader_.input_name()));
       }
     } else if (has_time()) {
-      origin_ = stamp;
+      axis_.set_origin(stamp);
       first_time_text_.assign(time_text);
-      if (!s_.time_unit_given && stamp.frac == 0.0 && std::abs(stamp.whole) >= 1'000'000'000'000)
-        ctx_.diag.note(fmt::format(
-            "{}:{}: time {} read as seconds; it looks like ns (or us, ms): give --time-unit",
-            reader_.input_name(), rec.line, time_text));
+      if (!s_.time_unit_given && looks_like_finer_unit(stamp))
+        ctx_.diag.note(finer_unit_note(reader_.input_name(), rec.line, time_text));
     }
     prev_t_s_ = t_s;
     prev_line_ = rec.line;
@@ -403,11 +405,9 @@ class Integration {
     p.t_s = t_s;
     p.rate = rate;
     ++samples_;
-    if (s_.bias_mean_count > 0 && !bias_known_) {
-      bias_sum_ += rate;
-      if (samples_ < s_.bias_mean_count) return;
-      bias_ = bias_sum_ / static_cast<double>(s_.bias_mean_count);
-      bias_known_ = true;
+    if (s_.bias_mean_count > 0 && !bias_estimator_.done()) {
+      if (!bias_estimator_.add(rate)) return;
+      correction_.bias = bias_estimator_.bias();
       for (size_t i = 0; i < pending_.size(); ++i) {
         const PendingLine& q = pending_.at(i);
         if (q.data) push_sample(q.t_s, q.rate);
@@ -419,8 +419,7 @@ class Integration {
   }
 
   void push_sample(double t_s, const Vec3& rate) {
-    const Vec3 bias = s_.bias_mean_count > 0 ? bias_ : s_.bias;
-    integrator_.push(t_s, (rate - bias) * s_.rad_per_gyro_unit, ready_);
+    integrator_.push(t_s, correction_.rad_s(rate), ready_);
   }
 
   /// Writes the rows whose orientations are ready, with the comments before them.
@@ -471,7 +470,7 @@ class Integration {
 
   /// The end of the stream (or of its valid part, before an error): the rows still waiting.
   void end_of_input(bool at_end) {
-    if (s_.bias_mean_count > 0 && !bias_known_) {
+    if (s_.bias_mean_count > 0 && !bias_estimator_.done()) {
       if (at_end && samples_ > 0)
         throw io::ParseError(reader_.input_name(), 0, "",
                              fmt::format("--bias mean:{} needs {} samples, the input has {}",
@@ -494,14 +493,13 @@ class Integration {
   std::vector<StreamingIntegrator::Output> ready_;
   size_t data_rows_ = 0;
   size_t samples_ = 0;
-  Timestamp origin_;
+  TimeAxis axis_;  ///< the first sample's time is the origin
   std::string first_time_text_;
   double prev_t_s_ = 0.0;
   size_t prev_line_ = 0;
   std::string prev_time_text_;
-  Vec3 bias_sum_ = Vec3::Zero();
-  Vec3 bias_ = Vec3::Zero();
-  bool bias_known_ = false;
+  StaticBiasEstimator bias_estimator_;  ///< --bias mean:N
+  GyroCorrection correction_;           ///< the bias estimate replaces --bias once known
   bool writing_ = false;
   size_t gimbal_rows_ = 0;
 };

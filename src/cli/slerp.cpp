@@ -108,7 +108,7 @@ class KeyframeReader {
  public:
   KeyframeReader(const SlerpOptions& o, const Representation& from, double units_per_second,
                  Context& ctx)
-      : o_(o), from_(from), units_per_second_(units_per_second), ctx_(ctx) {}
+      : o_(o), from_(from), axis_(units_per_second), ctx_(ctx) {}
 
   /// The keyframes; bad rows throw io::ParseError, or are reported with --skip-invalid
   /// (status becomes 1).
@@ -153,8 +153,9 @@ class KeyframeReader {
   }
 
   const io::RecordReader& reader() const { return *reader_; }
-  /// The first keyframe's time: the origin of the keyframes' seconds.
-  const Timestamp& origin() const { return first_; }
+  /// The keyframes' time axis: seconds since the first keyframe's time, its origin.
+  const TimeAxis& axis() const { return axis_; }
+  const Timestamp& origin() const { return axis_.origin(); }
   const Timestamp& last() const { return last_; }
   /// The output's field names (the time field's name, then `to`'s), empty when the keyframes
   /// have no header that names their fields.
@@ -226,18 +227,17 @@ class KeyframeReader {
     if (!parse_timestamp(time_text, stamp))
       throw io::ParseError(input, rec.line, label(reader, time_col_), timestamp_error(time_text));
     if (first) {
-      first_ = stamp;
+      axis_.set_origin(stamp);
       first_text_.assign(time_text);
-      if (o_.rate_hz > 0.0 && !time_unit_given(o_) && stamp.frac == 0.0 &&
-          std::abs(stamp.whole) >= 1'000'000'000'000)
-        ctx_.diag.note(fmt::format(
-            "{}:{}: time {} read as seconds; it looks like ns (or us, ms): give --time-unit", input,
-            rec.line, io::printable(time_text)));
+      if (o_.rate_hz > 0.0 && !time_unit_given(o_) && looks_like_finer_unit(stamp))
+        ctx_.diag.note(finer_unit_note(input, rec.line, io::printable(time_text)));
     }
-    if (!seconds_since(stamp, first_, units_per_second_, k.time_s))
+    const std::optional<double> time_s = axis_.relative(stamp);
+    if (!time_s)
       throw io::ParseError(input, rec.line, label(reader, time_col_),
                            fmt::format("time {} is too far from the first keyframe's time {}",
                                        io::printable(time_text), io::printable(first_text_)));
+    k.time_s = *time_s;
     std::array<double, 16> values{};
     for (size_t i = 0; i < cols_.size(); ++i)
       values[i] = field_number(reader, rec, cols_[i]);
@@ -254,7 +254,7 @@ class KeyframeReader {
 
   const SlerpOptions& o_;
   Representation from_;
-  double units_per_second_;
+  TimeAxis axis_;
   Context& ctx_;
   std::unique_ptr<io::RecordReader> reader_;
   size_t field_count_ = 0;
@@ -263,7 +263,7 @@ class KeyframeReader {
   size_t time_col_ = 0;
   bool names_fit_ = false;
   std::vector<size_t> cols_;
-  Timestamp first_, last_;
+  Timestamp last_;
   std::string first_text_, last_text_;
 };
 
@@ -365,22 +365,7 @@ class QuerySource {
     if (ns) offset = std::round(offset);
     t = offset / units_per_second_;
     if (t > interp_.end_time_s()) return false;
-    const double whole = std::trunc(offset);
-    stamp = keyframes_.origin();
-    stamp.whole += static_cast<std::int64_t>(whole);
-    stamp.frac += offset - whole;
-    // Back to |frac| < 1 with the sign of the number.
-    if (stamp.frac >= 1.0) {
-      stamp.whole += 1;
-      stamp.frac -= 1.0;
-    }
-    if (stamp.whole > 0 && stamp.frac < 0.0) {
-      stamp.whole -= 1;
-      stamp.frac += 1.0;
-    } else if (stamp.whole < 0 && stamp.frac > 0.0) {
-      stamp.whole += 1;
-      stamp.frac -= 1.0;
-    }
+    stamp = add_units(keyframes_.origin(), offset);
     text = format(stamp);
     return true;
   }
@@ -397,10 +382,14 @@ class QuerySource {
   }
 
   void relative(const Timestamp& stamp, std::string_view text, size_t line, double& t) const {
-    if (!seconds_since(stamp, keyframes_.origin(), units_per_second_, t))
-      throw io::ParseError(name_, line, "",
-                           fmt::format("query time {} is too far from the first keyframe's time {}",
-                                       io::printable(text), format_timestamp(keyframes_.origin())));
+    const std::optional<double> time_s = keyframes_.axis().relative(stamp);
+    if (time_s) {
+      t = *time_s;
+      return;
+    }
+    throw io::ParseError(name_, line, "",
+                         fmt::format("query time {} is too far from the first keyframe's time {}",
+                                     io::printable(text), format_timestamp(keyframes_.origin())));
   }
 
   const SlerpOptions& o_;
@@ -520,11 +509,9 @@ int run_pair(const SlerpOptions& o, const Representation& from, const Representa
   return run_generated(o.common, to, "<args>", ctx, [&](std::string& line) {
     if (i >= ts.size()) return false;
     const double t = ts[i++];
-    const Pose p{slerp(a.rotation, b.rotation, t, o.long_path),
-                 (1.0 - t) * a.translation + t * b.translation};
     line = format_time(t, o.common.precision);
     line += ',';
-    append_pose_fields(line, p);
+    append_pose_fields(line, interpolate(a, b, t, o.long_path));
     return true;
   });
 }

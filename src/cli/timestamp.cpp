@@ -86,14 +86,6 @@ std::string timestamp_error(std::string_view text) {
   return fmt::format("'{}' is not a time", io::printable(t));
 }
 
-bool seconds_since(const Timestamp& t, const Timestamp& origin, double units_per_second,
-                   double& out_s) {
-  std::int64_t d;
-  if (__builtin_sub_overflow(t.whole, origin.whole, &d)) return false;
-  out_s = (static_cast<double>(d) + (t.frac - origin.frac)) / units_per_second;
-  return true;
-}
-
 bool parse_time_unit(std::string_view name, double& units_per_second) {
   if (name == "s")
     units_per_second = 1.0;
@@ -113,30 +105,6 @@ const char* time_unit_name(double units_per_second) {
   if (units_per_second == 1e6) return "us";
   if (units_per_second == 1e9) return "ns";
   return "s";
-}
-
-bool convert_time_unit(const Timestamp& t, double from_units_per_second, double to_units_per_second,
-                       Timestamp& out) {
-  if (from_units_per_second == to_units_per_second) {
-    out = t;
-    return true;
-  }
-  if (to_units_per_second > from_units_per_second) {
-    // A coarser unit to a finer one: multiply, the fraction's part above 1 moved to `whole`.
-    const auto factor = static_cast<std::int64_t>(to_units_per_second / from_units_per_second);
-    std::int64_t whole;
-    if (__builtin_mul_overflow(t.whole, factor, &whole)) return false;
-    const double scaled = t.frac * static_cast<double>(factor);
-    const double extra = std::trunc(scaled);
-    if (__builtin_add_overflow(whole, static_cast<std::int64_t>(extra), &out.whole)) return false;
-    out.frac = scaled - extra;
-  } else {
-    // A finer unit to a coarser one: divide the integer part exactly, the remainder to `frac`.
-    const auto factor = static_cast<std::int64_t>(from_units_per_second / to_units_per_second);
-    out.whole = t.whole / factor;
-    out.frac = (static_cast<double>(t.whole % factor) + t.frac) / static_cast<double>(factor);
-  }
-  return true;
 }
 
 namespace {
@@ -176,6 +144,12 @@ std::string format_timestamp(const Timestamp& t, int precision) {
     out += digits;
   }
   return out;
+}
+
+std::string finer_unit_note(std::string_view input, std::size_t line, std::string_view shown_time) {
+  return fmt::format(
+      "{}:{}: time {} read as seconds; it looks like ns (or us, ms): give --time-unit", input, line,
+      shown_time);
 }
 
 }  // namespace rotkit::cli
