@@ -257,6 +257,10 @@ Timestamp RowSource::time(const Row& row) const {
   return t;
 }
 
+std::string_view RowSource::field_text(const Row& row, size_t col) const {
+  return unquote(row.fields[col]);
+}
+
 double RowSource::number(const Row& row, size_t col) const {
   if (col >= row.fields.size())
     fail(row, col,

@@ -204,6 +204,9 @@ class RowSource {
   /// timestamp_error's message. Reads row.fields: usable before decode (a subcommand that
   /// reports a bad time before a bad rotation).
   Timestamp time(const Row& row) const;
+  /// Field `col` of a data row as text without the quotes of a quoted CSV field or JSON string
+  /// (as Row::time_text), for messages before decode. Precondition: col < row.fields.size().
+  std::string_view field_text(const Row& row, size_t col) const;
   /// Field `col` of a data row as a finite number ("empty field, expected a number", "'abc' is
   /// not a number", "'nan' is not a finite number", "missing field: the row has 3 fields").
   /// Reads row.fields: usable before decode.
