@@ -1,6 +1,5 @@
 // rotkit diff: the angle between the orientations of two streams, row by row or matched by time.
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <functional>
 #include <memory>
@@ -12,13 +11,14 @@
 
 #include "cli/columns.hpp"
 #include "cli/commands.hpp"
-#include "cli/fields.hpp"
+#include "cli/row_sink.hpp"
+#include "cli/row_source.hpp"
 #include "cli/timestamp.hpp"
 #include "core/quaternion.hpp"
 #include "core/slerp.hpp"
 #include "core/statistics.hpp"
+#include "core/timestamp.hpp"
 #include "io/errors.hpp"
-#include "io/record_reader.hpp"
 
 namespace rotkit::cli {
 
@@ -57,20 +57,42 @@ Examples:
   rotkit diff --degrees --by-time --columns-b 2-5 estimate.csv vicon.csv
   rotkit integrate --time-unit ns -i gyro_log.csv | rotkit diff --by-time --time-unit ns --time-unit-b s --from-b quat:xyzw - trajectory_tum.txt)";
 
+/// The layout of one input of diff: the rotation by its --columns option (default: the last
+/// fields), and the first field as the time when it is not a rotation field.
+RowSpec rotation_rows_spec(std::string columns, std::string columns_option) {
+  RowSpec spec;
+  spec.json_strings_are_numbers = true;
+  spec.layout_rule = [columns = std::move(columns), option = std::move(columns_option)](
+                         const LayoutInput& in, RowLayout& layout) {
+    std::vector<int> counts;
+    if (in.from.kind == RepKind::transform && in.from.transform_rows == TransformRows::automatic)
+      counts = {16, 12};
+    else
+      counts = {number_count(in.from)};
+    try {
+      layout.rotation_cols = resolve_columns(
+          columns, in.names, columns.empty() ? in.effective_count : in.field_count, counts, option);
+    } catch (const ColumnError& e) {
+      throw UsageError(fmt::format("{} ({})", e.what(), in.input));
+    }
+    if (layout.rotation_cols.empty())
+      throw io::ParseError(in.input, in.line, "",
+                           fmt::format("expected {} numbers for {}, got {}", counts.back(),
+                                       to_string(in.from), in.effective_count));
+    const auto& cols = layout.rotation_cols;
+    if (std::find(cols.begin(), cols.end(), 0) == cols.end()) layout.time_col = 0;
+  };
+  return spec;
+}
+
 /// One input of diff: rows with a rotation (decoded with its --from) and, in the first field, a
 /// time. Headers before the first data row are held; comments go to `on_comment`.
 class RotationRows {
  public:
-  RotationRows(std::unique_ptr<io::ByteSource> source, const std::string& path,
-               const CommonOptions& o, const Representation& from, std::string columns,
-               std::string columns_option, Context& ctx)
-      : reader_(std::move(source), Context::display_name(path), input_format_option(o),
-                o.header_lines),
-        o_(o),
-        from_(from),
-        columns_(std::move(columns)),
-        columns_option_(std::move(columns_option)),
-        ctx_(ctx) {}
+  RotationRows(RowInput input, const CommonOptions& o, const Representation& from,
+               std::string columns, std::string columns_option, Context& ctx)
+      : source_(std::move(input), o, from,
+                rotation_rows_spec(std::move(columns), std::move(columns_option)), ctx) {}
 
   /// Called with the text of each comment line after the first data row.
   std::function<void(std::string_view)> on_comment;
@@ -79,104 +101,45 @@ class RotationRows {
 
   /// Reads the next data row; false at the end of the input. Throws io::ParseError.
   bool next() {
-    while (reader_.next(rec_)) {
-      if (rec_.kind != io::Record::Kind::data) {
-        if (started_ && on_comment) on_comment(rec_.text);
+    while (source_.next(row_)) {
+      if (row_.kind != Row::Kind::data) {
+        if (on_comment) on_comment(row_.text);
         continue;
       }
-      if (!started_) start();
-      decode_row();
+      if (!source_.has_layout()) {
+        source_.resolve_layout(row_);
+        if (on_start) on_start();
+      }
+      source_.decode(row_);
+      q_ = row_.pose.rotation.normalized();
       ++rows_;
       return true;
     }
     return false;
   }
 
-  const io::RecordReader& reader() const { return reader_; }
-  const std::string& name() const { return reader_.input_name(); }
-  size_t line() const { return rec_.line; }
+  const RowSource& source() const { return source_; }
+  const std::string& name() const { return source_.input_name(); }
+  size_t line() const { return row_.line; }
   size_t rows() const { return rows_; }
   const Quat& rotation() const { return q_; }
   /// Whether the first field holds something else than the rotation (a time).
-  bool has_time_field() const { return time_field_; }
+  bool has_time_field() const { return source_.layout().time_col == 0; }
   /// The first field as read (valid until the next call to next()).
-  std::string_view time_text() const { return rec_.fields[0]; }
-  /// The first field as a time. Throws io::ParseError.
-  Timestamp time() const {
-    Timestamp t;
-    const std::string_view text = unquote(rec_.fields[0]);
-    if (!parse_timestamp(text, t))
-      throw io::ParseError(name(), rec_.line, field_label(reader_, 0), timestamp_error(text));
-    return t;
-  }
+  std::string_view time_text() const { return row_.fields[0]; }
+  /// The first field without the quotes of a quoted CSV field or JSON string.
+  std::string_view time_unquoted() const { return source_.field_text(row_, 0); }
+  /// The first field as a time. Throws io::ParseError. Precondition: has_time_field().
+  Timestamp time() const { return source_.time(row_); }
   /// The output name of the first field (empty when the input has no header that fits).
   std::string time_name() const {
-    return names_fit_ && !reader_.field_names().empty() ? reader_.field_names()[0] : "";
+    return names_fit() && !source_.field_names().empty() ? source_.field_names()[0] : "";
   }
-  bool names_fit() const { return names_fit_; }
+  bool names_fit() const { return source_.layout().names_fit; }
 
  private:
-  void start() {
-    started_ = true;
-    field_count_ = rec_.fields.size();
-    first_line_ = rec_.line;
-    const size_t effective = effective_field_count(rec_);
-    std::vector<int> counts;
-    if (from_.kind == RepKind::transform && from_.transform_rows == TransformRows::automatic)
-      counts = {16, 12};
-    else
-      counts = {number_count(from_)};
-    const auto& names = reader_.field_names();
-    try {
-      cols_ = resolve_columns(columns_, names, columns_.empty() ? effective : field_count_, counts,
-                              columns_option_);
-    } catch (const ColumnError& e) {
-      throw UsageError(fmt::format("{} ({})", e.what(), name()));
-    }
-    if (cols_.empty())
-      throw io::ParseError(name(), rec_.line, "",
-                           fmt::format("expected {} numbers for {}, got {}", counts.back(),
-                                       to_string(from_), effective));
-    if (from_.kind == RepKind::transform && from_.transform_rows == TransformRows::automatic)
-      from_.transform_rows = cols_.size() == 12 ? TransformRows::three : TransformRows::four;
-    time_field_ = std::find(cols_.begin(), cols_.end(), 0) == cols_.end();
-    names_fit_ = !names.empty() && (names.size() == field_count_ || names.size() == effective);
-    if (on_start) on_start();
-  }
-
-  void decode_row() {
-    if (rec_.fields.size() != field_count_)
-      throw io::ParseError(name(), rec_.line, "",
-                           fmt::format("expected {} fields as in line {}, got {}", field_count_,
-                                       first_line_, rec_.fields.size()));
-    std::array<double, 16> in{};
-    for (size_t k = 0; k < cols_.size(); ++k)
-      in[k] = field_number(reader_, rec_, cols_[k]);
-    Pose pose;
-    const DecodeResult d = decode(from_, std::span<const double>(in.data(), cols_.size()), pose);
-    if (d.check != Check::ok) {
-      const std::string what = describe_check(d, from_, o_.strict);
-      if (is_error(d.check) || o_.strict)
-        throw io::ParseError(name(), rec_.line, field_label(reader_, cols_[0]), what);
-      ctx_.diag.warn(fmt::format("{}:{}: {}", name(), rec_.line, what),
-                     fmt::format("{}: {}", name(), describe(DecodeResult{d.check, 0}, from_)));
-    }
-    q_ = pose.rotation.normalized();
-  }
-
-  io::RecordReader reader_;
-  const CommonOptions& o_;
-  Representation from_;
-  std::string columns_;
-  std::string columns_option_;
-  Context& ctx_;
-  io::Record rec_;
-  bool started_ = false;
-  size_t field_count_ = 0;
-  size_t first_line_ = 0;
-  std::vector<size_t> cols_;
-  bool time_field_ = false;
-  bool names_fit_ = false;
+  RowSource source_;
+  Row row_;
   size_t rows_ = 0;
   Quat q_ = Quat::Identity();
 };
@@ -184,7 +147,7 @@ class RotationRows {
 class Diff {
  public:
   Diff(const DiffOptions& o, Context& ctx, RotationRows& a, RotationRows& b)
-      : o_(o), ctx_(ctx), a_(a), b_(b) {
+      : o_(o), ctx_(ctx), a_(a), b_(b), sink_(o.common, Representation{}, ctx) {
     if (!parse_time_unit(o.time_unit, ups_a_))
       throw UsageError(fmt::format("--time-unit: unknown unit '{}' (s, ms, us, ns)", o.time_unit));
     const std::string& unit_b = o.time_unit_b.empty() ? o.time_unit : o.time_unit_b;
@@ -194,7 +157,7 @@ class Diff {
     unit_ = o.common.degrees ? "deg" : "rad";
     if (!o.summary) {
       a_.on_start = [this] { start_rows(); };
-      a_.on_comment = [this](std::string_view text) { writer_->raw_line(text); };
+      a_.on_comment = [this](std::string_view text) { sink_.write_comment(text); };
     }
   }
 
@@ -205,7 +168,7 @@ class Diff {
       else
         by_row();
     } catch (const io::ParseError&) {
-      if (writer_) writer_->finish();
+      if (sink_.is_open()) sink_.finish();
       throw;
     }
     if (o_.summary && summary_.count() == 0)  // no mean, RMS or max to print (not nan)
@@ -213,39 +176,29 @@ class Diff {
                            fmt::format("--summary: no row was compared with {}, no angles to "
                                        "summarize",
                                        b_.name()));
-    if (!writer_) make_writer();
+    sink_.open(a_.source());
     if (o_.summary) write_summary();
-    writer_->finish();
+    sink_.finish();
     return 0;
   }
 
  private:
-  void make_writer() {
-    writer_ =
-        std::make_unique<io::RecordWriter>(ctx_.out, output_options_like(o_.common, a_.reader()));
-  }
-
-  /// A's first data row: the output's header line.
+  /// A's first data row: the output's header line (the time's name, then the angle's).
   void start_rows() {
-    make_writer();
     std::vector<std::string> names;
     if (a_.has_time_field()) names.push_back(a_.time_name());
     names.push_back("angle_" + unit_);
-    if (!a_.names_fit()) return;
-    if (writer_->is_json())
-      writer_->set_names(names);
-    else if (a_.reader().names_line() > 0)
-      writer_->names_line(a_.reader().names_prefix(), names);
+    sink_.write_headers(a_.source(), names, HeaderLines::names_only);
   }
 
   void emit(double angle_rad) {
     const double angle = angle_rad * scale_;
     summary_.add(angle);
     if (o_.summary) return;
-    writer_->begin_row();
-    if (a_.has_time_field()) writer_->raw_field(a_.time_text(), a_.reader().is_json());
-    writer_->number_field(angle);
-    writer_->end_row();
+    sink_.begin_row();
+    if (a_.has_time_field()) sink_.text_field(a_.time_text(), a_.source().is_json());
+    sink_.number_field(angle);
+    sink_.end_row();
   }
 
   void by_row() {
@@ -270,7 +223,7 @@ class Diff {
     const std::optional<double> x = axis_.relative(t);
     if (!x)
       throw io::ParseError(
-          rows.name(), rows.line(), field_label(rows.reader(), 0),
+          rows.name(), rows.line(), rows.source().field_label(0),
           fmt::format("time {} is too far from {}'s first time", rows.time_text(), a_.name()));
     return *x;
   }
@@ -293,7 +246,7 @@ class Diff {
     const double t = relative(b_, stamp);
     if (!b_interp_.push(t, Pose{b_.rotation(), Vec3::Zero()}))
       throw io::ParseError(
-          b_.name(), b_.line(), field_label(b_.reader(), 0),
+          b_.name(), b_.line(), b_.source().field_label(0),
           fmt::format("time {} is not after the previous row's (line {})", b_.time_text(), line1_));
     line1_ = b_.line();
     return true;
@@ -303,7 +256,7 @@ class Diff {
   Timestamp b_time() const {
     const std::optional<Timestamp> t = convert_time_unit(b_.time(), ups_b_, ups_a_);
     if (t) return *t;
-    throw io::ParseError(b_.name(), b_.line(), field_label(b_.reader(), 0),
+    throw io::ParseError(b_.name(), b_.line(), b_.source().field_label(0),
                          fmt::format("time {} {} does not fit in {} (|t| < 9e18)", b_.time_text(),
                                      time_unit_name(ups_b_), time_unit_name(ups_a_)));
   }
@@ -320,16 +273,15 @@ class Diff {
         "--by-time: the first time {} (in {}) is about {:.0e} times {} than {}'s {} (in {}): "
         "the inputs' times look like different units; give each its unit with --time-unit (A) "
         "and --time-unit-b (B), e.g. --time-unit {} --time-unit-b {}",
-        unquote(b_.time_text()), time_unit_name(ups_b_), m->factor,
-        m->a_larger ? "smaller" : "larger", a_.name(), format_timestamp(axis_.origin()),
-        time_unit_name(ups_a_), time_unit_name(m->units_per_second_a),
-        time_unit_name(m->units_per_second_b));
-    throw io::ParseError(b_.name(), b_.line(), field_label(b_.reader(), 0), what);
+        b_.time_unquoted(), time_unit_name(ups_b_), m->factor, m->a_larger ? "smaller" : "larger",
+        a_.name(), format_timestamp(axis_.origin()), time_unit_name(ups_a_),
+        time_unit_name(m->units_per_second_a), time_unit_name(m->units_per_second_b));
+    throw io::ParseError(b_.name(), b_.line(), b_.source().field_label(0), what);
   }
 
   void outside(const char* where) {
     const std::string what = fmt::format("time {} is {} the times of {}; row left out",
-                                         unquote(a_.time_text()), where, b_.name());
+                                         a_.time_unquoted(), where, b_.name());
     ctx_.diag.warn(fmt::format("{}:{}: {}", a_.name(), a_.line(), what),
                    fmt::format("{}: rows {} the times of {}", a_.name(), where, b_.name()));
   }
@@ -343,7 +295,7 @@ class Diff {
       if (a_.rows() == 1) axis_.set_origin(ta_stamp);
       const double ta = relative(a_, ta_stamp);
       if (a_.rows() > 1 && !(ta > prev_a))
-        throw io::ParseError(a_.name(), a_.line(), field_label(a_.reader(), 0),
+        throw io::ParseError(a_.name(), a_.line(), a_.source().field_label(0),
                              fmt::format("time {} is not after the previous row's (line {})",
                                          a_.time_text(), prev_line));
       prev_a = ta;
@@ -363,23 +315,20 @@ class Diff {
   void write_summary() {
     const std::vector<std::string> names = {"count", "mean_" + unit_, "rms_" + unit_,
                                             "max_" + unit_};
-    if (writer_->is_json())
-      writer_->set_names(names);
-    else
-      writer_->names_line("", names);
-    writer_->begin_row();
-    writer_->raw_field(std::to_string(summary_.count()), false);
-    writer_->number_field(summary_.mean());
-    writer_->number_field(summary_.rms());
-    writer_->number_field(summary_.max());
-    writer_->end_row();
+    sink_.write_names(names);
+    sink_.begin_row();
+    sink_.text_field(std::to_string(summary_.count()), false);
+    sink_.number_field(summary_.mean());
+    sink_.number_field(summary_.rms());
+    sink_.number_field(summary_.max());
+    sink_.end_row();
   }
 
   const DiffOptions& o_;
   Context& ctx_;
   RotationRows& a_;
   RotationRows& b_;
-  std::unique_ptr<io::RecordWriter> writer_;
+  RowSink sink_;
   double scale_ = 1.0;
   std::string unit_;
   RunningStatistics summary_;
@@ -401,9 +350,9 @@ int run(const DiffOptions& o, Context& ctx) {
   const Representation from_b = resolve_representation(o.from_b.empty() ? o.common.from : o.from_b,
                                                        o.common.degrees, "--from-b");
   configure_output(o.common, ctx);
-  RotationRows a(ctx.open(o.files[0]), o.files[0], o.common, from_a, o.common.columns, "--columns",
+  RotationRows a(open_row_input(o.files[0], ctx), o.common, from_a, o.common.columns, "--columns",
                  ctx);
-  RotationRows b(ctx.open(o.files[1]), o.files[1], o.common, from_b, o.columns_b, "--columns-b",
+  RotationRows b(open_row_input(o.files[1], ctx), o.common, from_b, o.columns_b, "--columns-b",
                  ctx);
   Diff diff(o, ctx, a, b);
   return diff.run();

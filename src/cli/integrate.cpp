@@ -1,5 +1,4 @@
 // rotkit integrate: gyroscope logs (a time and three angular rates per row) to orientations.
-#include <array>
 #include <charconv>
 #include <cmath>
 #include <memory>
@@ -10,13 +9,14 @@
 
 #include "cli/columns.hpp"
 #include "cli/commands.hpp"
-#include "cli/fields.hpp"
 #include "cli/literal.hpp"
+#include "cli/row_sink.hpp"
+#include "cli/row_source.hpp"
 #include "cli/timestamp.hpp"
 #include "core/gyro_bias.hpp"
 #include "core/kinematics.hpp"
+#include "core/timestamp.hpp"
 #include "io/errors.hpp"
-#include "io/record_reader.hpp"
 
 namespace rotkit::cli {
 
@@ -213,6 +213,43 @@ class PendingQueue {
   size_t size_ = 0;
 };
 
+/// The fields of integrate's rows, decided on the first data row: the time (unless --rate) and
+/// the three rates, by --columns T,X,Y,Z (X,Y,Z with --rate) or the first four (three) fields.
+RowSpec row_spec(const IntegrateOptions& o, const Settings& s) {
+  RowSpec spec;
+  spec.rotation = false;
+  spec.time = s.rate_hz <= 0.0;
+  spec.number_count = 3;
+  spec.same_field_count = false;
+  spec.json_strings_are_numbers = true;
+  const bool has_time = spec.time;
+  spec.layout_rule = [columns = o.common.columns, has_time](const LayoutInput& in,
+                                                            RowLayout& layout) {
+    const size_t wanted = has_time ? 4 : 3;
+    std::vector<size_t> cols;
+    if (columns.empty()) {
+      if (in.effective_count < wanted)
+        throw io::ParseError(in.input, in.line, "",
+                             fmt::format("expected {} fields ({}three rates), got {}", wanted,
+                                         has_time ? "a time and " : "", in.effective_count));
+      for (size_t i = 0; i < wanted; ++i)
+        cols.push_back(i);
+    } else {
+      try {
+        cols = resolve_columns(without_hash(columns), in.names, in.field_count,
+                               {static_cast<int>(wanted)}, "--columns");
+      } catch (const ColumnError& e) {
+        throw UsageError(fmt::format(
+            "{}{}", e.what(),
+            has_time ? " (a time and three rates: T,X,Y,Z)" : " (three rates with --rate: X,Y,Z)"));
+      }
+    }
+    if (has_time) layout.time_col = cols[0];
+    layout.number_cols.assign(cols.end() - 3, cols.end());
+  };
+  return spec;
+}
+
 /// One run over one input: reads rows, feeds the integrator, writes each row when its
 /// orientation is final.
 class Integration {
@@ -221,8 +258,9 @@ class Integration {
       : o_(o),
         s_(s),
         ctx_(ctx),
-        reader_(ctx.open(o.common.input), Context::display_name(o.common.input),
-                input_format_option(o.common), o.common.header_lines),
+        source_(open_row_input(o.common.input, ctx), o.common, Representation{}, row_spec(o, s),
+                ctx),
+        sink_(o.common, s.to, ctx),
         integrator_(s.integrator),
         axis_(s.units_per_second),
         bias_estimator_(s.bias_mean_count),
@@ -230,113 +268,54 @@ class Integration {
 
   int run() {
     int status = 0;
-    io::Record rec;
+    Row row;
     while (true) {
       try {
-        if (!reader_.next(rec)) break;
-        if (!writer_ && rec.kind != io::Record::Kind::data) {
-          held_.push_back(Held{rec.kind, rec.line, std::string(rec.text)});
+        if (!source_.next(row)) break;
+        if (row.kind != Row::Kind::data) {
+          comment(row.text);
           continue;
         }
-        if (rec.kind != io::Record::Kind::data) {
-          comment(rec.text);
-          continue;
-        }
-        if (!writer_) start(rec);
-        data_row(rec);
+        if (!source_.has_layout()) start(row);
+        data_row(row);
       } catch (const io::ParseError& e) {
         if (!o_.common.skip_invalid || writing_) {
-          // Every row before the bad one gets its orientation (the stream ends there).
-          if (writer_ && !writing_) end_of_input(false);
-          if (writer_) writer_->finish();
+          // Every row before the bad one gets its orientation (the stream ends there), and the
+          // output ends without the closing note.
+          if (sink_.is_open() && !writing_) end_of_input(false);
+          if (sink_.is_open()) sink_.writer().finish();
           throw;
         }
         ctx_.diag.error(e.located());
         status = 1;
       }
     }
-    if (!writer_) {
-      writer_ =
-          std::make_unique<io::RecordWriter>(ctx_.out, output_options_like(o_.common, reader_));
-      for (const auto& h : held_)
-        writer_->raw_line(h.text);
-    }
+    // No data row: the held lines as read.
+    if (!sink_.is_open()) sink_.write_headers(source_, {}, HeaderLines::all);
     end_of_input(true);
-    writer_->finish();
-    if (gimbal_rows_ > 0)
-      ctx_.diag.note(fmt::format("{}: {} row{} at gimbal lock for {}: third angle set to 0",
-                                 reader_.input_name(), gimbal_rows_, gimbal_rows_ == 1 ? "" : "s",
-                                 to_string(s_.to)));
+    sink_.finish();
     return status;
   }
 
  private:
-  struct Held {
-    io::Record::Kind kind;
-    size_t line;
-    std::string text;
-  };
-
   bool has_time() const { return s_.rate_hz <= 0.0; }
 
-  [[noreturn]] void fail(const io::Record& rec, size_t col, const std::string& what) const {
-    throw io::ParseError(reader_.input_name(), rec.line, field_label(reader_, col), what);
-  }
-
   /// The first data row: decides the fields, writes the held headers (the names line rewritten).
-  void start(const io::Record& rec) {
-    const size_t field_count = rec.fields.size();
-    const size_t effective = effective_field_count(rec);
-    const size_t wanted = has_time() ? 4 : 3;
-    const auto& names = reader_.field_names();
-    if (o_.common.columns.empty()) {
-      if (effective < wanted)
-        throw io::ParseError(reader_.input_name(), rec.line, "",
-                             fmt::format("expected {} fields ({}three rates), got {}", wanted,
-                                         has_time() ? "a time and " : "", effective));
-      for (size_t i = 0; i < wanted; ++i)
-        cols_[i] = i;
-    } else {
-      std::vector<size_t> cols;
-      try {
-        cols = resolve_columns(without_hash(o_.common.columns), names, field_count,
-                               {static_cast<int>(wanted)}, "--columns");
-      } catch (const ColumnError& e) {
-        throw UsageError(fmt::format("{}{}", e.what(),
-                                     has_time() ? " (a time and three rates: T,X,Y,Z)"
-                                                : " (three rates with --rate: X,Y,Z)"));
-      }
-      for (size_t i = 0; i < wanted; ++i)
-        cols_[i] = cols[i];
-    }
-    if (!has_time()) {
-      cols_[3] = cols_[2];
-      cols_[2] = cols_[1];
-      cols_[1] = cols_[0];
-    }
-    const bool names_fit =
-        !names.empty() && (names.size() == field_count || names.size() == effective);
-    std::vector<std::string> out_names;
-    if (names_fit || !has_time()) {
-      out_names.push_back(has_time() ? names[cols_[0]] : std::string("t"));
+  void start(const Row& row) {
+    source_.resolve_layout(row);
+    std::vector<std::string> names;
+    if (source_.layout().names_fit) {
+      names.push_back(has_time() ? source_.field_names()[source_.layout().time_col]
+                                 : std::string("t"));
       for (auto& n : field_names(s_.to))
-        out_names.push_back(std::move(n));
+        names.push_back(std::move(n));
     }
-    writer_ = std::make_unique<io::RecordWriter>(ctx_.out, output_options_like(o_.common, reader_));
-    if (writer_->is_json() && names_fit) writer_->set_names(out_names);
-    for (const auto& h : held_) {
-      if (h.kind == io::Record::Kind::header && h.line == reader_.names_line() && names_fit &&
-          !reader_.is_json())
-        writer_->names_line(reader_.names_prefix(), out_names);
-      else
-        writer_->raw_line(h.text);
-    }
-    held_.clear();
+    sink_.write_headers(source_, names, HeaderLines::all);
   }
 
   void comment(std::string_view text) {
     if (pending_.empty()) {
-      writer_->raw_line(text);
+      sink_.write_comment(text);
       return;
     }
     PendingLine& p = pending_.push();
@@ -345,61 +324,62 @@ class Integration {
     p.text.assign(text);
   }
 
-  void data_row(const io::Record& rec) {
-    const size_t row = data_rows_++;
+  void data_row(Row& row) {
+    const size_t index_of_row = data_rows_++;
     const size_t index = samples_;
     double t_s = 0.0;
     Timestamp stamp;
     std::string_view time_text;
+    const size_t time_col = source_.layout().time_col;
     if (has_time()) {
-      const size_t c = cols_[0];
-      if (c >= rec.fields.size())
-        fail(rec, c,
-             fmt::format("missing time field: the row has {} field{}", rec.fields.size(),
-                         rec.fields.size() == 1 ? "" : "s"));
-      time_text = unquote(rec.fields[c]);
-      if (!parse_timestamp(time_text, stamp)) fail(rec, c, timestamp_error(time_text));
+      if (time_col >= row.fields.size())
+        source_.fail(row, time_col,
+                     fmt::format("missing time field: the row has {} field{}", row.fields.size(),
+                                 row.fields.size() == 1 ? "" : "s"));
+      time_text = source_.field_text(row, time_col);
+      stamp = source_.time(row);
       const std::optional<double> relative = index == 0 ? 0.0 : axis_.relative(stamp);
       if (!relative)
-        fail(rec, c,
-             fmt::format("time {} is too far from the first sample's {}", time_text,
-                         first_time_text_));
+        source_.fail(row, time_col,
+                     fmt::format("time {} is too far from the first sample's {}", time_text,
+                                 first_time_text_));
       t_s = *relative;
     } else {
-      t_s = static_cast<double>(row) / s_.rate_hz;
+      t_s = static_cast<double>(index_of_row) / s_.rate_hz;
     }
-    Vec3 rate;
-    for (int i = 0; i < 3; ++i)
-      rate[i] = field_number(reader_, rec, cols_[i + 1]);
+    source_.decode(row);  // the three rates
+    const Vec3 rate(row.number(0), row.number(1), row.number(2));
     if (index > 0) {
+      // Errors about the step name the time field (with --rate: the first rate's).
+      const size_t step_col = has_time() ? time_col : source_.layout().number_cols[0];
       if (!(t_s > prev_t_s_))
-        fail(rec, cols_[0],
-             fmt::format("time {} is not after the previous sample's time {} (line {})", time_text,
-                         prev_time_text_, prev_line_));
+        source_.fail(row, step_col,
+                     fmt::format("time {} is not after the previous sample's time {} (line {})",
+                                 time_text, prev_time_text_, prev_line_));
       const double dt_s = t_s - prev_t_s_;
       if (s_.max_gap_s > 0.0 && dt_s > s_.max_gap_s) {
         const std::string what =
             fmt::format("step of {:.7g} s since line {} exceeds --max-gap {:.7g} s", dt_s,
                         prev_line_, s_.max_gap_s);
-        if (o_.common.strict) fail(rec, cols_[0], what);
-        ctx_.diag.warn(fmt::format("{}:{}: {}", reader_.input_name(), rec.line, what),
-                       fmt::format("{}: step exceeds --max-gap", reader_.input_name()));
+        if (o_.common.strict) source_.fail(row, step_col, what);
+        ctx_.diag.warn(fmt::format("{}:{}: {}", source_.input_name(), row.line, what),
+                       fmt::format("{}: step exceeds --max-gap", source_.input_name()));
       }
     } else if (has_time()) {
       axis_.set_origin(stamp);
       first_time_text_.assign(time_text);
       if (!s_.time_unit_given && looks_like_finer_unit(stamp))
-        ctx_.diag.note(finer_unit_note(reader_.input_name(), rec.line, time_text));
+        ctx_.diag.note(finer_unit_note(source_.input_name(), row.line, time_text));
     }
     prev_t_s_ = t_s;
-    prev_line_ = rec.line;
+    prev_line_ = row.line;
     prev_time_text_.assign(time_text);
     PendingLine& p = pending_.push();
     p.data = true;
-    p.line = rec.line;
+    p.line = row.line;
     p.index = index;
     if (has_time())
-      p.text.assign(rec.fields[cols_[0]]);
+      p.text.assign(row.fields[time_col]);
     else
       p.text.clear();
     p.t_s = t_s;
@@ -427,7 +407,7 @@ class Integration {
     writing_ = true;
     for (const auto& out : ready_) {
       while (!pending_.front().data) {
-        writer_->raw_line(pending_.front().text);
+        sink_.write_comment(pending_.front().text);
         pending_.pop();
       }
       const PendingLine& p = pending_.front();
@@ -436,7 +416,7 @@ class Integration {
     }
     ready_.clear();
     while (!pending_.empty() && !pending_.front().data) {
-      writer_->raw_line(pending_.front().text);
+      sink_.write_comment(pending_.front().text);
       pending_.pop();
     }
     writing_ = false;
@@ -444,35 +424,26 @@ class Integration {
 
   void write_row(const PendingLine& p, const Quat& q) {
     if (!q.coeffs().allFinite())  // rates times the step beyond the range of a double
-      throw io::ParseError(reader_.input_name(), p.line, "",
+      throw io::ParseError(source_.input_name(), p.line, "",
                            "the orientation is not finite: the rates or the time step are too "
                            "large (it overflows the range of a double)");
     Pose pose;
     pose.rotation = q;
-    std::array<double, 16> out;
-    const EncodeResult e = encode(s_.to, pose, out.data());
-    if (e.gimbal_lock) {  // checked before the row is begun: no half row before the error
-      if (o_.common.strict)
-        throw io::ParseError(
-            reader_.input_name(), p.line, "",
-            fmt::format("gimbal lock in {}: the third angle is not determined", to_string(s_.to)));
-      ++gimbal_rows_;
-    }
-    writer_->begin_row();
+    sink_.encode(pose, source_.input_name(), p.line);  // before the row: no half row on an error
+    sink_.begin_row();
     if (has_time())
-      writer_->raw_field(p.text, reader_.is_json());
+      sink_.text_field(p.text, source_.is_json());
     else
-      writer_->number_field(p.t_s);
-    for (int i = 0; i < e.count; ++i)
-      writer_->number_field(out[i]);
-    writer_->end_row();
+      sink_.number_field(p.t_s);
+    sink_.rotation_fields();
+    sink_.end_row();
   }
 
   /// The end of the stream (or of its valid part, before an error): the rows still waiting.
   void end_of_input(bool at_end) {
     if (s_.bias_mean_count > 0 && !bias_estimator_.done()) {
       if (at_end && samples_ > 0)
-        throw io::ParseError(reader_.input_name(), 0, "",
+        throw io::ParseError(source_.input_name(), 0, "",
                              fmt::format("--bias mean:{} needs {} samples, the input has {}",
                                          s_.bias_mean_count, s_.bias_mean_count, samples_));
       return;
@@ -484,11 +455,9 @@ class Integration {
   const IntegrateOptions& o_;
   const Settings& s_;
   Context& ctx_;
-  io::RecordReader reader_;
+  RowSource source_;
+  RowSink sink_;
   StreamingIntegrator integrator_;
-  std::unique_ptr<io::RecordWriter> writer_;
-  std::vector<Held> held_;
-  std::array<size_t, 4> cols_{};  ///< time (unused with --rate), x, y, z
   PendingQueue pending_;
   std::vector<StreamingIntegrator::Output> ready_;
   size_t data_rows_ = 0;
@@ -501,7 +470,6 @@ class Integration {
   StaticBiasEstimator bias_estimator_;  ///< --bias mean:N
   GyroCorrection correction_;           ///< the bias estimate replaces --bias once known
   bool writing_ = false;
-  size_t gimbal_rows_ = 0;
 };
 
 int run(const IntegrateOptions& o, Context& ctx) {

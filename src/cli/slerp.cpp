@@ -1,24 +1,22 @@
 // rotkit slerp: interpolation between two rotations at given t, or through keyframes (a time and
 // a rotation per row) at query times, with piecewise slerp or SQUAD.
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <memory>
 #include <optional>
 
 #include <fmt/format.h>
 
-#include "cli/columns.hpp"
 #include "cli/commands.hpp"
-#include "cli/fields.hpp"
 #include "cli/literal.hpp"
-#include "cli/stream.hpp"
+#include "cli/row_pipeline.hpp"
+#include "cli/row_sink.hpp"
+#include "cli/row_source.hpp"
 #include "cli/timestamp.hpp"
 #include "core/slerp.hpp"
+#include "core/timestamp.hpp"
 #include "io/errors.hpp"
 #include "io/number.hpp"
-#include "io/record_reader.hpp"
-#include "io/writer.hpp"
 
 namespace rotkit::cli {
 
@@ -102,57 +100,51 @@ double units_per_second_of(const SlerpOptions& o) {
   return ups;
 }
 
-/// Reads the keyframe file: one keyframe per data row, time then rotation. Times are read
-/// exactly (parse_timestamp) and kept as seconds since the first keyframe's time.
+/// Reads the keyframe file through a RowSource: one keyframe per data row, the time (the first
+/// field, or --time-column) then the rotation (--columns, default the fields after the time).
+/// Times are read exactly and kept as seconds since the first keyframe's time.
 class KeyframeReader {
  public:
   KeyframeReader(const SlerpOptions& o, const Representation& from, double units_per_second,
                  Context& ctx)
-      : o_(o), from_(from), axis_(units_per_second), ctx_(ctx) {}
+      : o_(o),
+        axis_(units_per_second),
+        ctx_(ctx),
+        source_(open_row_input(o.keyframes, ctx), o.common, from, spec(o), ctx) {}
 
   /// The keyframes; bad rows throw io::ParseError, or are reported with --skip-invalid
   /// (status becomes 1).
   std::vector<Keyframe> read(int& status) {
-    io::InputFormat format;
-    if (!io::parse_input_format(o_.common.input_format, format))
-      throw UsageError(fmt::format("--input-format: unknown format '{}'", o_.common.input_format));
-    reader_ = std::make_unique<io::RecordReader>(ctx_.open(o_.keyframes),
-                                                 Context::display_name(o_.keyframes), format,
-                                                 o_.common.header_lines);
-    io::RecordReader& reader = *reader_;
     std::vector<Keyframe> keyframes;
-    io::Record rec;
+    Row row;
     while (true) {
       try {
-        if (!reader.next(rec)) break;
-        if (rec.kind != io::Record::Kind::data) continue;
-        if (field_count_ == 0) setup(reader, rec);
-        Keyframe k;
-        Timestamp stamp;
-        std::string_view time_text;
-        row(reader, rec, keyframes.empty(), k, stamp, time_text);
+        if (!source_.next(row)) break;
+        if (row.kind != Row::Kind::data) continue;
+        if (!source_.has_layout()) source_.resolve_layout(row);
+        const Keyframe k = keyframe(row, keyframes.empty());
         if (!keyframes.empty() && !(k.time_s > keyframes.back().time_s))
-          throw io::ParseError(
-              reader.input_name(), rec.line, label(reader, time_col_),
+          source_.fail(
+              row, source_.layout().time_col,
               fmt::format("time {} is not after the previous keyframe's time {} "
                           "(line {}): keyframe times must be strictly increasing",
-                          io::printable(time_text), io::printable(last_text_), last_line_));
+                          io::printable(row.time_text), io::printable(last_text_), last_line_));
         keyframes.push_back(k);
-        last_ = stamp;
-        last_text_.assign(time_text);
-        last_line_ = rec.line;
+        last_ = stamp_;
+        last_text_.assign(row.time_text);
+        last_line_ = row.line;
       } catch (const io::ParseError& e) {
-        if (!o_.common.skip_invalid || field_count_ == 0) throw;
+        if (!o_.common.skip_invalid || !source_.has_layout()) throw;
         ctx_.diag.error(e.located());
         status = 1;
       }
     }
     if (keyframes.empty())
-      throw io::ParseError(reader.input_name(), 0, "", "no keyframes in the input");
+      throw io::ParseError(source_.input_name(), 0, "", "no keyframes in the input");
     return keyframes;
   }
 
-  const io::RecordReader& reader() const { return *reader_; }
+  const RowSource& source() const { return source_; }
   /// The keyframes' time axis: seconds since the first keyframe's time, its origin.
   const TimeAxis& axis() const { return axis_; }
   const Timestamp& origin() const { return axis_.origin(); }
@@ -161,109 +153,52 @@ class KeyframeReader {
   /// have no header that names their fields.
   std::vector<std::string> output_names(const Representation& to) const {
     std::vector<std::string> names;
-    if (!names_fit_) return names;
-    names.push_back(reader_->field_names()[time_col_]);
+    if (!source_.layout().names_fit) return names;
+    names.push_back(source_.field_names()[source_.layout().time_col]);
     for (auto& n : field_names(to))
       names.push_back(std::move(n));
     return names;
   }
 
  private:
-  std::string label(const io::RecordReader& reader, size_t col) const {
-    if (reader.json_objects()) return reader.field_names()[col];
-    return std::to_string(col + 1);
+  static RowSpec spec(const SlerpOptions& o) {
+    RowSpec spec;
+    spec.rotation_columns = o.common.columns;
+    spec.time = true;
+    spec.time_column = o.time_column;
+    spec.json_strings_are_numbers = true;
+    return spec;
   }
 
-  void setup(const io::RecordReader& reader, const io::Record& rec) {
-    const auto& names = reader.field_names();
-    size_t effective = rec.fields.size();
-    while (effective > 0 && rec.fields[effective - 1].empty())
-      --effective;
-    std::vector<int> counts;
-    if (from_.kind == RepKind::transform && from_.transform_rows == TransformRows::automatic)
-      counts = {16, 12};
-    else
-      counts = {number_count(from_)};
-    try {
-      time_col_ = o_.time_column.empty()
-                      ? 0
-                      : resolve_field(o_.time_column, names, rec.fields.size(), "--time-column");
-      if (!o_.common.columns.empty()) {
-        cols_ = resolve_columns(o_.common.columns, names, rec.fields.size(), counts, "--columns");
-      }
-    } catch (const ColumnError& e) {
-      throw UsageError(e.what());
-    }
-    if (o_.common.columns.empty()) {
-      const size_t after = effective > time_col_ + 1 ? effective - time_col_ - 1 : 0;
-      if (std::find(counts.begin(), counts.end(), static_cast<int>(after)) == counts.end())
-        throw io::ParseError(reader.input_name(), rec.line, "",
-                             fmt::format("expected a time and {} numbers for {}, got {} fields",
-                                         counts.back(), to_string(from_), effective));
-      for (size_t i = time_col_ + 1; i < effective; ++i)
-        cols_.push_back(i);
-    }
-    for (size_t c : cols_)
-      if (c == time_col_)
-        throw UsageError(fmt::format("--columns: field {} is the time (--time-column)", c + 1));
-    if (from_.kind == RepKind::transform && from_.transform_rows == TransformRows::automatic)
-      from_.transform_rows = cols_.size() == 12 ? TransformRows::three : TransformRows::four;
-    field_count_ = rec.fields.size();
-    first_line_ = rec.line;
-    names_fit_ = !names.empty() && (names.size() == field_count_ || names.size() == effective);
-  }
-
-  /// One keyframe; `first`: the first one, whose time becomes the origin.
-  void row(const io::RecordReader& reader, const io::Record& rec, bool first, Keyframe& k,
-           Timestamp& stamp, std::string_view& time_text) {
-    const std::string& input = reader.input_name();
-    if (rec.fields.size() != field_count_)
-      throw io::ParseError(input, rec.line, "",
-                           fmt::format("expected {} fields as in line {}, got {}", field_count_,
-                                       first_line_, rec.fields.size()));
-    // Finite numbers, or an error naming the field (the core would only see a NaN).
-    field_number(reader, rec, time_col_);
-    time_text = unquote(rec.fields[time_col_]);
-    if (!parse_timestamp(time_text, stamp))
-      throw io::ParseError(input, rec.line, label(reader, time_col_), timestamp_error(time_text));
+  /// One keyframe (its time in stamp_); `first`: the first one, whose time becomes the origin.
+  /// The time is checked before the rotation, so a row with both wrong reports its time.
+  Keyframe keyframe(Row& row, bool first) {
+    const size_t time_col = source_.layout().time_col;
+    source_.check_field_count(row);
+    source_.number(row, time_col);  // a finite number, or an error naming the field
+    stamp_ = source_.time(row);
+    const std::string_view time_text = source_.field_text(row, time_col);
     if (first) {
-      axis_.set_origin(stamp);
+      axis_.set_origin(stamp_);
       first_text_.assign(time_text);
-      if (o_.rate_hz > 0.0 && !time_unit_given(o_) && looks_like_finer_unit(stamp))
-        ctx_.diag.note(finer_unit_note(input, rec.line, io::printable(time_text)));
+      if (o_.rate_hz > 0.0 && !time_unit_given(o_) && looks_like_finer_unit(stamp_))
+        ctx_.diag.note(finer_unit_note(source_.input_name(), row.line, io::printable(time_text)));
     }
-    const std::optional<double> time_s = axis_.relative(stamp);
+    const std::optional<double> time_s = axis_.relative(stamp_);
     if (!time_s)
-      throw io::ParseError(input, rec.line, label(reader, time_col_),
-                           fmt::format("time {} is too far from the first keyframe's time {}",
-                                       io::printable(time_text), io::printable(first_text_)));
-    k.time_s = *time_s;
-    std::array<double, 16> values{};
-    for (size_t i = 0; i < cols_.size(); ++i)
-      values[i] = field_number(reader, rec, cols_[i]);
-    const DecodeResult d =
-        decode(from_, std::span<const double>(values.data(), cols_.size()), k.pose);
-    if (d.check != Check::ok) {
-      const std::string what = describe_check(d, from_, o_.common.strict);
-      if (is_error(d.check) || o_.common.strict)
-        throw io::ParseError(input, rec.line, label(reader, cols_[0]), what);
-      ctx_.diag.warn(fmt::format("{}:{}: {}", input, rec.line, what),
-                     fmt::format("{}: {}", input, describe(DecodeResult{d.check, 0}, from_)));
-    }
+      source_.fail(row, time_col,
+                   fmt::format("time {} is too far from the first keyframe's time {}",
+                               io::printable(time_text), io::printable(first_text_)));
+    source_.decode(row);
+    return Keyframe{*time_s, row.pose};
   }
 
   const SlerpOptions& o_;
-  Representation from_;
   TimeAxis axis_;
   Context& ctx_;
-  std::unique_ptr<io::RecordReader> reader_;
-  size_t field_count_ = 0;
-  size_t first_line_ = 0;
+  RowSource source_;
   size_t last_line_ = 0;
-  size_t time_col_ = 0;
-  bool names_fit_ = false;
-  std::vector<size_t> cols_;
-  Timestamp last_;
+  Timestamp stamp_, last_;
   std::string first_text_, last_text_;
 };
 
@@ -292,82 +227,54 @@ std::vector<Timestamp> parse_times(const std::vector<std::string>& items) {
   return out;
 }
 
-/// The query times of keyframe mode, one at a time, as seconds since the first keyframe's time,
-/// with the text to print for each: --at's field as written; --times and --rate in the keyframes'
-/// unit, every digit kept (whole nanoseconds with --time-unit ns).
+/// One query time of keyframe mode.
+struct QueryTime {
+  double time_s = 0.0;    ///< seconds since the first keyframe's time
+  std::string_view text;  ///< as written to the output; valid until the next query
+  bool json = false;      ///< `text` is JSON text (a field of a JSON --at file)
+  size_t line = 0;        ///< the --at file's line; 0 for --times and --rate
+};
+
+/// The query times of keyframe mode, one at a time: --at's field as written; --times and --rate
+/// in the keyframes' unit, every digit kept (whole nanoseconds with --time-unit ns).
 class QuerySource {
  public:
   QuerySource(const SlerpOptions& o, const KeyframeInterpolator& interp,
               const KeyframeReader& keyframes, double units_per_second, Context& ctx)
       : o_(o), interp_(interp), keyframes_(keyframes), units_per_second_(units_per_second) {
     if (!o.at.empty()) {
-      reader_ = std::make_unique<io::RecordReader>(ctx.open(o.at), Context::display_name(o.at));
-      name_ = reader_->input_name();
+      RowSpec spec;
+      spec.rotation = false;
+      spec.time = true;
+      spec.same_field_count = false;
+      at_ = std::make_unique<RowSource>(open_row_input(o.at, ctx), CommonOptions{},
+                                        Representation{}, std::move(spec), ctx);
+      name_ = at_->input_name();
     } else if (!o.times.empty()) {
       list_ = parse_times(o.times);
       name_ = "--times";
     } else {
       name_ = "--rate";
-      // A --rate that would write more rows than anyone wants is a usage error, not a hang: the
-      // likely cause is a time unit (ns read as seconds).
-      const double count = std::floor(interp.end_time_s() * o.rate_hz) + 1.0;
-      if (count > kMaxRateRows)
-        throw UsageError(fmt::format(
-            "--rate {} would give {:.0f} query times over the keyframes' {:.6g} {} ({} to {}); "
-            "more than 1e9 is refused: give --time-unit if the times are not in {}, or a lower "
-            "--rate",
-            o.rate_hz, count, interp.end_time_s() * units_per_second,
-            time_unit_name(units_per_second), format_timestamp(keyframes.origin()),
-            format_timestamp(keyframes.last()), time_unit_name(units_per_second)));
+      check_rate_count(o, interp, keyframes, units_per_second);
     }
   }
 
-  /// Next query: false at the end. `line` is the input line (0 for --times and --rate); `json`:
-  /// `text` is JSON text (a field of a JSON --at file).
-  bool next(double& t, std::string& text, bool& json, size_t& line) {
-    json = false;
-    Timestamp stamp;
-    if (reader_) {
-      io::Record rec;
-      while (reader_->next(rec)) {
-        if (rec.kind != io::Record::Kind::data) continue;
-        line = rec.line;
-        const std::string_view raw =
-            rec.fields.empty() ? std::string_view() : std::string_view(rec.fields[0]);
-        const std::string_view field = unquote(raw);
-        const std::string label = reader_->json_objects() ? reader_->field_names()[0] : "1";
-        double x;
-        if (!io::parse_double(field, x) || !std::isfinite(x))
-          throw io::ParseError(name_, rec.line, label,
-                               field.empty() ? std::string("empty field, expected a time")
-                                             : fmt::format("time '{}' is not a finite number",
-                                                           io::printable(field)));
-        if (!parse_timestamp(field, stamp))
-          throw io::ParseError(name_, rec.line, label, timestamp_error(field));
-        json = reader_->is_json();
-        text = json ? std::string(raw) : std::string(field);
-        relative(stamp, field, line, t);
-        return true;
-      }
-      return false;
-    }
-    line = 0;
+  /// The next query time; nullopt at the end. Throws io::ParseError for a bad --at row.
+  std::optional<QueryTime> next() {
+    if (at_) return next_at();
     if (!list_.empty()) {
-      if (index_ >= list_.size()) return false;
-      stamp = list_[index_++];
-      text = format(stamp);
-      relative(stamp, text, 0, t);
-      return true;
+      if (index_ >= list_.size()) return std::nullopt;
+      const Timestamp& stamp = list_[index_++];
+      text_ = format(stamp);
+      return QueryTime{relative(stamp, text_, 0), text_, false, 0};
     }
     // --rate: the k-th time is the first keyframe's plus k / HZ seconds, in the keyframes' unit.
-    const bool ns = units_per_second_ == 1e9;
     double offset = static_cast<double>(index_++) * units_per_second_ / o_.rate_hz;
-    if (ns) offset = std::round(offset);
-    t = offset / units_per_second_;
-    if (t > interp_.end_time_s()) return false;
-    stamp = add_units(keyframes_.origin(), offset);
-    text = format(stamp);
-    return true;
+    if (units_per_second_ == 1e9) offset = std::round(offset);
+    const double time_s = offset / units_per_second_;
+    if (time_s > interp_.end_time_s()) return std::nullopt;
+    text_ = format(add_units(keyframes_.origin(), offset));
+    return QueryTime{time_s, text_, false, 0};
   }
 
   const std::string& name() const { return name_; }
@@ -375,32 +282,105 @@ class QuerySource {
  private:
   static constexpr double kMaxRateRows = 1e9;
 
+  /// A --rate that would write more rows than anyone wants is a usage error, not a hang: the
+  /// likely cause is a time unit (ns read as seconds).
+  static void check_rate_count(const SlerpOptions& o, const KeyframeInterpolator& interp,
+                               const KeyframeReader& keyframes, double units_per_second) {
+    const double count = std::floor(interp.end_time_s() * o.rate_hz) + 1.0;
+    if (count > kMaxRateRows)
+      throw UsageError(fmt::format(
+          "--rate {} would give {:.0f} query times over the keyframes' {:.6g} {} ({} to {}); "
+          "more than 1e9 is refused: give --time-unit if the times are not in {}, or a lower "
+          "--rate",
+          o.rate_hz, count, interp.end_time_s() * units_per_second,
+          time_unit_name(units_per_second), format_timestamp(keyframes.origin()),
+          format_timestamp(keyframes.last()), time_unit_name(units_per_second)));
+  }
+
+  /// The next data row of the --at file: its first field, a finite number read exactly.
+  std::optional<QueryTime> next_at() {
+    while (at_->next(row_)) {
+      if (row_.kind != Row::Kind::data) continue;
+      if (!at_->has_layout()) at_->resolve_layout(row_);
+      const std::string_view raw = row_.fields.empty() ? std::string_view() : row_.fields[0];
+      const std::string_view field = row_.fields.empty() ? raw : at_->field_text(row_, 0);
+      double x;
+      if (!io::parse_double(field, x) || !std::isfinite(x))
+        at_->fail(row_, 0,
+                  field.empty()
+                      ? std::string("empty field, expected a time")
+                      : fmt::format("time '{}' is not a finite number", io::printable(field)));
+      Timestamp stamp;
+      if (!parse_timestamp(field, stamp)) at_->fail(row_, 0, timestamp_error(field));
+      const bool json = at_->is_json();
+      return QueryTime{relative(stamp, field, row_.line), json ? raw : field, json, row_.line};
+    }
+    return std::nullopt;
+  }
+
   /// A computed time: -p decimals, but whole nanoseconds stay integers.
   std::string format(const Timestamp& t) const {
     if (units_per_second_ == 1e9 && t.frac == 0.0) return format_timestamp(t);
     return format_timestamp(t, o_.common.precision);
   }
 
-  void relative(const Timestamp& stamp, std::string_view text, size_t line, double& t) const {
+  /// `stamp` in seconds since the first keyframe's time.
+  double relative(const Timestamp& stamp, std::string_view text, size_t line) const {
     const std::optional<double> time_s = keyframes_.axis().relative(stamp);
-    if (time_s) {
-      t = *time_s;
-      return;
-    }
-    throw io::ParseError(name_, line, "",
-                         fmt::format("query time {} is too far from the first keyframe's time {}",
-                                     io::printable(text), format_timestamp(keyframes_.origin())));
+    if (!time_s)
+      throw io::ParseError(name_, line, "",
+                           fmt::format("query time {} is too far from the first keyframe's time {}",
+                                       io::printable(text), format_timestamp(keyframes_.origin())));
+    return *time_s;
   }
 
   const SlerpOptions& o_;
   const KeyframeInterpolator& interp_;
   const KeyframeReader& keyframes_;
   double units_per_second_;
-  std::unique_ptr<io::RecordReader> reader_;
+  std::unique_ptr<RowSource> at_;
+  Row row_;
   std::vector<Timestamp> list_;
   size_t index_ = 0;
+  std::string text_;
   std::string name_;
 };
+
+/// Writes the pose at each query time: the query time's text, then the rotation with --to.
+/// Returns the exit status (1 after --skip-invalid errors).
+int write_queries(const SlerpOptions& o, const KeyframeInterpolator& interp,
+                  const KeyframeReader& keyframes, QuerySource& queries, RowSink& sink,
+                  Context& ctx) {
+  int status = 0;
+  size_t cursor = 0;
+  while (true) {
+    try {
+      const std::optional<QueryTime> q = queries.next();
+      if (!q) break;
+      const std::optional<Pose> pose = interp.at(q->time_s, cursor);
+      if (!pose)
+        throw io::ParseError(
+            queries.name(), q->line, "",
+            fmt::format("query time {} is outside the keyframes' times [{}, {}] "
+                        "(--extrapolate hold uses the end keyframes)",
+                        io::printable(q->text), format_timestamp(keyframes.origin()),
+                        format_timestamp(keyframes.last())));
+      sink.encode(*pose, queries.name(), q->line);  // before the row: no half row on an error
+      sink.begin_row();
+      sink.text_field(q->text, q->json);
+      sink.rotation_fields();
+      sink.end_row();
+    } catch (const io::ParseError& e) {
+      if (!o.common.skip_invalid) {
+        sink.writer().finish();  // the output ends at the bad row, without the closing note
+        throw;
+      }
+      ctx.diag.error(e.located());
+      status = 1;
+    }
+  }
+  return status;
+}
 
 int run_keyframes(const SlerpOptions& o, const Representation& from, const Representation& to,
                   Context& ctx) {
@@ -424,59 +404,10 @@ int run_keyframes(const SlerpOptions& o, const Representation& from, const Repre
   QuerySource queries(o, *interp, reader, units_per_second, ctx);
   // The output: the keyframes' format and delimiter (unless --format), and their header line with
   // the time field's name then --to's names.
-  io::RecordWriter writer(ctx.out, output_options_like(o.common, reader.reader()));
-  const std::vector<std::string> names = reader.output_names(to);
-  if (!names.empty()) {
-    if (writer.is_json())
-      writer.set_names(names);
-    else if (reader.reader().names_line() > 0)
-      writer.names_line(reader.reader().names_prefix(), names);
-  }
-  size_t cursor = 0;
-  size_t gimbal_rows = 0;
-  std::string text;
-  while (true) {
-    try {
-      double t;
-      bool json = false;
-      size_t line = 0;
-      if (!queries.next(t, text, json, line)) break;
-      const std::optional<Pose> pose = interp->at(t, cursor);
-      if (!pose)
-        throw io::ParseError(queries.name(), line, "",
-                             fmt::format("query time {} is outside the keyframes' times [{}, {}] "
-                                         "(--extrapolate hold uses the end keyframes)",
-                                         io::printable(text), format_timestamp(reader.origin()),
-                                         format_timestamp(reader.last())));
-      std::array<double, 16> out;
-      const EncodeResult e = encode(to, *pose, out.data());
-      if (!e.finite) throw io::ParseError(queries.name(), line, "", kOverflow);
-      if (e.gimbal_lock) {  // checked before the row is begun: no half row before the error
-        if (o.common.strict)
-          throw io::ParseError(
-              queries.name(), line, "",
-              fmt::format("gimbal lock in {}: the third angle is not determined", to_string(to)));
-        ++gimbal_rows;
-      }
-      writer.begin_row();
-      writer.raw_field(text, json);
-      for (int i = 0; i < e.count; ++i)
-        writer.number_field(out[i]);
-      writer.end_row();
-    } catch (const io::ParseError& e) {
-      if (!o.common.skip_invalid) {
-        writer.finish();
-        throw;
-      }
-      ctx.diag.error(e.located());
-      status = 1;
-    }
-  }
-  writer.finish();
-  if (gimbal_rows > 0)
-    ctx.diag.note(fmt::format("{}: {} row{} at gimbal lock for {}: third angle set to 0",
-                              Context::display_name(o.keyframes), gimbal_rows,
-                              gimbal_rows == 1 ? "" : "s", to_string(to)));
+  RowSink sink(o.common, to, ctx);
+  sink.write_headers(reader.source(), reader.output_names(to), HeaderLines::names_only);
+  status = std::max(status, write_queries(o, *interp, reader, queries, sink, ctx));
+  sink.finish();
   return status;
 }
 
@@ -505,14 +436,10 @@ int run_pair(const SlerpOptions& o, const Representation& from, const Representa
     for (int i = 0; i < o.steps; ++i)
       ts.push_back(i == o.steps - 1 ? 1.0 : static_cast<double>(i) / (o.steps - 1));
   }
-  size_t i = 0;
-  return run_generated(o.common, to, "<args>", ctx, [&](std::string& line) {
-    if (i >= ts.size()) return false;
-    const double t = ts[i++];
-    line = format_time(t, o.common.precision);
-    line += ',';
-    append_pose_fields(line, interpolate(a, b, t, o.long_path));
-    return true;
+  RowSink sink(o.common, to, ctx);
+  return write_argument_rows(sink, o.common, ctx, ts.size(), [&](size_t i, std::string& leading) {
+    leading = format_time(ts[i], o.common.precision);
+    return interpolate(a, b, ts[i], o.long_path);
   });
 }
 
