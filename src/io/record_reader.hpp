@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "json_scanner.hpp"
 #include "line_reader.hpp"
 
 namespace rotkit::io {
@@ -45,13 +46,13 @@ class RecordReader {
   InputFormat format() const { return format_; }
   bool is_json() const { return format_ == InputFormat::json || format_ == InputFormat::jsonl; }
   /// JSON rows are objects (fields are named by their keys).
-  bool json_objects() const { return json_objects_; }
+  bool json_objects() const { return json_.objects(); }
   /// The delimiter of text input (',' ';' '\t' or ' ' for whitespace).
   char delimiter() const;
   /// Field names: the keys of the first JSON object row, or the fields of the last header line
   /// (a leading '#' and surrounding spaces removed, trailing empty names dropped). Known once the
   /// first data row was read (headers are held back until then).
-  const std::vector<std::string>& field_names() const { return names_; }
+  const std::vector<std::string>& field_names() const { return is_json() ? json_.names() : names_; }
   /// Line number of the last header line (0: none) and its prefix ("#", "# " or "").
   size_t names_line() const { return names_line_; }
   const std::string& names_prefix() const { return names_prefix_; }
@@ -71,32 +72,30 @@ class RecordReader {
 
  private:
   bool read_line(std::string_view& line);
+  /// Reads the leading lines up to the first data row: holds the headers (and comments and
+  /// binary lines among them) back, detects JSON or the text dialect.
+  void read_leading_lines();
+  /// Detects JSON from the first non-blank line (format automatic, headers detected).
+  void detect_json(std::string_view line);
+  /// JSON detected at `line`: it starts the document (or is the first JSON Lines row).
+  void begin_json(std::string_view line, size_t line_no);
+  /// Field names from the last non-blank header line.
+  void take_field_names();
+  bool pop_held(Record& record);
   bool next_json(Record& record);
-  bool next_json_document_element(std::string& element, size_t& start_line);
   void parse_json_row(std::string_view text, size_t line, Record& record);
   void detect_from(std::string_view first_data_line);
-  /// Throws ParseError and ends the input: after it, next() returns false.
-  [[noreturn]] void fail_document(std::string input, size_t line, std::string field,
-                                  const std::string& what);
   void check_text(std::string_view line, size_t line_no) const;
   bool looks_numeric(std::string_view line) const;
 
   LineReader lines_;
   std::string name_;
+  JsonScanner json_;
   InputFormat format_;
   int header_lines_;
   bool started_ = false;
-  bool fatal_ = false;
-  bool json_objects_ = false;
-  bool json_done_ = false;  // JSON document: the closing ']' was read
-  bool json_doc_started_ = false;
-  bool json_arrays_seen_ = false;
-  int json_depth_ = 0;
-  bool json_in_string_ = false;
-  bool json_escape_ = false;
-  bool json_expect_element_ = false;
-  std::vector<bool> json_seen_;
-  std::vector<std::string> names_;
+  bool fatal_ = false;              // a JSON document error: next() returns false after it
+  std::vector<std::string> names_;  // text input: the fields of the last header line
   size_t names_line_ = 0;
   std::string names_prefix_;
 
@@ -111,12 +110,7 @@ class RecordReader {
   std::string first_data_;  // the first data line, copied while headers are returned
   size_t first_data_line_ = 0;
   bool first_data_pending_ = false;
-  std::string json_buf_;      // current JSON element / row text
-  std::string json_pending_;  // JSON document bytes after the current element
-  size_t json_pending_line_ = 1;
-  size_t json_last_line_ = 0;  // line of the last text outside rows (for end-of-input errors)
-  std::vector<std::string_view> scratch_;
-  std::vector<std::string_view> scratch_keys_;
+  std::string json_buf_;  // current JSON element / row text
 };
 
 }  // namespace rotkit::io
