@@ -15,7 +15,9 @@ file(GLOB ROTKIT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*
 list(REMOVE_ITEM ROTKIT_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp)
 add_library(rotkit_cli STATIC ${ROTKIT_CLI_SOURCES})
 target_link_libraries(rotkit_cli PUBLIC rotkit_io CLI11::CLI11)
-target_compile_definitions(rotkit_cli PUBLIC ROTKIT_VERSION="${PROJECT_VERSION}")
+# Private: only app.cpp reads it, and a macro of ours on the tests' command line would keep them
+# from sharing one precompiled header (tests/CMakeLists.txt).
+target_compile_definitions(rotkit_cli PRIVATE ROTKIT_VERSION="${PROJECT_VERSION}")
 
 add_executable(rotkit cli/main.cpp)
 target_link_libraries(rotkit PRIVATE rotkit_cli)

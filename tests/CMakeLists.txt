@@ -1,7 +1,15 @@
 find_package(Catch2 2 REQUIRED)
 
+# Build time (README "Build time"): the tests' own code compiles at -O1, a third of the compile
+# time of the Release -O3, while the product they test (rotkit_core, rotkit_io and rotkit_cli,
+# linked in) keeps the build type's flags. The sanitizer and fuzz builds keep their own -O1.
+if(NOT ROTKIT_SANITIZE AND NOT ROTKIT_FUZZ)
+  set(ROTKIT_TEST_OPTIONS $<$<CONFIG:Release,RelWithDebInfo,MinSizeRel>:-O1>)
+endif()
+
 add_library(rotkit_catch_main STATIC catch_main.cpp)
 target_link_libraries(rotkit_catch_main PUBLIC Catch2::Catch2)
+target_compile_options(rotkit_catch_main PRIVATE ${ROTKIT_TEST_OPTIONS})
 target_compile_definitions(rotkit_catch_main PUBLIC
   ROTKIT_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   ROTKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -20,9 +28,17 @@ foreach(layer core io cli)
   if(sources)
     add_executable(${layer}_tests ${sources})
     target_link_libraries(${layer}_tests PRIVATE rotkit_catch_main rotkit_${layer})
+    target_compile_options(${layer}_tests PRIVATE ${ROTKIT_TEST_OPTIONS})
     catch_discover_tests(${layer}_tests TEST_PREFIX "${layer}: ")
   endif()
 endforeach()
+# The third-party headers are parsed once, into cli_tests' precompiled header, which io_tests
+# reuses. GCC uses a PCH only where every -D given to make it is given the same: io_tests has
+# cli_tests' macros (FMT_SHARED, ROTKIT_TEST_DIR, ROTKIT_SOURCE_DIR), core_tests (no fmt) and the
+# fuzz replays (no Catch2 main) do not, and compile without one.
+target_precompile_headers(cli_tests PRIVATE <catch2/catch.hpp> <Eigen/Core> <Eigen/Geometry>
+  <fmt/format.h> <nlohmann/json.hpp> <CLI/CLI.hpp>)
+target_precompile_headers(io_tests REUSE_FROM cli_tests)
 
 # Golden black-box cases: each folder under tests/golden/ holds cmd (arguments, run in that
 # folder), and the expected stdout (expout), stderr (experr) and exit status (expstatus).
