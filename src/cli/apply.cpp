@@ -94,9 +94,7 @@ int run(const ApplyOptions& o, const std::vector<std::string>& values, Context& 
       row.number(i) = out[i];
     return true;
   };
-  RowSource source(std::move(input), o.common, from, std::move(spec), ctx);
-  RowSink sink(o.common, to, ctx);
-  return run_rows(source, sink, step, run);
+  return run_rows(std::move(input), o.common, from, to, std::move(spec), ctx, step, run);
 }
 
 }  // namespace
@@ -104,11 +102,8 @@ int run(const ApplyOptions& o, const std::vector<std::string>& values, Context& 
 Runner setup_apply(CLI::App& app) {
   auto o = std::make_shared<ApplyOptions>();
   auto values = std::make_shared<std::vector<std::string>>();
-  add_representation_options(app, o->common, "quat", "quat");
+  add_stream_options(app, o->common);
   o->to_option = app.get_option("--to");
-  add_input_options(app, o->common);
-  add_output_options(app, o->common);
-  add_check_options(app, o->common);
   app.add_option("--vector-columns", o->vector_columns,
                  "Fields holding the 3-vector (indices, a range or header names); default with "
                  "ROT: the last three fields")

@@ -80,21 +80,17 @@ int run(const ComposeOptions& o, Context& ctx) {
   };
   RowSpec spec;
   spec.rotation_columns = o.common.columns;
-  RowSource source(open_row_input(o.common.input, ctx), o.common, from, std::move(spec), ctx);
-  RowSink sink(o.common, to, ctx);
   RowRun run;
   run.parallel = !o.relative;  // rows are independent unless --relative links them
-  return run_rows(source, sink, step, run);
+  return run_rows(open_row_input(o.common.input, ctx), o.common, from, to, std::move(spec), ctx,
+                  step, run);
 }
 
 }  // namespace
 
 Runner setup_compose(CLI::App& app) {
   auto o = std::make_shared<ComposeOptions>();
-  add_representation_options(app, o->common, "quat", "quat");
-  add_input_options(app, o->common);
-  add_output_options(app, o->common);
-  add_check_options(app, o->common);
+  add_stream_options(app, o->common);
   app.add_option("--left", o->left,
                  "Stream mode: multiply every row on the left by ROT ([REP=]NUMBERS, bare "
                  "numbers read with --from): L R")

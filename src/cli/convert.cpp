@@ -52,19 +52,14 @@ int run(const ConvertOptions& o, Context& ctx) {
   }
   RowSpec spec;
   spec.rotation_columns = common.columns;
-  RowSource source(std::move(input), common, from, std::move(spec), ctx);
-  RowSink sink(common, to, ctx);
-  return run_rows(source, sink, nullptr, RowRun{});
+  return run_rows(std::move(input), common, from, to, std::move(spec), ctx, nullptr, RowRun{});
 }
 
 }  // namespace
 
 Runner setup_convert(CLI::App& app) {
   auto o = std::make_shared<ConvertOptions>();
-  add_representation_options(app, o->common, "quat", "quat");
-  add_input_options(app, o->common);
-  add_output_options(app, o->common);
-  add_check_options(app, o->common);
+  add_stream_options(app, o->common);
   app.add_option("values", o->values,
                  "One rotation: numbers (commas or spaces) read with --from, or REP=NUMBERS; "
                  "without values, rows are read from --input or stdin")

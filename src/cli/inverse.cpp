@@ -45,21 +45,17 @@ int run(const InverseOptions& o, Context& ctx) {
   };
   RowSpec spec;
   spec.rotation_columns = o.common.columns;
-  RowSource source(open_row_input(o.common.input, ctx), o.common, from, std::move(spec), ctx);
-  RowSink sink(o.common, to, ctx);
   RowRun run;
   run.parallel = true;
-  return run_rows(source, sink, step, run);
+  return run_rows(open_row_input(o.common.input, ctx), o.common, from, to, std::move(spec), ctx,
+                  step, run);
 }
 
 }  // namespace
 
 Runner setup_inverse(CLI::App& app) {
   auto o = std::make_shared<InverseOptions>();
-  add_representation_options(app, o->common, "quat", "quat");
-  add_input_options(app, o->common);
-  add_output_options(app, o->common);
-  add_check_options(app, o->common);
+  add_stream_options(app, o->common);
   app.add_option("rotation", o->rotation,
                  "One rotation, [REP=]NUMBERS or bare numbers read with --from; without it, "
                  "each row read from --input or stdin is inverted")

@@ -74,19 +74,15 @@ int run(const MeanOptions& o, Context& ctx) {
           1.0 - *mean.rotation_mean().eigenvalue_ratio()));
     return true;
   };
-  RowSource source(open_row_input(o.common.input, ctx), o.common, from, std::move(spec), ctx);
-  RowSink sink(o.common, to, ctx);
-  return run_rows(source, sink, step, run);
+  return run_rows(open_row_input(o.common.input, ctx), o.common, from, to, std::move(spec), ctx,
+                  step, run);
 }
 
 }  // namespace
 
 Runner setup_mean(CLI::App& app) {
   auto o = std::make_shared<MeanOptions>();
-  add_representation_options(app, o->common, "quat", "quat");
-  add_input_options(app, o->common);
-  add_output_options(app, o->common);
-  add_check_options(app, o->common);
+  add_stream_options(app, o->common);
   app.add_option("-w,--weights-column", o->weights_column,
                  "The field holding each row's weight (>= 0; 1-based index or header name); "
                  "default: equal weights")

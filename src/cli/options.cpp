@@ -79,4 +79,11 @@ CLI::Validator positive_number() {
       "POSITIVE");
 }
 
+void add_stream_options(CLI::App& app, CommonOptions& o) {
+  add_representation_options(app, o, "quat", "quat");
+  add_input_options(app, o);
+  add_output_options(app, o);
+  add_check_options(app, o);
+}
+
 }  // namespace rotkit::cli

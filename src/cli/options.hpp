@@ -19,6 +19,11 @@ void add_output_options(CLI::App& app, CommonOptions& o);
 /// --quiet, --strict, --skip-invalid.
 void add_check_options(CLI::App& app, CommonOptions& o);
 
+/// The options of a subcommand that reads and writes rotations (convert, compose, apply, ...):
+/// add_representation_options (--from and --to default quat), then input, output and check
+/// options, in that order (the order of --help).
+void add_stream_options(CLI::App& app, CommonOptions& o);
+
 /// A CLI11 check (named POSITIVE) for a finite number > 0, with a message that says so:
 /// CLI::PositiveNumber's "Value 0 not in range 0.000000 to 1797...(309 digits)" does not.
 CLI::Validator positive_number();

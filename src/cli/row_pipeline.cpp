@@ -183,6 +183,14 @@ int run_rows(RowSource& source, RowSink& sink, const RowStep& step, const RowRun
   return status;
 }
 
+int run_rows(RowInput input, const CommonOptions& o, const Representation& from,
+             const Representation& to, RowSpec spec, Context& ctx, const RowStep& step,
+             const RowRun& run) {
+  RowSource source(std::move(input), o, from, std::move(spec), ctx);
+  RowSink sink(o, to, ctx);
+  return run_rows(source, sink, step, run);
+}
+
 int write_argument_rows(RowSink& sink, const CommonOptions& o, Context& ctx, size_t count,
                         const ArgumentRow& row) {
   sink.open_arguments();

@@ -47,6 +47,12 @@ struct RowRun {
 /// not fit the input.
 int run_rows(RowSource& source, RowSink& sink, const RowStep& step, const RowRun& run);
 
+/// run_rows on `input` read as `from` with `spec`, written as `to`: the source and sink of the
+/// in-place subcommands.
+int run_rows(RowInput input, const CommonOptions& o, const Representation& from,
+             const Representation& to, RowSpec spec, Context& ctx, const RowStep& step,
+             const RowRun& run);
+
 /// Gives computed row i (from 0) of write_argument_rows: sets `leading` to the text of a field
 /// before the pose (slerp's t) or leaves it empty (no such field), and returns the pose.
 using ArgumentRow = std::function<Pose(size_t i, std::string& leading)>;

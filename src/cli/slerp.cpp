@@ -462,10 +462,7 @@ int run(const SlerpOptions& o, Context& ctx) {
 
 Runner setup_slerp(CLI::App& app) {
   auto o = std::make_shared<SlerpOptions>();
-  add_representation_options(app, o->common, "quat", "quat");
-  add_input_options(app, o->common);
-  add_output_options(app, o->common);
-  add_check_options(app, o->common);
+  add_stream_options(app, o->common);
   app.add_option("--t", o->t, "Two rotations: the interpolation parameters, e.g. 0,0.25,1")
       ->type_name("T[,T...]")
       ->delimiter(',')

@@ -1,6 +1,9 @@
 // The real main path in-process (cli::run through support/run_rotkit.hpp): what goes to stdout
 // and stderr, and the exit status of each kind of failure (0 ok, 1 bad data or I/O, 2 usage).
 #include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <regex>
 #include <string>
 #include <vector>
 
@@ -31,7 +34,12 @@ TEST_CASE("app: help and the version go to stdout with status 0", "[app]") {
   CHECK(option.out.find("-f,--from REP") != std::string::npos);
   const Run version = run_rotkit({"--version"});
   CHECK(version.status == 0);
-  CHECK(version.out == "rotkit " ROTKIT_VERSION "\n");
+  // The version the top-level CMakeLists.txt declares (project(rotkit VERSION x.y.z ...)).
+  std::ifstream cmake(ROTKIT_SOURCE_DIR "/CMakeLists.txt");
+  const std::string text((std::istreambuf_iterator<char>(cmake)), std::istreambuf_iterator<char>());
+  std::smatch m;
+  REQUIRE(std::regex_search(text, m, std::regex(R"(project\(rotkit VERSION ([0-9.]+))")));
+  CHECK(version.out == "rotkit " + m[1].str() + "\n");
 }
 
 TEST_CASE("app: usage errors are status 2 with one error line", "[app]") {

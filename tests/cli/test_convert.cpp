@@ -379,17 +379,30 @@ TEST_CASE("convert: a missing input file", "[convert]") {
   CHECK(error_message(r) == "nope.csv: cannot open: No such file or directory");
 }
 
-TEST_CASE("run_rows: a per-row operation", "[convert][stream]") {
+/// run_rows on one in-memory input read as quat, its output and messages kept in strings.
+struct InMemoryRows {
   CommonOptions o;
   std::string out, err;
-  io::OutputSink sink(&out);
-  Diagnostics diag(&err);
+  io::OutputSink sink{&out};
+  Diagnostics diag{&err};
   Context ctx{sink, diag};
-  RowInput in;
-  in.bytes = io::string_source("t,qw,qx,qy,qz\n1,0.5,0.5,0.5,0.5\n2,1,0,0,0\n");
-  in.name = "rows.csv";
-  const Representation quat = resolve_representation("quat", false, "--from");
-  const Representation rv = resolve_representation("rotvec", false, "--to");
+
+  /// The exit status; throws as run_rows (the output is then flushed by the caller).
+  int run(const std::string& text, const std::string& name, const std::string& to,
+          const RowStep& step) {
+    RowInput in;
+    in.bytes = io::string_source(text);
+    in.name = name;
+    const int status =
+        run_rows(std::move(in), o, resolve_representation("quat", false, "--from"),
+                 resolve_representation(to, false, "--to"), RowSpec{}, ctx, step, RowRun{});
+    sink.flush();
+    return status;
+  }
+};
+
+TEST_CASE("run_rows: a per-row operation", "[convert][stream]") {
+  InMemoryRows t;
   // The inverse of every row; the second row is rejected.
   const RowStep step = [](Row& row, RowError& error) {
     if (row.pose.rotation.w() == 1.0) {
@@ -400,15 +413,13 @@ TEST_CASE("run_rows: a per-row operation", "[convert][stream]") {
     return true;
   };
   try {
-    RowSource source(std::move(in), o, quat, RowSpec{}, ctx);
-    RowSink rows(o, rv, ctx);
-    run_rows(source, rows, step, RowRun{});
+    t.run("t,qw,qx,qy,qz\n1,0.5,0.5,0.5,0.5\n2,1,0,0,0\n", "rows.csv", "rotvec", step);
     FAIL("no error");
   } catch (const io::ParseError& e) {
     CHECK(e.located() == "rows.csv:3: identity not allowed");
   }
-  sink.flush();
-  const auto l = lines(out);
+  t.sink.flush();
+  const auto l = lines(t.out);
   REQUIRE(l.size() == 2);
   CHECK(l[0] == "t,rx,ry,rz");
   // The inverse of 120 degrees about (1,1,1)/sqrt(3).
@@ -417,16 +428,8 @@ TEST_CASE("run_rows: a per-row operation", "[convert][stream]") {
 }
 
 TEST_CASE("run_rows: --skip-invalid with a per-row operation", "[convert][stream]") {
-  CommonOptions o;
-  o.skip_invalid = true;
-  std::string out, err;
-  io::OutputSink sink(&out);
-  Diagnostics diag(&err);
-  Context ctx{sink, diag};
-  RowInput in;
-  in.bytes = io::string_source("1,0,0,0\n0,1,0,0\n1,0,0,0\n");
-  in.name = "x";
-  const Representation quat = resolve_representation("quat", false, "--from");
+  InMemoryRows t;
+  t.o.skip_invalid = true;
   const RowStep step = [](Row& row, RowError& error) {
     if (row.pose.rotation.w() == 0.0) {
       error.what = "no half turns";
@@ -434,10 +437,7 @@ TEST_CASE("run_rows: --skip-invalid with a per-row operation", "[convert][stream
     }
     return true;
   };
-  RowSource source(std::move(in), o, quat, RowSpec{}, ctx);
-  RowSink rows(o, quat, ctx);
-  CHECK(run_rows(source, rows, step, RowRun{}) == 1);
-  sink.flush();
-  CHECK(out == "1,0,0,0\n1,0,0,0\n");
-  CHECK(err == "rotkit: error: x:2: no half turns\n");
+  CHECK(t.run("1,0,0,0\n0,1,0,0\n1,0,0,0\n", "x", "quat", step) == 1);
+  CHECK(t.out == "1,0,0,0\n1,0,0,0\n");
+  CHECK(t.err == "rotkit: error: x:2: no half turns\n");
 }
