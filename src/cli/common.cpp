@@ -69,7 +69,7 @@ io::OutputOptions output_format_option(const CommonOptions& o) {
 }
 
 std::string describe_check(const DecodeResult& d, const Representation& rep, bool strict) {
-  if (strict && d.check != Check::ok && !is_error(d.check))
+  if (strict && d.status != DecodeStatus::ok && !is_error(d.status))
     return describe(d, rep, false) + " (--strict)";
   return describe(d, rep);
 }

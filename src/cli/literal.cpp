@@ -46,9 +46,9 @@ RotationLiteral parse_rotation_literal(std::string_view text, const Representati
     throw UsageError(fmt::format("{}: '{}' is not a number in '{}'", what, io::printable(bad),
                                  io::printable(text, 80)));
   const DecodeResult r = decode(lit.rep, values, lit.pose);
-  if (r.check != Check::ok) {
+  if (r.status != DecodeStatus::ok) {
     const std::string msg = fmt::format("{}: {}", what, describe_check(r, lit.rep, strict));
-    if (is_error(r.check) || strict) throw UsageError(msg);
+    if (is_error(r.status) || strict) throw UsageError(msg);
     diag.warn(msg, msg);
   }
   return lit;

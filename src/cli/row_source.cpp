@@ -17,13 +17,13 @@ namespace rotkit::cli {
 namespace {
 
 // A warning of the core without its row's detail: the text of the summary of repeats.
-const char* repeated_warning(Check c) {
+const char* repeated_warning(DecodeStatus c) {
   switch (c) {
-    case Check::quat_normalized:
+    case DecodeStatus::quat_normalized:
       return "quaternion norm is not 1 (normalized)";
-    case Check::matrix_projected:
+    case DecodeStatus::matrix_projected:
       return "matrix is not orthonormal (projected to the nearest rotation)";
-    case Check::axis_normalized:
+    case DecodeStatus::axis_normalized:
       return "axis length is not 1 (normalized)";
     default:
       return "invalid rotation";
@@ -234,12 +234,12 @@ void RowSource::decode(Row& row, BlockResult* block) const {
   }
   const DecodeResult d =
       rotkit::decode(layout_.from, std::span<const double>(in.data(), cols.size()), row.pose);
-  if (d.check == Check::ok) return;
+  if (d.status == DecodeStatus::ok) return;
   const std::string& input = reader_->input_name();
   const std::string what = describe_check(d, layout_.from, o_.strict);
-  if (is_error(d.check) || o_.strict) fail(row, cols[0], what);
+  if (is_error(d.status) || o_.strict) fail(row, cols[0], what);
   std::string text = fmt::format("{}:{}: {}", input, row.line, what);
-  std::string group = fmt::format("{}: {}", input, repeated_warning(d.check));
+  std::string group = fmt::format("{}: {}", input, repeated_warning(d.status));
   if (block)
     block->events.push_back({false, std::move(text), std::move(group)});
   else

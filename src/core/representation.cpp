@@ -142,18 +142,18 @@ double normalize_scaled(V&& v) {
 
 DecodeResult check_quat(Quat& q, const Tolerance& tol) {
   const double n = normalize_scaled(q.coeffs());
-  if (n == 0.0) return {Check::zero_quaternion, 0.0};
-  if (std::abs(n - 1.0) > tol.quat_norm) return {Check::quat_normalized, n};
+  if (n == 0.0) return {DecodeStatus::zero_quaternion, 0.0};
+  if (std::abs(n - 1.0) > tol.quat_norm) return {DecodeStatus::quat_normalized, n};
   return {};
 }
 
 DecodeResult check_matrix(Mat3& R, const Tolerance& tol) {
   const double det = R.determinant();
-  if (!(det > 0.0)) return {Check::not_rotation, det};
+  if (!(det > 0.0)) return {DecodeStatus::not_rotation, det};
   const double err = orthonormality_error(R);
   if (err > tol.orthonormality) {
     R = nearest_rotation(R);
-    return {Check::matrix_projected, err};
+    return {DecodeStatus::matrix_projected, err};
   }
   return {};
 }
@@ -335,33 +335,33 @@ std::string describe(const DecodeResult& r, const Representation& rep, bool corr
     std::snprintf(buf, sizeof buf, "%.7g", x);
     return std::string(buf);
   };
-  switch (r.check) {
-    case Check::ok:
+  switch (r.status) {
+    case DecodeStatus::ok:
       return "ok";
-    case Check::quat_normalized:
+    case DecodeStatus::quat_normalized:
       return cat(
           {"quaternion norm ", num(r.detail), corrected ? " is not 1 (normalized)" : " is not 1"});
-    case Check::matrix_projected:
+    case DecodeStatus::matrix_projected:
       return cat({"matrix is not orthonormal (max |R^T R - I| = ", num(r.detail),
                   corrected ? "); projected to the nearest rotation" : ")"});
-    case Check::axis_normalized:
+    case DecodeStatus::axis_normalized:
       return cat(
           {"axis length ", num(r.detail), corrected ? " is not 1 (normalized)" : " is not 1"});
-    case Check::wrong_count:
+    case DecodeStatus::wrong_count:
       return cat({"expected ", std::to_string(number_count(rep)), " numbers for ", to_string(rep),
                   ", got ", num(r.detail)});
-    case Check::not_finite:
+    case DecodeStatus::not_finite:
       return "non-finite value (NaN or infinity)";
-    case Check::zero_quaternion:
+    case DecodeStatus::zero_quaternion:
       return "zero quaternion";
-    case Check::not_rotation:
+    case DecodeStatus::not_rotation:
       return cat(
           {"matrix determinant ", num(r.detail), " is not positive (a reflection or singular)"});
-    case Check::bad_bottom_row:
+    case DecodeStatus::bad_bottom_row:
       return "bottom row of the transform is not 0 0 0 1";
-    case Check::zero_axis:
+    case DecodeStatus::zero_axis:
       return "axis-angle has a zero axis and a non-zero angle";
-    case Check::inverse_overflow:
+    case DecodeStatus::inverse_overflow:
       return "the inverse of the passive pose overflows the range of a double";
   }
   return "?";
@@ -373,9 +373,9 @@ DecodeResult decode(const Representation& rep, std::span<const double> v, Pose& 
   if (rep.kind == RepKind::transform && rep.transform_rows == TransformRows::automatic)
     expected = v.size() == 12 ? 12 : 16;
   if (static_cast<int>(v.size()) != expected)
-    return {Check::wrong_count, static_cast<double>(v.size())};
+    return {DecodeStatus::wrong_count, static_cast<double>(v.size())};
   for (double x : v)
-    if (!std::isfinite(x)) return {Check::not_finite, 0.0};
+    if (!std::isfinite(x)) return {DecodeStatus::not_finite, 0.0};
   const double angle_scale = rep.degrees ? kDeg : 1.0;
   DecodeResult res;
   out.translation.setZero();
@@ -392,7 +392,7 @@ DecodeResult decode(const Representation& rep, std::span<const double> v, Pose& 
     case RepKind::matrix: {
       Mat3 R = read_matrix3(v.data(), rep.column_major, 3);
       res = check_matrix(R, tol);
-      if (!is_error(res.check)) out.rotation = quat_from_matrix(R);
+      if (!is_error(res.status)) out.rotation = quat_from_matrix(R);
       break;
     }
     case RepKind::transform: {
@@ -409,15 +409,16 @@ DecodeResult decode(const Representation& rep, std::span<const double> v, Pose& 
                              rep.column_major ? v[11] : v[14], v[15]};
         const double want[4] = {0, 0, 0, 1};
         for (int i = 0; i < 4; ++i)
-          if (std::abs(b[i] - want[i]) > tol.bottom_row) return {Check::bad_bottom_row, 0.0};
+          if (std::abs(b[i] - want[i]) > tol.bottom_row) return {DecodeStatus::bad_bottom_row, 0.0};
       }
       res = check_matrix(R, tol);
-      if (!is_error(res.check)) out.rotation = quat_from_matrix(R);
+      if (!is_error(res.status)) out.rotation = quat_from_matrix(R);
       break;
     }
     case RepKind::rotvec: {
       const Vec3 r = Vec3(v[0], v[1], v[2]) * angle_scale;
-      if (!std::isfinite(r.stableNorm())) return {Check::not_finite, 0.0};  // angle overflows
+      if (!std::isfinite(r.stableNorm()))
+        return {DecodeStatus::not_finite, 0.0};  // angle overflows
       out.rotation = quat_from_rotvec(r);
       break;
     }
@@ -426,11 +427,11 @@ DecodeResult decode(const Representation& rep, std::span<const double> v, Pose& 
       const double angle = v[3] * angle_scale;
       const double n = normalize_scaled(axis);
       if (n == 0.0) {
-        if (angle != 0.0) return {Check::zero_axis, 0.0};
+        if (angle != 0.0) return {DecodeStatus::zero_axis, 0.0};
         out.rotation = Quat::Identity();
         break;
       }
-      if (std::abs(n - 1.0) > tol.quat_norm) res = {Check::axis_normalized, n};
+      if (std::abs(n - 1.0) > tol.quat_norm) res = {DecodeStatus::axis_normalized, n};
       out.rotation = quat_from_axis_angle(axis, angle);
       break;
     }
@@ -441,10 +442,10 @@ DecodeResult decode(const Representation& rep, std::span<const double> v, Pose& 
       out.rotation = quat_from_mrp(Vec3(v[0], v[1], v[2]));
       break;
   }
-  if (is_error(res.check)) return res;
+  if (is_error(res.status)) return res;
   if (rep.passive) {
     out = inverse(out);
-    if (!out.translation.allFinite()) return {Check::inverse_overflow, 0.0};
+    if (!out.translation.allFinite()) return {DecodeStatus::inverse_overflow, 0.0};
   }
   return res;
 }

@@ -70,7 +70,7 @@ std::vector<std::string> field_names(const Representation& rep);
 const std::vector<std::string>& representation_spellings();
 
 /// Outcome of reading numbers as a rotation. Warnings leave a usable value; errors do not.
-enum class Check {
+enum class DecodeStatus {
   ok,
   quat_normalized,   ///< warning: |q| was off by more than 1e-6 (detail: |q|)
   matrix_projected,  ///< warning: not orthonormal within 1e-6 (detail: max |R^T R - I|)
@@ -84,12 +84,12 @@ enum class Check {
   inverse_overflow,  ///< error: `:passive` pose whose inverse translation -R^T t overflows
 };
 
-inline bool is_error(Check c) {
-  return c >= Check::wrong_count;
+inline bool is_error(DecodeStatus c) {
+  return c >= DecodeStatus::wrong_count;
 }
 
 struct DecodeResult {
-  Check check = Check::ok;
+  DecodeStatus status = DecodeStatus::ok;
   double detail = 0.0;
 };
 

@@ -80,7 +80,7 @@ TEST_CASE("show: json values read back to the same rotation, for every represent
       const auto numbers = value.get<std::vector<double>>();
       REQUIRE(static_cast<int>(numbers.size()) == number_count(*rep.rep));
       Pose pose;
-      REQUIRE(decode(*rep.rep, numbers, pose).check == Check::ok);
+      REQUIRE(decode(*rep.rep, numbers, pose).status == DecodeStatus::ok);
       CHECK(angle_between(pose.rotation, q) < 1e-12);
     }
     CHECK(keys == 4 + 1 + 4 + 24 + 1);

@@ -32,17 +32,17 @@ void check_unit(const Pose& pose) {
 TEST_CASE("fuzz regression: quaternions with huge or tiny components normalize", "[fuzz]") {
   Pose p;
   auto r = decode_values("quat", {1e200, 1e200, 0, 0}, p);
-  CHECK(r.check == Check::quat_normalized);
+  CHECK(r.status == DecodeStatus::quat_normalized);
   check_unit(p);
   CHECK(angle_between(p.rotation, Quat(1, 1, 0, 0).normalized()) < 1e-15);
 
   r = decode_values("quat:xyzw", {0, 0, 3e-200, 4e-200}, p);
-  CHECK(r.check == Check::quat_normalized);
+  CHECK(r.status == DecodeStatus::quat_normalized);
   check_unit(p);
   CHECK(angle_between(p.rotation, Quat(4, 0, 0, 3).normalized()) < 1e-15);
 
   r = decode_values("pose", {0, 0, 0, 1e308, 1e308, 1e308, 1e308}, p);  // |q| overflows
-  CHECK(r.check == Check::quat_normalized);
+  CHECK(r.status == DecodeStatus::quat_normalized);
   CHECK(std::isinf(r.detail));
   check_unit(p);
 }
@@ -52,7 +52,7 @@ TEST_CASE("fuzz regression: axis-angle with a huge or tiny axis normalizes", "[f
   for (double s : {1e-200, 1e-160, 1e200, 1e300}) {
     INFO("axis scale " << s);
     const auto r = decode_values("axis-angle", {0, s, 0, 1.0}, p);
-    CHECK(r.check == Check::axis_normalized);
+    CHECK(r.status == DecodeStatus::axis_normalized);
     check_unit(p);
     CHECK(angle_between(p.rotation, Quat(Eigen::AngleAxisd(1.0, Vec3::UnitY()))) < 1e-15);
   }
@@ -61,17 +61,17 @@ TEST_CASE("fuzz regression: axis-angle with a huge or tiny axis normalizes", "[f
 TEST_CASE("fuzz regression: rotation vectors and MRPs beyond 1e154", "[fuzz]") {
   Pose p;
   auto r = decode_values("rotvec", {1e200, 0, 0}, p);
-  CHECK(r.check == Check::ok);
+  CHECK(r.status == DecodeStatus::ok);
   check_unit(p);
   // The angle itself overflows: an error, not a NaN rotation.
   r = decode_values("rotvec", {1.5e308, 1.5e308, 0}, p);
-  CHECK(r.check == Check::not_finite);
+  CHECK(r.status == DecodeStatus::not_finite);
 
   // |p| -> infinity is a rotation by 2 pi - 4 / |p|: the identity.
   for (double s : {1e154, 1e200, 1e308}) {
     INFO("mrp scale " << s);
     r = decode_values("mrp", {s, -s, s}, p);
-    CHECK(r.check == Check::ok);
+    CHECK(r.status == DecodeStatus::ok);
     check_unit(p);
     CHECK(angle_between(p.rotation, Quat::Identity()) < 1e-150);
   }

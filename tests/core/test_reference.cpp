@@ -159,7 +159,7 @@ Pose decode_ok(const std::string& rep_text, const std::vector<double>& values) {
   Pose p;
   const auto res = decode(rep_of(rep_text), values, p);
   INFO(rep_text);
-  CHECK(res.check == Check::ok);
+  CHECK(res.status == DecodeStatus::ok);
   return p;
 }
 

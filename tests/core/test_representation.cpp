@@ -85,7 +85,7 @@ TEST_CASE("every representation round-trips every fixture below 1e-14 rad", "[re
       Pose back;
       const DecodeResult d = decode(r, std::span<const double>(buf, e.count), back);
       INFO(name << " / " << label);
-      REQUIRE(d.check == Check::ok);
+      REQUIRE(d.status == DecodeStatus::ok);
       const double err = angle_between(q, back.rotation);
       worst = std::max(worst, err);
       CHECK(err < 1e-14);
@@ -162,14 +162,14 @@ TEST_CASE("the source text's world->camera Euler matrices are euler:...:passive"
     INFO(name);
     Pose p;
     const double v[3] = {a, b, c};
-    REQUIRE(decode(rep(name), v, p).check == Check::ok);
+    REQUIRE(decode(rep(name), v, p).status == DecodeStatus::ok);
     double m[9];
     encode(rep("matrix"), p, m);
     for (int i = 0; i < 9; ++i)
       CHECK(m[i] == Approx(want(i / 3, i % 3)).margin(1e-15));
     // And the active reading is the transpose.
     Pose active;
-    REQUIRE(decode(rep(std::string(name).substr(0, 9)), v, active).check == Check::ok);
+    REQUIRE(decode(rep(std::string(name).substr(0, 9)), v, active).status == DecodeStatus::ok);
     CHECK((matrix_from_quat(active.rotation) - want.transpose()).cwiseAbs().maxCoeff() < 1e-15);
   }
 }
@@ -195,7 +195,7 @@ TEST_CASE("the inverse is the conjugate: q^-1 q = 1 (not q*/|q|)", "[representat
   Pose p;
   const double v[4] = {2, 0, 0, 2};  // |q| = 2*sqrt(2): normalized with a warning
   const DecodeResult d = decode(rep("quat"), v, p);
-  CHECK(d.check == Check::quat_normalized);
+  CHECK(d.status == DecodeStatus::quat_normalized);
   CHECK(d.detail == Approx(std::sqrt(8.0)));
   const Pose inv = inverse(p);
   CHECK(angle_between(inv.rotation * p.rotation, Quat::Identity()) < 1e-15);
@@ -209,14 +209,14 @@ TEST_CASE("describe: a warning with or without the correction decode made", "[re
   CHECK(describe(dq, rep("quat"), false) == "quaternion norm 2 is not 1");
   const double m[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1.01};
   const DecodeResult dm = decode(rep("matrix"), m, p);
-  REQUIRE(dm.check == Check::matrix_projected);
+  REQUIRE(dm.status == DecodeStatus::matrix_projected);
   CHECK(describe(dm, rep("matrix")) ==
         "matrix is not orthonormal (max |R^T R - I| = 0.0201); projected to the nearest rotation");
   CHECK(describe(dm, rep("matrix"), false) ==
         "matrix is not orthonormal (max |R^T R - I| = 0.0201)");
   const double a[4] = {0, 0, 2, 0.5};
   const DecodeResult da = decode(rep("axis-angle"), a, p);
-  REQUIRE(da.check == Check::axis_normalized);
+  REQUIRE(da.status == DecodeStatus::axis_normalized);
   CHECK(describe(da, rep("axis-angle"), false) == "axis length 2 is not 1");
   // An error reads the same either way: nothing was corrected.
   const double z[4] = {0, 0, 0, 0};
@@ -227,24 +227,24 @@ TEST_CASE("describe: a warning with or without the correction decode made", "[re
 TEST_CASE("input validation", "[representation]") {
   Pose p;
   const double zero[4] = {0, 0, 0, 0};
-  CHECK(decode(rep("quat"), zero, p).check == Check::zero_quaternion);
+  CHECK(decode(rep("quat"), zero, p).status == DecodeStatus::zero_quaternion);
   const double nan[4] = {NAN, 0, 0, 1};
-  CHECK(decode(rep("quat"), nan, p).check == Check::not_finite);
+  CHECK(decode(rep("quat"), nan, p).status == DecodeStatus::not_finite);
   const double slightly[4] = {1 + 1e-7, 0, 0, 0};
-  CHECK(decode(rep("quat"), slightly, p).check == Check::ok);
+  CHECK(decode(rep("quat"), slightly, p).status == DecodeStatus::ok);
   const double reflection[9] = {1, 0, 0, 0, 1, 0, 0, 0, -1};
-  CHECK(decode(rep("matrix"), reflection, p).check == Check::not_rotation);
+  CHECK(decode(rep("matrix"), reflection, p).status == DecodeStatus::not_rotation);
   const double skewed[9] = {1, 0.01, 0, 0, 1, 0, 0, 0, 1};
-  CHECK(decode(rep("matrix"), skewed, p).check == Check::matrix_projected);
+  CHECK(decode(rep("matrix"), skewed, p).status == DecodeStatus::matrix_projected);
   CHECK(orthonormality_error(matrix_from_quat(p.rotation)) < 1e-15);
   const double bottom[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 1, 1};
-  CHECK(decode(rep("transform"), bottom, p).check == Check::bad_bottom_row);
+  CHECK(decode(rep("transform"), bottom, p).status == DecodeStatus::bad_bottom_row);
   const double zero_axis[4] = {0, 0, 0, 1};
-  CHECK(decode(rep("axis-angle"), zero_axis, p).check == Check::zero_axis);
+  CHECK(decode(rep("axis-angle"), zero_axis, p).status == DecodeStatus::zero_axis);
   const double three[3] = {1, 2, 3};
-  CHECK(decode(rep("quat"), three, p).check == Check::wrong_count);
+  CHECK(decode(rep("quat"), three, p).status == DecodeStatus::wrong_count);
   const double t12[12] = {1, 0, 0, 5, 0, 1, 0, 6, 0, 0, 1, 7};
-  REQUIRE(decode(rep("transform"), t12, p).check == Check::ok);
+  REQUIRE(decode(rep("transform"), t12, p).status == DecodeStatus::ok);
   CHECK(p.translation == Vec3(5, 6, 7));
 }
 
@@ -284,8 +284,8 @@ TEST_CASE("encode reports a passive translation that overflows", "[representatio
   // And read: a passive pose whose inverse overflows is an error, not an infinite translation.
   const double passive[7] = {1.5e308, 1.5e308, 0, 0.3826834323650898, 0, 0, 0.9238795325112867};
   Pose back;
-  CHECK(decode(rep("pose:passive"), passive, back).check == Check::inverse_overflow);
-  CHECK(decode(rep("pose"), passive, back).check == Check::ok);
+  CHECK(decode(rep("pose:passive"), passive, back).status == DecodeStatus::inverse_overflow);
+  CHECK(decode(rep("pose"), passive, back).status == DecodeStatus::ok);
   p.translation = Vec3(1e307, -1e307, 5);  // large but representable: finite
   CHECK(encode(rep("transform:passive"), p, out).finite);
   CHECK(encode(rep("quat:passive"), p, out).finite);  // no translation written

@@ -50,11 +50,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       static_cast<int>(n) == count ||
       (n == 12 && rep.kind == RepKind::transform && rep.transform_rows == TransformRows::automatic);
   if (!count_ok) {
-    FUZZ_CHECK(r.check == Check::wrong_count);
+    FUZZ_CHECK(r.status == DecodeStatus::wrong_count);
     return 0;
   }
-  FUZZ_CHECK(r.check != Check::wrong_count);
-  if (is_error(r.check)) return 0;
+  FUZZ_CHECK(r.status != DecodeStatus::wrong_count);
+  if (is_error(r.status)) return 0;
   const Quat& q = pose.rotation;
   FUZZ_CHECK(
       std::isfinite(q.w()) && std::isfinite(q.x()) && std::isfinite(q.y()) && std::isfinite(q.z()),

@@ -77,7 +77,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   }
   Pose pose;
   const DecodeResult r = decode(rep, values, pose);
-  if (is_error(r.check)) return 0;
+  if (is_error(r.status)) return 0;
   const Quat q0 = pose.rotation;
   FUZZ_CHECK(std::abs(q0.norm() - 1.0) < 1e-12, "'%s' decodes to |q| = %.17g", name.c_str(),
              q0.norm());
@@ -98,10 +98,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     // Decoding a :passive value inverts it again: -R' (-R^T t) with R' read back from the
     // numbers. That is t again up to rounding, so it overflows only for a component of t within
     // rounding of the largest double.
-    const bool at_the_edge = b.check == Check::inverse_overflow &&
+    const bool at_the_edge = b.status == DecodeStatus::inverse_overflow &&
                              pose.translation.cwiseAbs().maxCoeff() > 0.999999 * DBL_MAX;
     if (at_the_edge) continue;
-    FUZZ_CHECK(!is_error(b.check), "'%s' -> '%s' does not decode: %s", name.c_str(),
+    FUZZ_CHECK(!is_error(b.status), "'%s' -> '%s' does not decode: %s", name.c_str(),
                to_name.c_str(), describe(b, to).c_str());
     const double err = angle_between(q0, back.rotation);
     FUZZ_CHECK(err < 1e-9, "'%s' -> '%s': rotation error %g", name.c_str(), to_name.c_str(), err);
