@@ -67,8 +67,8 @@ int run(std::span<const std::string> args, Environment& env) {
   app.set_version_flag("-V,--version", fmt::format("rotkit {}", ROTKIT_VERSION));
   app.require_subcommand(0, 1);
   // Only the subcommand named first has its options built (the others are listed by name and
-  // summary): building every option of every subcommand was a third of a one-row run. Anything
-  // else first (help, --version, an option, a typo) builds all of them, for help and errors.
+  // summary), so that a one-row run does not pay for every subcommand's options. Anything else
+  // first (help, --version, an option, a typo) builds all of them, for help and errors.
   const std::string_view first = args.empty() ? "" : std::string_view(args.front());
   bool only_first = false;
   for (const Command& c : commands())

@@ -52,7 +52,7 @@ class Pipeline {
   const BlockFn& fn_;
   const BlockSink& sink_;
   // Jobs are recycled with the capacity of their strings: a fresh 256 KiB chunk and output per
-  // block cost glibc an mmap, page faults and an munmap each (a third of the run in system time).
+  // block would cost glibc an mmap, page faults and an munmap each.
   std::vector<std::shared_ptr<Job>> spare_;
   std::mutex m_;
   std::condition_variable work_cv_, done_cv_;

@@ -218,8 +218,7 @@ void RowSource::check_field_count(const Row& row) const {
 
 void RowSource::decode(Row& row, BlockResult* block) const {
   if (spec_.same_field_count && row.fields.size() != layout_.field_count) check_field_count(row);
-  // Not zero-filled (a rep stos per row): only the first rotation_cols.size() numbers are read,
-  // and they are set here.
+  // Not zero-filled: only the first rotation_cols.size() numbers are read, and they are set here.
   std::array<double, kMaxRowNumbers> in;
   const std::vector<size_t>& cols = layout_.rotation_cols;
   for (size_t k = 0; k < cols.size(); ++k)

@@ -23,7 +23,7 @@ inline constexpr size_t kShortestMax = 24;
 /// Writes finite x at p as the shortest text that reads back to x, character for character as
 /// fmt's "{}" writes it (fixed notation for decimal exponents in [-4, 16), else d.ddde+XX; as
 /// Python's repr but for integral values: 1, not 1.0): Dragonbox's digits (fmt's) laid out
-/// without fmt's general formatting machinery, which took a sixth of a conversion's time.
+/// here, without fmt's general float formatting, which every number would otherwise go through.
 /// Writes at most kShortestMax characters; returns the end. Precondition: x finite.
 char* write_shortest(char* p, double x);
 
