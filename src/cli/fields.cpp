@@ -54,23 +54,6 @@ std::string field_label(const io::RecordReader& reader, size_t col) {
   return std::to_string(col + 1);
 }
 
-double field_number(const io::RecordReader& reader, const io::Record& rec, size_t col) {
-  if (col >= rec.fields.size())
-    throw io::ParseError(reader.input_name(), rec.line, field_label(reader, col),
-                         fmt::format("missing field: the row has {} field{}", rec.fields.size(),
-                                     rec.fields.size() == 1 ? "" : "s"));
-  const std::string_view text = unquote(rec.fields[col]);
-  double x;
-  if (!io::parse_double(text, x))
-    throw io::ParseError(reader.input_name(), rec.line, field_label(reader, col),
-                         text.empty() ? std::string("empty field, expected a number")
-                                      : fmt::format("'{}' is not a number", io::printable(text)));
-  if (!std::isfinite(x))
-    throw io::ParseError(reader.input_name(), rec.line, field_label(reader, col),
-                         fmt::format("'{}' is not a finite number", io::printable(text)));
-  return x;
-}
-
 size_t effective_field_count(const io::Record& rec) {
   size_t n = rec.fields.size();
   while (n > 0 && rec.fields[n - 1].empty())

@@ -25,11 +25,6 @@ std::string_view unquote(std::string_view text);
 /// How messages name field `col` (0-based): its 1-based index, or its key for JSON objects.
 std::string field_label(const io::RecordReader& reader, size_t col);
 
-/// Field `col` of `rec` as a finite double. Throws io::ParseError naming the input, the line and
-/// the field: "missing field", "empty field, expected a number", "'abc' is not a number", or
-/// "'nan' is not a finite number".
-double field_number(const io::RecordReader& reader, const io::Record& rec, size_t col);
-
 /// Fields of `rec` up to the last non-empty one (a trailing delimiter leaves an empty field).
 size_t effective_field_count(const io::Record& rec);
 
