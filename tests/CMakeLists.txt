@@ -2,8 +2,13 @@ find_package(Catch2 2 REQUIRED)
 
 # Build time (README "Build time"): the tests' own code compiles at -O1, a third of the compile
 # time of the Release -O3, while the product they test (rotkit_core, rotkit_io and rotkit_cli,
-# linked in) keeps the build type's flags. The sanitizer and fuzz builds keep their own -O1.
-if(NOT ROTKIT_SANITIZE AND NOT ROTKIT_FUZZ)
+# linked in) keeps the build type's flags. In the sanitizer build the tests' own code is compiled
+# at -O0 (a third of the compile time of -O1 under -fsanitize; it does little of the work at run
+# time, still instrumented), and the product at the sanitizer build's -O1. Fuzz builds keep -O1.
+if(ROTKIT_FUZZ)
+elseif(ROTKIT_SANITIZE)
+  set(ROTKIT_TEST_OPTIONS -O0)
+else()
   set(ROTKIT_TEST_OPTIONS $<$<CONFIG:Release,RelWithDebInfo,MinSizeRel>:-O1>)
 endif()
 

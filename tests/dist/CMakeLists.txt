@@ -31,3 +31,11 @@ set_tests_properties("completions: bash" "completions: zsh" "completions: fish"
 # Both read the install rules' outputs; run them one at a time.
 set_tests_properties("install: into a temporary prefix"
   "package: the .deb installs the same files and runs" PROPERTIES RESOURCE_LOCK rotkit_install)
+# They check the documentation and the packaging, not the code's memory or arithmetic: the
+# sanitizer run leaves them out (`ctest -LE dist`, README's Sanitizers section).
+set_tests_properties("completions: bash" "completions: zsh" "completions: fish"
+  "man: renders without warnings" "man: documents every subcommand, option and representation"
+  "man: examples print what the page shows"
+  "help: the examples of every subcommand --help print what it shows"
+  "readme: every example prints what README.md shows" "install: into a temporary prefix"
+  "package: the .deb installs the same files and runs" PROPERTIES LABELS dist)

@@ -400,7 +400,9 @@ std::string through_file(bool async, const Write& write) {
 TEST_CASE("OutputSink async: the same bytes as synchronous, in every format", "[writer]") {
   for (const auto f : {OutputFormat::csv, OutputFormat::tsv, OutputFormat::ssv, OutputFormat::json,
                        OutputFormat::jsonl, OutputFormat::text}) {
-    for (const auto& [precision, n] : {std::pair{-1, 200000}, {3, 200000}, {-1, 3}}) {
+    for (const auto& run : {std::pair{-1, 200000}, {3, 200000}, {-1, 3}}) {
+      const int precision = run.first;  // not a structured binding: clang 14 cannot capture one
+      const int n = run.second;
       // 200000 rows: many blocks handed to the writer thread, numbers at block edges; 3 rows:
       // one block, formatted and written by the caller at the flush (no thread is started).
       const auto rows = [&](OutputSink& sink) {
