@@ -29,6 +29,10 @@ const Command kCommands[] = {
     {"diff", "Angle between two orientation streams, row by row or by time", setup_diff},
     {"show", "Print one rotation in every representation at once", setup_show},
     {"random", "Draw uniformly distributed random rotations, reproducibly", setup_random},
+    {"ape", "Absolute pose error of an estimated trajectory against a reference (evo's APE)",
+     setup_ape},
+    {"rpe", "Relative pose error of an estimated trajectory against a reference (evo's RPE)",
+     setup_rpe},
     {"__commands", "List subcommands and options (for completions)", setup_commands_dump},
 };
 

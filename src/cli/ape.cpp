@@ -1,0 +1,72 @@
+// rotkit ape: the absolute pose error of an estimated trajectory against a reference, evo's APE.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cli/commands.hpp"
+#include "cli/trajectory_eval.hpp"
+#include "core/pose.hpp"
+#include "core/pose_error.hpp"
+
+namespace rotkit::cli {
+
+namespace {
+
+const char* const kApeHelp = R"(
+The absolute pose error of EST against REF, as evo's evo_ape: for each matched pair the error
+pose E = REF^-1 EST (after the alignment), reduced by --relation: trans |t(E)| (the distance of
+the positions), rot |R(E) - I|_F, full |E - I_4|_F, angle |Log R(E)| (radians, or degrees with
+--degrees) - evo's translation_part, rotation_part, full_transformation, rotation_angle_rad/deg.
+
+Input: a time in the first field of each row, then the pose; by default the TUM layout
+"t tx ty tz qx qy qz qw" (--from pose:xyzw). Times are read exactly and must not decrease
+(repeated times are kept, with one note). --time-unit / --time-unit-b give their units.
+
+Association (evo's sync.associate_trajectories): for each time of the input with fewer rows
+(EST when both have as many), the nearest time of the other within --max-dt seconds (default
+0.01), a tie going to the earlier row; --offset seconds are added to EST's times. No pair at all
+is an error naming the times each input spans.
+
+Alignment of EST before the errors (--align, default none): origin maps EST's first pose onto
+REF's; se3 and sim3 are Umeyama's least squares on the matched positions (sim3 with scale; at
+least 3 pairs that do not lie on one line); posyaw a translation and a rotation about z only (VIO).
+--n-to-align N aligns on the first N pairs. -v prints the alignment on stderr.
+
+Output: one row per pair, REF's time copied byte for byte and the error (ape_trans,
+ape_rot, ape_full, ape_angle_rad or ape_angle_deg), in REF's format. --summary prints a header
+"count rmse mean median std min max sse" and one row instead (std: the population std, as
+evo's and numpy's).
+
+Examples:
+  rotkit ape --align se3 --summary groundtruth.txt estimate.txt
+  rotkit ape --relation angle --degrees groundtruth.txt estimate.txt
+  rotkit ape --time-unit ns --time-unit-b s --columns 2-8 --from pose --align se3 --summary gt.csv est.txt
+  rotkit ape --align sim3 -v --max-dt 0.02 --offset 0.005 groundtruth.txt monocular.txt)";
+
+int run(const TrajectoryOptions& o, Context& ctx) {
+  ctx.diag.set_quiet(o.common.quiet);
+  if (o.files.size() != 2) throw UsageError("ape: expected two inputs, REF and EST");
+  if (o.files[0] == "-" && o.files[1] == "-")
+    throw UsageError("ape: only one of REF and EST can be - (stdin)");
+  const RelationChoice relation = parse_relation(o);
+  configure_output(o.common, ctx);
+  Trajectory ref, est;
+  read_trajectories(o, ctx, ref, est);
+  const AssociatedTrajectories a = associate_and_align(o, ctx, ref, est);
+  std::vector<double> errors(a.ref.size());
+  for (std::size_t k = 0; k < a.ref.size(); ++k)
+    errors[k] = pose_error(between(a.ref[k], a.est[k]), relation.relation) * relation.scale;
+  write_errors(o, ctx, ref, a.ref_rows, errors, "ape_" + relation.name);
+  return 0;
+}
+
+}  // namespace
+
+Runner setup_ape(CLI::App& app) {
+  auto o = std::make_shared<TrajectoryOptions>();
+  add_trajectory_options(app, *o);
+  app.footer(std::string(kApeHelp) + "\n\n" + kRepresentationHelp);
+  return [o](Context& ctx) { return run(*o, ctx); };
+}
+
+}  // namespace rotkit::cli

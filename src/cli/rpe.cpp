@@ -1,0 +1,177 @@
+// rotkit rpe: the relative pose error of an estimated trajectory against a reference, evo's RPE.
+#include <cmath>
+#include <memory>
+#include <numbers>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "cli/commands.hpp"
+#include "cli/timestamp.hpp"
+#include "cli/trajectory_eval.hpp"
+#include "core/pose.hpp"
+#include "core/pose_error.hpp"
+#include "core/relative_pairs.hpp"
+#include "io/errors.hpp"
+#include "io/number.hpp"
+
+namespace rotkit::cli {
+
+namespace {
+
+struct RpeOptions {
+  TrajectoryOptions t;
+  std::string delta = "1";
+  std::string delta_unit = "frames";
+  bool all_pairs = false;
+  bool pairs_from_ref = false;
+};
+
+const char* const kRpeHelp = R"(
+The relative pose error of EST against REF, as evo's evo_rpe: after association and alignment
+(as ape), pairs of poses (i, j) are chosen on EST's matched poses (--pairs-from-ref: on REF's),
+and each pair's error pose E = (REF_i^-1 REF_j)^-1 (EST_i^-1 EST_j) is reduced by --relation
+(trans, rot, full, angle; as ape).
+
+Pairs (--delta D, --delta-unit): frames (default, D = 1): (0, D), (D, 2D), ...; m: by the
+length of the path, deg or rad: by the summed rotation angle, as evo's filters (the first pair
+of m starts where the path first reaches D, as in evo); s: by time, which evo lacks (the TUM
+benchmark's RPE over a duration): a pair ends at the first pose at least D seconds after its
+start (times compared exactly as decimals), the next starts there. --all-pairs: every pose i
+with frames (i, i + D); m: the j whose path from i is nearest D, within 10 % (evo's tolerance);
+deg/rad: every j whose direct angle from i is within 10 % of D; s: the first pose at least D
+later. A --delta that yields no pair is an error naming the trajectory's length.
+
+Output: one row per pair, REF's time of pose i copied byte for byte and the error (rpe_trans,
+...), or with --summary the header "count rmse mean median std min max sse" and one row.
+
+Examples:
+  rotkit rpe --relation angle --degrees --summary groundtruth.txt estimate.txt
+  rotkit rpe --delta 1 --delta-unit m --all-pairs --summary groundtruth.txt estimate.txt
+  rotkit rpe --delta 0.5 --delta-unit s --align se3 groundtruth.txt estimate.txt)";
+
+/// --delta as a count of frames (a positive integer).
+std::size_t delta_frames(const std::string& text) {
+  std::size_t pos = 0;
+  unsigned long long n = 0;
+  try {
+    n = std::stoull(text, &pos);
+  } catch (const std::exception&) {
+    pos = 0;
+  }
+  if (pos != text.size() || n == 0 || text[0] == '-')
+    throw UsageError(fmt::format("--delta: '{}' is not a positive whole number of frames", text));
+  return static_cast<std::size_t>(n);
+}
+
+/// --delta as a positive finite number (metres, degrees, radians).
+double delta_number(const std::string& text) {
+  double x = 0.0;
+  if (!io::parse_double(text, x) || !(x > 0.0) || !std::isfinite(x))
+    throw UsageError(fmt::format("--delta: '{}' is not a positive number", text));
+  return x;
+}
+
+/// What the trajectory the pairs are chosen on is, for the error when no pair is found.
+std::string length_of(const std::vector<Pose>& poses, const std::vector<Timestamp>& stamps,
+                      double units_per_second) {
+  double path_m = 0.0;
+  for (std::size_t k = 1; k < poses.size(); ++k)
+    path_m += (poses[k].translation - poses[k - 1].translation).norm();
+  const std::optional<double> duration_s =
+      seconds_since(stamps.back(), stamps.front(), units_per_second);
+  return fmt::format("{} matched poses, a path of {} m over {} s", poses.size(), path_m,
+                     duration_s.value_or(NAN));
+}
+
+std::vector<PosePair> choose_pairs(const RpeOptions& o, const std::vector<Pose>& poses,
+                                   const std::vector<Timestamp>& stamps, double ups) {
+  const std::string& unit = o.delta_unit;
+  if (unit == "frames") return pairs_by_index(poses.size(), delta_frames(o.delta), o.all_pairs);
+  if (unit == "s") {
+    Timestamp delta_s;
+    if (!parse_timestamp(o.delta, delta_s) || !(delta_s.whole > 0 || delta_s.frac > 0.0))
+      throw UsageError(fmt::format("--delta: '{}' is not a positive number of seconds", o.delta));
+    const std::optional<Timestamp> delta = convert_time_unit(delta_s, 1.0, ups);
+    if (!delta) throw UsageError(fmt::format("--delta: {} s is out of range", o.delta));
+    return pairs_by_time(stamps, *delta, o.all_pairs);
+  }
+  const double delta = delta_number(o.delta);
+  if (unit == "m") {
+    std::vector<Vec3> positions_m(poses.size());
+    for (std::size_t k = 0; k < poses.size(); ++k)
+      positions_m[k] = poses[k].translation;
+    return pairs_by_path(positions_m, delta, delta * kRelativeDeltaTolerance, o.all_pairs);
+  }
+  const double limit = unit == "deg" ? 180.0 : std::numbers::pi;
+  if (delta > limit)
+    throw UsageError(fmt::format("--delta: an angle of {} {} is not within [0, {}]", o.delta, unit,
+                                 unit == "deg" ? "180" : "pi"));
+  const double to_rad = unit == "deg" ? std::numbers::pi / 180.0 : 1.0;
+  std::vector<Quat> rotations(poses.size());
+  for (std::size_t k = 0; k < poses.size(); ++k)
+    rotations[k] = poses[k].rotation;
+  return pairs_by_angle(rotations, delta * to_rad, delta * kRelativeDeltaTolerance * to_rad,
+                        o.all_pairs);
+}
+
+int run(const RpeOptions& o, Context& ctx) {
+  ctx.diag.set_quiet(o.t.common.quiet);
+  if (o.t.files.size() != 2) throw UsageError("rpe: expected two inputs, REF and EST");
+  if (o.t.files[0] == "-" && o.t.files[1] == "-")
+    throw UsageError("rpe: only one of REF and EST can be - (stdin)");
+  const RelationChoice relation = parse_relation(o.t);
+  configure_output(o.t.common, ctx);
+  Trajectory ref, est;
+  read_trajectories(o.t, ctx, ref, est);
+  const AssociatedTrajectories a = associate_and_align(o.t, ctx, ref, est);
+  // The poses and times the pairs are chosen on: EST's (aligned) or REF's, of the matched rows.
+  const Trajectory& on = o.pairs_from_ref ? ref : est;
+  const std::vector<std::size_t>& rows = o.pairs_from_ref ? a.ref_rows : a.est_rows;
+  std::vector<Timestamp> stamps(rows.size());
+  for (std::size_t k = 0; k < rows.size(); ++k)
+    stamps[k] = on.stamps[rows[k]];
+  const std::vector<Pose>& poses = o.pairs_from_ref ? a.ref : a.est;
+  const std::vector<PosePair> pairs = choose_pairs(o, poses, stamps, on.units_per_second);
+  if (pairs.empty())
+    throw io::ParseError(
+        on.name(), 0, "",
+        fmt::format("--delta {} {} yields no pair of poses: {} has {}", o.delta, o.delta_unit,
+                    on.name(), length_of(poses, stamps, on.units_per_second)));
+  std::vector<double> errors(pairs.size());
+  std::vector<std::size_t> time_rows(pairs.size());
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const PosePair& p = pairs[k];
+    const Pose e = between(between(a.ref[p.i], a.ref[p.j]), between(a.est[p.i], a.est[p.j]));
+    errors[k] = pose_error(e, relation.relation) * relation.scale;
+    time_rows[k] = a.ref_rows[p.i];
+  }
+  write_errors(o.t, ctx, ref, time_rows, errors, "rpe_" + relation.name);
+  return 0;
+}
+
+}  // namespace
+
+Runner setup_rpe(CLI::App& app) {
+  auto o = std::make_shared<RpeOptions>();
+  add_trajectory_options(app, o->t);
+  app.add_option("--delta", o->delta, "The distance of a pair's poses, in --delta-unit")
+      ->capture_default_str()
+      ->type_name("D");
+  app.add_option("--delta-unit", o->delta_unit,
+                 "Unit of --delta: frames, m (path length), deg, rad (rotation), s (time)")
+      ->capture_default_str()
+      ->type_name("UNIT")
+      ->check(CLI::IsMember({"frames", "m", "deg", "rad", "s"}));
+  app.add_flag("--all-pairs", o->all_pairs,
+               "Every pose starts a pair (default: consecutive pairs, each starting where the "
+               "last ended)");
+  app.add_flag("--pairs-from-ref", o->pairs_from_ref,
+               "Choose the pairs on REF's poses instead of EST's (evo's --pairs_from_reference)");
+  app.footer(std::string(kRpeHelp) + "\n\n" + kRepresentationHelp);
+  return [o](Context& ctx) { return run(*o, ctx); };
+}
+
+}  // namespace rotkit::cli

@@ -1,0 +1,316 @@
+#include "cli/trajectory_eval.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <optional>
+
+#include <fmt/format.h>
+
+#include "cli/options.hpp"
+#include "cli/timestamp.hpp"
+#include "core/statistics.hpp"
+#include "io/errors.hpp"
+
+namespace rotkit::cli {
+
+void add_trajectory_options(CLI::App& app, TrajectoryOptions& o) {
+  o.common.from = kTrajectoryFrom;
+  app.add_option("-f,--from", o.common.from,
+                 "Representation of REF's poses after the time (default: the TUM layout "
+                 "tx ty tz qx qy qz qw)")
+      ->capture_default_str()
+      ->type_name("REP");
+  app.add_option("--from-b", o.from_b, "Representation of EST's poses (default: --from)")
+      ->type_name("REP");
+  app.add_option("-c,--columns", o.common.columns,
+                 "REF's pose fields: 1-based indices, ranges (2-8) or header names; default: "
+                 "every field after the time")
+      ->type_name("LIST");
+  app.add_option("--columns-b", o.columns_b, "EST's pose fields (default: after the time)")
+      ->type_name("LIST");
+  app.add_option("--time-unit", o.time_unit,
+                 "Unit of REF's times, and of EST's unless --time-unit-b: s, ms, us, ns "
+                 "(EuRoC: ns)")
+      ->capture_default_str()
+      ->type_name("UNIT")
+      ->check(CLI::IsMember({"s", "ms", "us", "ns"}));
+  app.add_option("--time-unit-b", o.time_unit_b,
+                 "Unit of EST's times when it differs (TUM: s; default: --time-unit)")
+      ->type_name("UNIT")
+      ->check(CLI::IsMember({"s", "ms", "us", "ns"}));
+  app.add_option("--max-dt", o.max_dt_s,
+                 "Association: the largest time difference of a matched pair, in seconds")
+      ->capture_default_str()
+      ->type_name("S")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--offset", o.offset_s,
+                 "Association: seconds added to EST's times before matching")
+      ->capture_default_str()
+      ->type_name("S");
+  app.add_option("--align", o.align,
+                 "Alignment of EST onto REF: none, origin, se3, sim3 (with scale), posyaw "
+                 "(translation and yaw about z)")
+      ->capture_default_str()
+      ->type_name("KIND")
+      ->check(CLI::IsMember({"none", "origin", "se3", "sim3", "posyaw"}));
+  app.add_option("--n-to-align", o.n_to_align,
+                 "Align on the first N matched pairs only (se3, sim3, posyaw; default: all)")
+      ->type_name("N")
+      ->check(CLI::PositiveNumber);
+  app.add_option("-r,--relation", o.relation,
+                 "Error of a pair: trans (|t|), rot (|R - I|_F), full (|E - I|_F), angle "
+                 "(|Log R|, rad or --degrees)")
+      ->capture_default_str()
+      ->type_name("REL")
+      ->check(CLI::IsMember({"trans", "rot", "full", "angle"}));
+  app.add_flag("-d,--degrees", o.common.degrees,
+               "The angle relation in degrees (and the angles of --from/--from-b unless they "
+               "say :rad)");
+  app.add_flag("--summary", o.summary,
+               "Print only count rmse mean median std min max sse of the errors");
+  app.add_flag("-v,--verbose", o.verbose,
+               "Print the alignment (rotation, translation, scale) and the pair count on stderr");
+  app.add_option("--input-format", o.common.input_format,
+                 "Input format of REF and EST: auto, csv, semicolon, tsv, ssv, json, jsonl")
+      ->capture_default_str()
+      ->type_name("FMT");
+  app.add_option("--header-lines", o.common.header_lines,
+                 "Exactly N leading lines of REF and EST are headers (default: detect)")
+      ->type_name("N")
+      ->check(CLI::NonNegativeNumber);
+  add_output_options(app, o.common);
+  app.add_flag("-q,--quiet", o.common.quiet, "No warnings on stderr");
+  app.add_flag("--strict", o.common.strict,
+               "Warnings about the data (a normalized quaternion, a projected matrix) are errors");
+  app.add_option("files", o.files, "REF and EST: two files, or one file and - (stdin)")
+      ->type_name("FILE")
+      ->expected(2)
+      ->required();
+}
+
+RelationChoice parse_relation(const TrajectoryOptions& o) {
+  RelationChoice c;
+  if (o.relation == "trans") {
+    c.relation = PoseRelation::translation;
+    c.name = "trans";
+  } else if (o.relation == "rot") {
+    c.relation = PoseRelation::rotation;
+    c.name = "rot";
+  } else if (o.relation == "full") {
+    c.relation = PoseRelation::full;
+    c.name = "full";
+  } else if (o.relation == "angle") {
+    c.relation = PoseRelation::angle;
+    c.name = o.common.degrees ? "angle_deg" : "angle_rad";
+    c.scale = o.common.degrees ? 180.0 / std::numbers::pi : 1.0;
+  } else {
+    throw UsageError(
+        fmt::format("--relation: unknown relation '{}' (trans, rot, full, angle)", o.relation));
+  }
+  return c;
+}
+
+namespace {
+
+RowSpec trajectory_spec(const std::string& columns, const char* option) {
+  RowSpec spec;
+  spec.time = true;
+  spec.rotation_columns = columns;
+  spec.rotation_option = option;
+  spec.json_strings_are_numbers = true;
+  return spec;
+}
+
+/// `t` (in `from` units per second) in REF's unit, for REF's time line.
+Timestamp in_ref_unit(const Trajectory& traj, const Row& row, const Timestamp& t,
+                      double ref_units_per_second) {
+  const std::optional<Timestamp> converted =
+      convert_time_unit(t, traj.units_per_second, ref_units_per_second);
+  if (!converted)
+    traj.source->fail(
+        row, 0,
+        fmt::format("time {} {} does not fit in {} (|t| < 9e18)", row.time_text,
+                    time_unit_name(traj.units_per_second), time_unit_name(ref_units_per_second)));
+  return *converted;
+}
+
+/// Reads every data row of `traj`'s source; times relative to `origin` (REF's first time, in
+/// `ref_ups` units per second; unset: this is REF). Decreasing times are an error at their
+/// line; repeated ones are kept with one note.
+void read_rows(Trajectory& traj, TimeAxis& axis, double ref_ups, Context& ctx) {
+  Row row;
+  std::size_t repeats = 0, first_repeat = 0;
+  while (traj.source->next(row)) {
+    if (row.kind != Row::Kind::data) continue;
+    if (!traj.source->has_layout()) traj.source->resolve_layout(row);
+    traj.source->decode(row);
+    const Timestamp stamp = traj.source->time(row);
+    const Timestamp in_ref = in_ref_unit(traj, row, stamp, ref_ups);
+    if (!axis.has_origin()) axis.set_origin(in_ref);
+    const std::optional<double> t_s = axis.relative(in_ref);
+    if (!t_s)
+      traj.source->fail(row, 0,
+                        fmt::format("time {} is too far from the first time", row.time_text));
+    if (!traj.t_s.empty() && *t_s <= traj.t_s.back()) {
+      if (*t_s < traj.t_s.back())
+        traj.source->fail(row, 0,
+                          fmt::format("time {} is before the previous row's (line {})",
+                                      row.time_text, traj.lines.back()));
+      if (repeats++ == 0) first_repeat = row.line;
+    }
+    traj.poses.push_back(row.pose);
+    traj.stamps.push_back(stamp);
+    traj.t_s.push_back(*t_s);
+    traj.lines.push_back(row.line);
+    traj.time_texts.append(row.fields[0]);
+    traj.time_ends.push_back(traj.time_texts.size());
+  }
+  if (repeats > 0)
+    ctx.diag.note(
+        fmt::format("{}:{}: {} repeated time{} kept (a time equal to the previous "
+                    "row's)",
+                    traj.name(), first_repeat, repeats, repeats == 1 ? "" : "s"));
+  if (traj.poses.empty())
+    throw io::ParseError(traj.name(), 0, "", "no data row: nothing to evaluate");
+}
+
+}  // namespace
+
+void read_trajectories(const TrajectoryOptions& o, Context& ctx, Trajectory& ref, Trajectory& est) {
+  const Representation from_ref = resolve_representation(o.common.from, o.common.degrees, "--from");
+  const Representation from_est = resolve_representation(
+      o.from_b.empty() ? o.common.from : o.from_b, o.common.degrees, "--from-b");
+  if (!parse_time_unit(o.time_unit, ref.units_per_second))
+    throw UsageError(fmt::format("--time-unit: unknown unit '{}' (s, ms, us, ns)", o.time_unit));
+  const std::string& unit_b = o.time_unit_b.empty() ? o.time_unit : o.time_unit_b;
+  if (!parse_time_unit(unit_b, est.units_per_second))
+    throw UsageError(fmt::format("--time-unit-b: unknown unit '{}' (s, ms, us, ns)", unit_b));
+  ref.source = std::make_unique<RowSource>(open_row_input(o.files[0], ctx), o.common, from_ref,
+                                           trajectory_spec(o.common.columns, "--columns"), ctx);
+  est.source = std::make_unique<RowSource>(open_row_input(o.files[1], ctx), o.common, from_est,
+                                           trajectory_spec(o.columns_b, "--columns-b"), ctx);
+  // Both time lines in seconds since REF's first time, EST's converted to REF's unit first.
+  TimeAxis axis(ref.units_per_second);
+  read_rows(ref, axis, ref.units_per_second, ctx);
+  read_rows(est, axis, ref.units_per_second, ctx);
+}
+
+namespace {
+
+/// The error for no matched pair: the times each input spans, in its unit, and a unit mix-up
+/// when the first times suggest one.
+[[noreturn]] void no_pair(const TrajectoryOptions& o, const Trajectory& ref,
+                          const Trajectory& est) {
+  std::string what = fmt::format(
+      "no pose of {} is within --max-dt {} s of a pose of {} (--offset {} s): {} spans {} to "
+      "{} {}, {} spans {} to {} {}",
+      est.name(), o.max_dt_s, ref.name(), o.offset_s, ref.name(), ref.time_text(0),
+      ref.time_text(ref.size() - 1), time_unit_name(ref.units_per_second), est.name(),
+      est.time_text(0), est.time_text(est.size() - 1), time_unit_name(est.units_per_second));
+  const std::optional<Timestamp> est_first =
+      convert_time_unit(est.stamps[0], est.units_per_second, ref.units_per_second);
+  if (est_first) {
+    const std::optional<UnitMismatch> m =
+        detect_unit_mismatch(ref.stamps[0], *est_first, ref.units_per_second, est.units_per_second);
+    if (m)
+      what += fmt::format(
+          "; the times look like different units: give each its unit, e.g. --time-unit {} "
+          "--time-unit-b {}",
+          time_unit_name(m->units_per_second_a), time_unit_name(m->units_per_second_b));
+  }
+  throw io::ParseError(est.name(), 0, "", what);
+}
+
+Similarity compute_alignment(const TrajectoryOptions& o, const Trajectory& est,
+                             const AssociatedTrajectories& a) {
+  if (o.align == "none") return Similarity{};
+  if (o.align == "origin") return origin_alignment(a.ref.front(), a.est.front());
+  const std::size_t n = o.n_to_align == 0 ? a.ref.size() : std::min(o.n_to_align, a.ref.size());
+  std::vector<Vec3> ref_m(n), est_m(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    ref_m[k] = a.ref[k].translation;
+    est_m[k] = a.est[k].translation;
+  }
+  const bool rigid3 = o.align == "se3" || o.align == "sim3";
+  if (rigid3 && n < 3)
+    throw io::ParseError(
+        est.name(), 0, "",
+        fmt::format("--align {} needs at least 3 matched pairs, got {}", o.align, n));
+  const std::optional<Similarity> s =
+      rigid3 ? umeyama_alignment(ref_m, est_m, o.align == "sim3") : posyaw_alignment(ref_m, est_m);
+  if (!s)
+    throw io::ParseError(
+        est.name(), 0, "",
+        fmt::format("--align {}: the {} matched positions are degenerate ({}): the alignment is "
+                    "not determined",
+                    o.align, n, rigid3 ? "all equal or on one line" : "all equal in x and y"));
+  return *s;
+}
+
+void print_alignment(const TrajectoryOptions& o, Context& ctx, const AssociatedTrajectories& a,
+                     std::size_t ref_rows, std::size_t est_rows) {
+  ctx.diag.line(fmt::format("rotkit: {} pairs matched ({} rows of REF, {} of EST)", a.ref.size(),
+                            ref_rows, est_rows));
+  const Similarity& s = a.alignment;
+  const Mat3 r = s.rotation.toRotationMatrix();
+  ctx.diag.line(fmt::format("rotkit: alignment {}: p_ref = s R p_est + t", o.align));
+  for (int i = 0; i < 3; ++i)
+    ctx.diag.line(fmt::format("rotkit:   R[{}] = {} {} {}", i, r(i, 0), r(i, 1), r(i, 2)));
+  ctx.diag.line(fmt::format("rotkit:   t = {} {} {}", s.translation.x(), s.translation.y(),
+                            s.translation.z()));
+  ctx.diag.line(fmt::format("rotkit:   s = {}", s.scale));
+}
+
+}  // namespace
+
+AssociatedTrajectories associate_and_align(const TrajectoryOptions& o, Context& ctx,
+                                           const Trajectory& ref, const Trajectory& est) {
+  const std::vector<AssociatedPair> pairs =
+      associate_nearest(ref.t_s, est.t_s, o.max_dt_s, o.offset_s);
+  if (pairs.empty()) no_pair(o, ref, est);
+  AssociatedTrajectories a;
+  a.ref.reserve(pairs.size());
+  a.est.reserve(pairs.size());
+  for (const AssociatedPair& p : pairs) {
+    a.ref.push_back(ref.poses[p.ref]);
+    a.est.push_back(est.poses[p.est]);
+    a.ref_rows.push_back(p.ref);
+    a.est_rows.push_back(p.est);
+  }
+  a.alignment = compute_alignment(o, est, a);
+  if (o.align != "none")
+    for (Pose& pose : a.est)
+      pose = apply_similarity(a.alignment, pose);
+  if (o.verbose) print_alignment(o, ctx, a, ref.size(), est.size());
+  return a;
+}
+
+void write_errors(const TrajectoryOptions& o, Context& ctx, const Trajectory& ref,
+                  const std::vector<std::size_t>& time_rows, const std::vector<double>& errors,
+                  const std::string& error_name) {
+  RowSink sink(o.common, Representation{}, ctx);
+  sink.open(*ref.source);
+  if (o.summary) {
+    const SummaryStatistics s = summarize(errors);
+    sink.write_names({"count", "rmse", "mean", "median", "std", "min", "max", "sse"});
+    sink.begin_row();
+    sink.text_field(std::to_string(s.count), false);
+    for (double x : {s.rms, s.mean, s.median, s.std, s.min, s.max, s.sse})
+      sink.number_field(x);
+    sink.end_row();
+  } else {
+    const std::vector<std::string>& names = ref.source->field_names();
+    sink.write_headers(*ref.source, {names.empty() ? "" : names[0], error_name},
+                       HeaderLines::names_only);
+    for (std::size_t k = 0; k < errors.size(); ++k) {
+      sink.begin_row();
+      sink.text_field(ref.time_text(time_rows[k]), ref.source->is_json());
+      sink.number_field(errors[k]);
+      sink.end_row();
+    }
+  }
+  sink.finish();
+}
+
+}  // namespace rotkit::cli

@@ -1,0 +1,102 @@
+#pragma once
+/// What the trajectory evaluation subcommands (ape, rpe) share: their options (diff's input
+/// options, association, alignment, relation), reading REF and EST whole with the row source,
+/// associating them by time (core/association.hpp), aligning EST (core/alignment.hpp), and
+/// writing per-pair errors or their summary with the row sink.
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "cli/common.hpp"
+#include "cli/row_sink.hpp"
+#include "cli/row_source.hpp"
+#include "core/alignment.hpp"
+#include "core/association.hpp"
+#include "core/pose_error.hpp"
+#include "core/timestamp.hpp"
+#include "core/types.hpp"
+
+namespace rotkit::cli {
+
+/// The default representation of REF and EST: the TUM layout after the time.
+inline constexpr const char* kTrajectoryFrom = "pose:xyzw";
+
+struct TrajectoryOptions {
+  CommonOptions common;  ///< --from, --columns, --degrees, input, output and check options of REF
+  std::string from_b;    ///< empty: --from
+  std::string columns_b;
+  std::string time_unit = "s";  ///< REF's times (and EST's unless --time-unit-b)
+  std::string time_unit_b;      ///< empty: --time-unit
+  double max_dt_s = 0.01;
+  double offset_s = 0.0;
+  std::string align = "none";
+  std::size_t n_to_align = 0;  ///< 0: every pair
+  std::string relation = "trans";
+  bool summary = false;
+  bool verbose = false;
+  std::vector<std::string> files;
+};
+
+/// Registers the shared options of `command` ("ape", "rpe") on `app`, in --help's order.
+void add_trajectory_options(CLI::App& app, TrajectoryOptions& o);
+
+/// One input read whole: its poses and exact times in file order.
+struct Trajectory {
+  std::unique_ptr<RowSource> source;
+  std::vector<Pose> poses;
+  std::vector<Timestamp> stamps;  ///< as read, in the input's --time-unit
+  std::vector<double> t_s;        ///< seconds since REF's first time (EST: in REF's time line)
+  std::vector<std::size_t> lines;
+  std::string time_texts;  ///< the raw time fields, concatenated (time_text(k))
+  std::vector<std::size_t> time_ends;
+  double units_per_second = 1.0;
+
+  const std::string& name() const { return source->input_name(); }
+  std::size_t size() const { return poses.size(); }
+  std::string_view time_text(std::size_t k) const {
+    const std::size_t begin = k == 0 ? 0 : time_ends[k - 1];
+    return std::string_view(time_texts).substr(begin, time_ends[k] - begin);
+  }
+};
+
+/// REF and EST associated and EST aligned: pose k of `ref` and `est` form pair k.
+struct AssociatedTrajectories {
+  std::vector<Pose> ref;
+  std::vector<Pose> est;              ///< aligned
+  std::vector<std::size_t> ref_rows;  ///< the pair's row in REF (for its time)
+  std::vector<std::size_t> est_rows;
+  Similarity alignment;
+};
+
+/// A parsed --relation: the relation, and the output's name suffix (trans, rot, full, angle_rad,
+/// angle_deg) and scale (degrees for the angle with --degrees).
+struct RelationChoice {
+  PoseRelation relation = PoseRelation::translation;
+  std::string name;
+  double scale = 1.0;
+};
+RelationChoice parse_relation(const TrajectoryOptions& o);
+
+/// Reads REF and EST (o.files) whole. Throws io::ParseError for bad rows, decreasing times
+/// (file:line), times that do not fit; UsageError for bad options.
+void read_trajectories(const TrajectoryOptions& o, Context& ctx, Trajectory& ref, Trajectory& est);
+
+/// Associates REF and EST (--max-dt, --offset) and aligns EST (--align, --n-to-align), printing
+/// the alignment with --verbose. Throws io::ParseError when no pair matches (naming the times
+/// each input spans, and a unit mix-up when the first times suggest one), for too few pairs or
+/// a degenerate point set.
+AssociatedTrajectories associate_and_align(const TrajectoryOptions& o, Context& ctx,
+                                           const Trajectory& ref, const Trajectory& est);
+
+/// Writes the errors: one row per error (REF's time text of row time_rows[k], then the error,
+/// named `error_name`), or with --summary the header `count rmse mean median std min max sse`
+/// and one row. In REF's output format.
+void write_errors(const TrajectoryOptions& o, Context& ctx, const Trajectory& ref,
+                  const std::vector<std::size_t>& time_rows, const std::vector<double>& errors,
+                  const std::string& error_name);
+
+}  // namespace rotkit::cli

@@ -1,0 +1,91 @@
+#include "alignment.hpp"
+
+#include <cmath>
+
+#include <Eigen/SVD>
+
+namespace rotkit {
+
+namespace {
+
+Vec3 mean_of(std::span<const Vec3> points) {
+  Vec3 sum = Vec3::Zero();
+  for (const Vec3& p : points)
+    sum += p;
+  return sum / static_cast<double>(points.size());
+}
+
+}  // namespace
+
+Pose apply_similarity(const Similarity& ref_S_est, const Pose& world_T_est) {
+  return Pose{(ref_S_est.rotation * world_T_est.rotation).normalized(),
+              rotate(ref_S_est.rotation, Vec3(ref_S_est.scale * world_T_est.translation)) +
+                  ref_S_est.translation};
+}
+
+std::optional<Similarity> umeyama_alignment(std::span<const Vec3> ref_m,
+                                            std::span<const Vec3> est_m, bool with_scale) {
+  const std::size_t n = est_m.size();
+  if (n < 3 || ref_m.size() != n) return std::nullopt;
+  const Vec3 mean_est = mean_of(est_m);
+  const Vec3 mean_ref = mean_of(ref_m);
+  // Eq. 36 (the variance of EST's points) and eq. 38 (the cross-covariance of REF and EST).
+  double sigma_est = 0.0;
+  Mat3 cov = Mat3::Zero();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 d = est_m[i] - mean_est;
+    sigma_est += d.squaredNorm();
+    cov += (ref_m[i] - mean_ref) * d.transpose();
+  }
+  sigma_est /= static_cast<double>(n);
+  cov /= static_cast<double>(n);
+  const Eigen::JacobiSVD<Mat3> svd(cov, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const Vec3 d = svd.singularValues();
+  if (!(d(0) > 0.0) || !(d(1) > 1e-12 * d(0))) return std::nullopt;
+  // Eq. 43: a reflection in U V^T is turned into the nearest rotation (Kabsch).
+  Vec3 s = Vec3::Ones();
+  if (svd.matrixU().determinant() * svd.matrixV().determinant() < 0.0) s(2) = -1.0;
+  const Mat3 r = svd.matrixU() * s.asDiagonal() * svd.matrixV().transpose();
+  double scale = 1.0;
+  if (with_scale) {
+    if (!(sigma_est > 0.0)) return std::nullopt;
+    scale = d.dot(s) / sigma_est;  // eq. 42
+  }
+  Similarity out;
+  out.rotation = Quat(r).normalized();
+  out.scale = scale;
+  out.translation = mean_ref - scale * (r * mean_est);  // eq. 41
+  return out;
+}
+
+Similarity origin_alignment(const Pose& world_T_ref0, const Pose& world_T_est0) {
+  const Pose ref0_T_est0 = world_T_ref0 * inverse(world_T_est0);
+  return Similarity{ref0_T_est0.rotation, ref0_T_est0.translation, 1.0};
+}
+
+std::optional<Similarity> posyaw_alignment(std::span<const Vec3> ref_m,
+                                           std::span<const Vec3> est_m) {
+  const std::size_t n = est_m.size();
+  if (n == 0 || ref_m.size() != n) return std::nullopt;
+  const Vec3 mean_est = mean_of(est_m);
+  const Vec3 mean_ref = mean_of(ref_m);
+  Mat3 c = Mat3::Zero();  // sum d_i m_i^T
+  double spread_est = 0.0, spread_ref = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 d = est_m[i] - mean_est;
+    const Vec3 m = ref_m[i] - mean_ref;
+    c += d * m.transpose();
+    spread_est += d.head<2>().squaredNorm();
+    spread_ref += m.head<2>().squaredNorm();
+  }
+  const double a = c(0, 1) - c(1, 0);
+  const double b = c(0, 0) + c(1, 1);
+  if (!(std::hypot(a, b) > 1e-12 * std::sqrt(spread_est * spread_ref))) return std::nullopt;
+  const double yaw = std::atan2(a, b);
+  Similarity out;
+  out.rotation = Quat(Eigen::AngleAxisd(yaw, Vec3::UnitZ()));
+  out.translation = mean_ref - rotate(out.rotation, mean_est);
+  return out;
+}
+
+}  // namespace rotkit
