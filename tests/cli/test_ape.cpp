@@ -1,0 +1,218 @@
+// rotkit ape and rpe through the real main path: every case of tests/reference/ape_reference.json
+// (an independent numpy implementation, gen_ape_reference.py) per pair and summarized, the
+// association, alignment and pair errors, and the messages of bad input.
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include "io/number.hpp"
+#include "support/reference.hpp"
+#include "support/run_rotkit.hpp"
+
+using rotkit::testing::error_message;
+using rotkit::testing::Files;
+using rotkit::testing::Run;
+using rotkit::testing::run_rotkit;
+
+namespace {
+
+std::string read_reference_file(const std::string& name) {
+  std::ifstream in(std::string(ROTKIT_TEST_DIR) + "/reference/" + name);
+  REQUIRE(in.good());
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+const Files& reference_inputs() {
+  static const Files files = {{"ref.txt", read_reference_file("trajectories/ref.txt")},
+                              {"est.txt", read_reference_file("trajectories/est.txt")}};
+  return files;
+}
+
+/// The rows of a space-separated output after its header line: fields as text.
+std::vector<std::vector<std::string>> rows_of(const std::string& out) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(out);
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#' || line[0] == 'c') continue;  // "# timestamp", "count"
+    std::istringstream fields(line);
+    std::vector<std::string> row;
+    for (std::string f; fields >> f;)
+      row.push_back(f);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+double number(const std::string& text) {
+  double x = 0.0;
+  REQUIRE(rotkit::io::parse_double(text, x));
+  return x;
+}
+
+/// Agreement to 1e-12 relative, or 1e-14 absolute for errors near zero (--align origin makes the
+/// first pair's error zero up to rounding).
+bool close(double got, double expected) {
+  return std::abs(got - expected) <= 1e-12 * std::abs(expected) + 1e-14;
+}
+
+std::string tum_row(double t, double x, double y, double z) {
+  return fmt::format("{} {} {} {} 0 0 0 1\n", t, x, y, z);
+}
+
+}  // namespace
+
+TEST_CASE("ape, rpe: every reference case, per pair and summarized", "[ape][reference]") {
+  const nlohmann::json& doc = rotkit::testing::reference("ape_reference.json");
+  REQUIRE(doc["cases"].size() >= 20);
+  for (const nlohmann::json& c : doc["cases"]) {
+    const std::vector<std::string> args = c["args"].get<std::vector<std::string>>();
+    INFO(fmt::format("rotkit {}", fmt::join(args, " ")));
+    const Run rows = run_rotkit(args, reference_inputs());
+    REQUIRE(rows.status == 0);
+    const std::vector<std::vector<std::string>> got = rows_of(rows.out);
+    const nlohmann::json& expected = c["rows"];
+    REQUIRE(got.size() == expected.size());
+    for (std::size_t k = 0; k < got.size(); ++k) {
+      REQUIRE(got[k].size() == 2);
+      CHECK(got[k][0] == expected[k][0].get<std::string>());  // REF's time, byte for byte
+      CHECK(close(number(got[k][1]), expected[k][1].get<double>()));
+    }
+    std::vector<std::string> summary_args = args;
+    summary_args.insert(summary_args.begin() + 1, "--summary");
+    const Run summary = run_rotkit(summary_args, reference_inputs());
+    REQUIRE(summary.status == 0);
+    CHECK(summary.out.substr(0, summary.out.find('\n')) ==
+          "count rmse mean median std min max sse");
+    const std::vector<std::vector<std::string>> s = rows_of(summary.out);
+    REQUIRE(s.size() == 1);
+    REQUIRE(s[0].size() == 8);
+    const nlohmann::json& e = c["summary"];
+    CHECK(s[0][0] == std::to_string(e["count"].get<int>()));
+    const char* keys[] = {"rmse", "mean", "median", "std", "min", "max", "sse"};
+    for (int i = 0; i < 7; ++i)
+      CHECK(close(number(s[0][i + 1]), e[keys[i]].get<double>()));
+  }
+}
+
+TEST_CASE("ape -v prints the alignment of the reference's sim3 case", "[ape]") {
+  const Run run = run_rotkit({"ape", "-v", "--align", "sim3", "--summary", "ref.txt", "est.txt"},
+                             reference_inputs());
+  REQUIRE(run.status == 0);
+  const nlohmann::json& doc = rotkit::testing::reference("ape_reference.json");
+  const nlohmann::json& sim3 = doc["cases"][2];
+  REQUIRE(sim3["args"][2] == "sim3");
+  CHECK(run.err.find("rotkit: 207 pairs matched (220 rows of REF, 217 of EST)") !=
+        std::string::npos);
+  const std::string scale_line = "rotkit:   s = ";
+  const std::size_t at = run.err.find(scale_line);
+  REQUIRE(at != std::string::npos);
+  const std::string scale =
+      run.err.substr(at + scale_line.size(), run.err.find('\n', at) - at - scale_line.size());
+  CHECK(close(number(scale), sim3["alignment"]["scale"].get<double>()));
+}
+
+TEST_CASE("ape: a header names the time and the error; CSV stays CSV", "[ape]") {
+  const Files files = {{"ref.csv", "#t,x,y,z,qx,qy,qz,qw\n0.0,0,0,0,0,0,0,1\n0.1,1,0,0,0,0,0,1\n"},
+                       {"est.csv", "0.002,0,0,0.5,0,0,0,1\n0.1,1,0,0,0,0,0,1\n"}};
+  const Run run = run_rotkit({"ape", "ref.csv", "est.csv"}, files);
+  REQUIRE(run.status == 0);
+  CHECK(run.out == "#t,ape_trans\n0.0,0.5\n0.1,0\n");
+}
+
+TEST_CASE("ape: EuRoC nanoseconds against a TUM estimate in seconds", "[ape]") {
+  const Files files = {
+      {"gt.csv",
+       "#timestamp [ns],x,y,z,qw,qx,qy,qz,vx\n1403636579758555648,1,2,3,1,0,0,0,9\n"
+       "1403636579763555584,1,2,4,1,0,0,0,9\n"},
+      {"est.txt", "1403636579.758556 1 2 3 0 0 0 1\n1403636579.763556 1 2 3 0 0 0 1\n"}};
+  const Run run = run_rotkit({"ape", "--time-unit", "ns", "--time-unit-b", "s", "--from", "pose",
+                              "--columns", "2-8", "--max-dt", "0.001", "gt.csv", "est.txt"},
+                             files);
+  REQUIRE(run.status == 0);
+  CHECK(run.out == "#timestamp [ns],ape_trans\n1403636579758555648,0\n1403636579763555584,1\n");
+  // The same files without the units: no pair, and a message that says why.
+  const Run mixed =
+      run_rotkit({"ape", "--from", "pose", "--columns", "2-8", "gt.csv", "est.txt"}, files);
+  CHECK(mixed.status == 1);
+  CHECK(error_message(mixed) ==
+        "est.txt: no pose of est.txt is within --max-dt 0.01 s of a pose of gt.csv (--offset 0 "
+        "s): gt.csv spans 1403636579758555648 to 1403636579763555584 s, est.txt spans "
+        "1403636579.758556 to 1403636579.763556 s; the times look like different units: give "
+        "each its unit, e.g. --time-unit ns --time-unit-b s");
+}
+
+TEST_CASE("ape, rpe: bad input is an error that says what and where", "[ape]") {
+  std::string line3;
+  for (int k = 0; k < 5; ++k)
+    line3 += tum_row(k, k, 2 * k, 3 * k);  // all on one line
+  std::string plane;
+  for (int k = 0; k < 5; ++k)
+    plane += tum_row(k, k, k * k, 0);
+  const Files files = {
+      {"line.txt", line3},
+      {"plane.txt", plane},
+      {"two.txt", tum_row(0, 0, 0, 0) + tum_row(1, 1, 1, 0)},
+      {"back.txt", tum_row(0, 0, 0, 0) + tum_row(2, 1, 1, 0) + tum_row(1, 0, 0, 0)},
+      {"repeat.txt", tum_row(0, 0, 0, 0) + tum_row(0, 1, 0, 0) + tum_row(1, 1, 1, 0)},
+      {"late.txt", tum_row(100, 0, 0, 0)}};
+  const Run back = run_rotkit({"ape", "plane.txt", "back.txt"}, files);
+  CHECK(back.status == 1);
+  CHECK(error_message(back) == "back.txt:3:1: time 1 is before the previous row's (line 2)");
+  const Run repeat = run_rotkit({"ape", "plane.txt", "repeat.txt"}, files);
+  CHECK(repeat.status == 0);
+  CHECK(repeat.err ==
+        "rotkit: warning: repeat.txt:2: 1 repeated time kept (a time equal to the previous "
+        "row's)\n");
+  const Run few = run_rotkit({"ape", "--align", "se3", "plane.txt", "two.txt"}, files);
+  CHECK(few.status == 1);
+  CHECK(error_message(few) == "two.txt: --align se3 needs at least 3 matched pairs, got 2");
+  const Run degenerate = run_rotkit({"ape", "--align", "sim3", "line.txt", "line.txt"}, files);
+  CHECK(degenerate.status == 1);
+  CHECK(error_message(degenerate) ==
+        "line.txt: --align sim3: the 5 matched positions are degenerate (all equal or on one "
+        "line): the alignment is not determined");
+  CHECK(run_rotkit({"ape", "--align", "se3", "plane.txt", "plane.txt"}, files).status == 0);
+  const Run none = run_rotkit({"ape", "plane.txt", "late.txt"}, files);
+  CHECK(none.status == 1);
+  CHECK(error_message(none) ==
+        "late.txt: no pose of late.txt is within --max-dt 0.01 s of a pose of plane.txt "
+        "(--offset 0 s): plane.txt spans 0 to 4 s, late.txt spans 100 to 100 s");
+  const Run far = run_rotkit({"rpe", "--delta", "9", "plane.txt", "plane.txt"}, files);
+  CHECK(far.status == 1);
+  CHECK(error_message(far).rfind("plane.txt: --delta 9 frames yields no pair of poses: plane.txt "
+                                 "has 5 matched poses, a path of ",
+                                 0) == 0);
+  CHECK(run_rotkit({"ape", "--align", "affine", "plane.txt", "plane.txt"}, files).status == 2);
+  CHECK(run_rotkit({"rpe", "--delta", "1.5", "plane.txt", "plane.txt"}, files).status == 2);
+  CHECK(
+      run_rotkit({"rpe", "--delta", "200", "--delta-unit", "deg", "plane.txt", "plane.txt"}, files)
+          .status == 2);
+  CHECK(run_rotkit({"ape", "plane.txt"}, files).status == 2);
+  CHECK(run_rotkit({"ape", "-", "-"}, files).status == 2);
+}
+
+TEST_CASE("rpe: time deltas are exact decimals; pairs by REF", "[ape][rpe]") {
+  std::string ref, est;
+  for (int k = 0; k < 7; ++k) {
+    ref += fmt::format("0.{} {} 0 0 0 0 0 1\n", k, k);
+    est += fmt::format("0.{} {} 0 0 0 0 0 1\n", k, k * 1.5);
+  }
+  const Files files = {{"ref.txt", ref}, {"est.txt", est}};
+  // Pairs (0, 0.3) and (0.3, 0.6): REF moves 3, EST 4.5: an error of 1.5 each.
+  const Run run =
+      run_rotkit({"rpe", "--delta", "0.3", "--delta-unit", "s", "ref.txt", "est.txt"}, files);
+  REQUIRE(run.status == 0);
+  CHECK(run.out == "0.0 1.5\n0.3 1.5\n");
+  const Run all = run_rotkit(
+      {"rpe", "--delta", "0.3", "--delta-unit", "s", "--all-pairs", "ref.txt", "est.txt"}, files);
+  REQUIRE(all.status == 0);
+  CHECK(all.out == "0.0 1.5\n0.1 1.5\n0.2 1.5\n0.3 1.5\n");
+}

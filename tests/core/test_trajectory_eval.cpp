@@ -1,0 +1,278 @@
+// Trajectory evaluation's math: the nearest-time association against evo's brute-force search,
+// Umeyama, origin and posyaw alignment recovering known motions and refusing degenerate point
+// sets, the pose relations against their matrix definitions, and the RPE pair choices.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstddef>
+#include <numbers>
+#include <vector>
+
+#include "core/alignment.hpp"
+#include "core/association.hpp"
+#include "core/pose.hpp"
+#include "core/pose_error.hpp"
+#include "core/quaternion.hpp"
+#include "core/relative_pairs.hpp"
+#include "support/random.hpp"
+
+using namespace rotkit;
+
+namespace {
+
+/// evo's matching_time_indices as written: for each time of the shorter sequence, argmin over
+/// all of the longer one (the first of equal distances).
+std::vector<AssociatedPair> brute_force(const std::vector<double>& ref,
+                                        const std::vector<double>& est, double max_dt,
+                                        double offset) {
+  std::vector<AssociatedPair> pairs;
+  const bool est_longer = est.size() > ref.size();
+  const auto& shorter = est_longer ? ref : est;
+  const auto& longer = est_longer ? est : ref;
+  for (std::size_t i = 0; i < shorter.size(); ++i) {
+    const double t = shorter[i] + (est_longer ? 0.0 : offset);
+    std::size_t best = 0;
+    for (std::size_t k = 1; k < longer.size(); ++k)
+      if (std::abs(longer[k] + (est_longer ? offset : 0.0) - t) <
+          std::abs(longer[best] + (est_longer ? offset : 0.0) - t))
+        best = k;
+    if (std::abs(longer[best] + (est_longer ? offset : 0.0) - t) <= max_dt)
+      pairs.push_back(est_longer ? AssociatedPair{i, best} : AssociatedPair{best, i});
+  }
+  return pairs;
+}
+
+/// Sorted times on a 1 ms grid (so that ties and repeats happen), with gaps.
+std::vector<double> grid_times(testing::Random& rng, int n) {
+  std::vector<double> t;
+  int k = 0;
+  for (int i = 0; i < n; ++i) {
+    k += rng.integer(0, 3) == 0 ? rng.integer(10, 40) : rng.integer(0, 6);
+    t.push_back(k * 0.001);
+  }
+  return t;
+}
+
+std::vector<Vec3> random_points(testing::Random& rng, int n) {
+  std::vector<Vec3> p;
+  for (int i = 0; i < n; ++i)
+    p.push_back(rng.in_cube(5.0));
+  return p;
+}
+
+Mat4 matrix_of(const Pose& p) {
+  Mat4 m = Mat4::Identity();
+  m.topLeftCorner<3, 3>() = p.rotation.toRotationMatrix();
+  m.topRightCorner<3, 1>() = p.translation;
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("association: the merge finds evo's argmin pairs, ties to the earlier row",
+          "[association]") {
+  testing::Random rng(15);
+  for (int trial = 0; trial < 300; ++trial) {
+    const std::vector<double> ref = grid_times(rng, rng.integer(0, 40));
+    const std::vector<double> est = grid_times(rng, rng.integer(0, 40));
+    const double max_dt = 0.001 * rng.integer(0, 8);
+    const double offset = 0.001 * rng.integer(-5, 5);
+    const std::vector<AssociatedPair> merged = associate_nearest(ref, est, max_dt, offset);
+    const std::vector<AssociatedPair> expected = brute_force(ref, est, max_dt, offset);
+    REQUIRE(merged.size() == expected.size());
+    for (std::size_t k = 0; k < merged.size(); ++k) {
+      CHECK(merged[k].ref == expected[k].ref);
+      CHECK(merged[k].est == expected[k].est);
+    }
+  }
+}
+
+TEST_CASE("association: a tie goes to the earlier row, a repeated time to its first row",
+          "[association]") {
+  // EST (shorter) at 0.5 is 0.5 from REF's 0 and 1: the earlier, REF row 0.
+  const std::vector<double> ref = {0.0, 1.0, 1.0, 2.0};
+  const std::vector<AssociatedPair> p = associate_nearest(ref, std::vector<double>{0.5, 2.0}, 1.0);
+  REQUIRE(p.size() == 2);
+  CHECK((p[0].ref == 0 && p[0].est == 0));
+  CHECK((p[1].ref == 3 && p[1].est == 1));  // past the repeated 1.0, onto the exact 2.0
+  // Equal lengths: EST's times are matched (EST is the shorter or equal one), within max_dt.
+  const std::vector<AssociatedPair> q =
+      associate_nearest(std::vector<double>{0.0, 1.0}, std::vector<double>{0.004, 3.0}, 0.01);
+  REQUIRE(q.size() == 1);
+  CHECK((q[0].ref == 0 && q[0].est == 0));
+  CHECK(associate_nearest(std::vector<double>{0.0}, std::vector<double>{0.02}, 0.01).empty());
+  CHECK(
+      associate_nearest(std::vector<double>{0.0}, std::vector<double>{0.02}, 0.01, -0.015).size() ==
+      1);
+}
+
+TEST_CASE("alignment: Umeyama recovers a known rigid motion and a similarity", "[alignment]") {
+  testing::Random rng(7);
+  for (int trial = 0; trial < 50; ++trial) {
+    const std::vector<Vec3> est = random_points(rng, 3 + trial);
+    const Quat q = rng.quat();
+    const Vec3 t = rng.in_cube(10.0);
+    const double s = rng.uniform(0.2, 5.0);
+    std::vector<Vec3> rigid, similar;
+    for (const Vec3& p : est) {
+      rigid.push_back(q * p + t);
+      similar.push_back(s * (q * p) + t);
+    }
+    const auto se3 = umeyama_alignment(rigid, est, false);
+    REQUIRE(se3);
+    CHECK(angle_between(se3->rotation, q) < 1e-12);
+    CHECK((se3->translation - t).norm() < 1e-12);
+    CHECK(se3->scale == 1.0);
+    const auto sim3 = umeyama_alignment(similar, est, true);
+    REQUIRE(sim3);
+    CHECK(angle_between(sim3->rotation, q) < 1e-12);
+    CHECK((sim3->translation - t).norm() < 1e-11);
+    CHECK(sim3->scale == Approx(s).epsilon(1e-13));
+    for (std::size_t k = 0; k < est.size(); ++k)
+      CHECK(
+          (transform_point(apply_similarity(*sim3, Pose{Quat::Identity(), est[k]}), Vec3::Zero()) -
+           similar[k])
+              .norm() < 1e-11);
+  }
+}
+
+TEST_CASE("alignment: a reflection in the SVD becomes the nearest rotation", "[alignment]") {
+  // REF is EST mirrored in z: the best rotation is not the reflection; det must be +1.
+  const std::vector<Vec3> est = {{1, 0, 0.1}, {0, 1, -0.2}, {-1, 0, 0.3}, {0, -1, 0.05}};
+  std::vector<Vec3> ref;
+  for (const Vec3& p : est)
+    ref.push_back(Vec3(p.x(), p.y(), -p.z()));
+  const auto s = umeyama_alignment(ref, est, false);
+  REQUIRE(s);
+  CHECK(s->rotation.toRotationMatrix().determinant() == Approx(1.0).epsilon(1e-14));
+}
+
+TEST_CASE("alignment: degenerate point sets are refused", "[alignment]") {
+  const std::vector<Vec3> two = {{0, 0, 0}, {1, 0, 0}};
+  CHECK(!umeyama_alignment(two, two, false));
+  const std::vector<Vec3> line = {{0, 0, 0}, {1, 1, 1}, {2, 2, 2}, {-3, -3, -3}};
+  CHECK(!umeyama_alignment(line, line, false));
+  CHECK(!umeyama_alignment(line, line, true));
+  const std::vector<Vec3> same = {{1, 2, 3}, {1, 2, 3}, {1, 2, 3}};
+  CHECK(!umeyama_alignment(same, same, false));
+  CHECK(!posyaw_alignment(same, same));
+  const std::vector<Vec3> vertical = {{1, 2, 0}, {1, 2, 1}, {1, 2, 5}};
+  CHECK(!posyaw_alignment(vertical, vertical));
+  const std::vector<Vec3> plane = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  CHECK(umeyama_alignment(plane, plane, false));
+}
+
+TEST_CASE("alignment: posyaw recovers a yaw and a translation, not roll or pitch", "[alignment]") {
+  testing::Random rng(11);
+  for (int trial = 0; trial < 30; ++trial) {
+    const std::vector<Vec3> est = random_points(rng, 10);
+    const double yaw = rng.uniform(-3.1, 3.1);
+    const Quat rz(Eigen::AngleAxisd(yaw, Vec3::UnitZ()));
+    const Vec3 t = rng.in_cube(3.0);
+    std::vector<Vec3> ref;
+    for (const Vec3& p : est)
+      ref.push_back(rz * p + t);
+    const auto s = posyaw_alignment(ref, est);
+    REQUIRE(s);
+    CHECK(angle_between(s->rotation, rz) < 1e-12);
+    CHECK((s->translation - t).norm() < 1e-12);
+    // The rotation is about z only even when the data holds a tilt.
+    const Quat tilt = Quat(Eigen::AngleAxisd(0.3, Vec3::UnitX())) * rz;
+    std::vector<Vec3> tilted;
+    for (const Vec3& p : est)
+      tilted.push_back(tilt * p);
+    const auto z_only = posyaw_alignment(tilted, est);
+    REQUIRE(z_only);
+    CHECK(std::abs(z_only->rotation.x()) < 1e-15);
+    CHECK(std::abs(z_only->rotation.y()) < 1e-15);
+  }
+}
+
+TEST_CASE("alignment: origin maps EST's first pose onto REF's", "[alignment]") {
+  testing::Random rng(3);
+  const Pose ref0{rng.quat(), rng.in_cube(4)};
+  const Pose est0{rng.quat(), rng.in_cube(4)};
+  const Pose moved = apply_similarity(origin_alignment(ref0, est0), est0);
+  CHECK(angle_between(moved.rotation, ref0.rotation) < 1e-15);
+  CHECK((moved.translation - ref0.translation).norm() < 1e-14);
+}
+
+TEST_CASE("pose error: the relations are evo's matrix norms", "[pose_error]") {
+  testing::Random rng(5);
+  for (int trial = 0; trial < 100; ++trial) {
+    const double scale = trial < 10 ? 1e-8 : 1.0;  // near-identity errors too
+    const Quat q(Eigen::AngleAxisd(rng.uniform(0.0, 3.14) * scale, rng.unit_vector()));
+    const Pose e{q, rng.in_cube(2.0)};
+    const Mat4 m = matrix_of(e);
+    const Mat3 r = m.topLeftCorner<3, 3>();
+    CHECK(pose_error(e, PoseRelation::translation) == Approx(e.translation.norm()).epsilon(1e-15));
+    CHECK(pose_error(e, PoseRelation::rotation) ==
+          Approx((r - Mat3::Identity()).norm()).epsilon(trial < 10 ? 1e-7 : 1e-13));
+    CHECK(pose_error(e, PoseRelation::full) ==
+          Approx((m - Mat4::Identity()).norm()).epsilon(1e-13));
+    CHECK(pose_error(e, PoseRelation::angle) ==
+          Approx(Eigen::AngleAxisd(q).angle()).epsilon(1e-12));
+    // The same for E and E^-1 (evo's APE uses EST^-1 REF, rotkit REF^-1 EST).
+    for (PoseRelation rel : {PoseRelation::translation, PoseRelation::rotation, PoseRelation::full,
+                             PoseRelation::angle})
+      CHECK(pose_error(inverse(e), rel) == Approx(pose_error(e, rel)).epsilon(1e-14));
+  }
+  CHECK(pose_error(Pose{}, PoseRelation::full) == 0.0);
+}
+
+TEST_CASE("rpe pairs by index: consecutive and all pairs, as evo", "[relative_pairs]") {
+  const std::vector<PosePair> p = pairs_by_index(10, 3, false);
+  REQUIRE(p.size() == 3);  // (0,3) (3,6) (6,9)
+  CHECK((p[2].i == 6 && p[2].j == 9));
+  CHECK(pairs_by_index(10, 3, true).size() == 7);  // (0,3) ... (6,9)
+  CHECK(pairs_by_index(3, 3, false).empty());
+}
+
+TEST_CASE("rpe pairs by path: the first pair starts where the path first reaches delta",
+          "[relative_pairs]") {
+  std::vector<Vec3> line;
+  for (int k = 0; k < 10; ++k)
+    line.push_back(Vec3(0.5 * k, 0, 0));  // steps of 0.5 m
+  // evo: the sum reaches 1 m at poses 2, 4, 6, 8: pairs (2,4) (4,6) (6,8), not from pose 0.
+  const std::vector<PosePair> p = pairs_by_path(line, 1.0, 0.1, false);
+  REQUIRE(p.size() == 3);
+  CHECK((p[0].i == 2 && p[0].j == 4));
+  CHECK((p[2].i == 6 && p[2].j == 8));
+  // All pairs: every i with the j 1 m further, the last one has none within 10 %.
+  const std::vector<PosePair> all = pairs_by_path(line, 1.0, 0.1, true);
+  REQUIRE(all.size() == 8);
+  CHECK((all[7].i == 7 && all[7].j == 9));
+  CHECK(pairs_by_path(line, 1.2, 0.12, true).empty());  // 1.0 and 1.5 both miss by > 0.12
+}
+
+TEST_CASE("rpe pairs by angle: summed steps, and direct angles within the tolerance",
+          "[relative_pairs]") {
+  std::vector<Quat> r;
+  for (int k = 0; k < 7; ++k)
+    r.push_back(Quat(Eigen::AngleAxisd(0.1 * k, Vec3::UnitZ())));
+  const std::vector<PosePair> p = pairs_by_angle(r, 0.2 - 1e-9, 0.0, false);
+  REQUIRE(p.size() == 3);
+  CHECK((p[0].i == 0 && p[0].j == 2));
+  CHECK((p[2].i == 4 && p[2].j == 6));
+  const std::vector<PosePair> all = pairs_by_angle(r, 0.3, 0.03, true);
+  CHECK(all.size() == 4);  // (0,3) (1,4) (2,5) (3,6)
+}
+
+TEST_CASE("rpe pairs by time: compared exactly as decimals", "[relative_pairs]") {
+  // 0.3 - 0.2 is 0.09999999999999998 in doubles; as decimals it is 0.1, at least 0.1.
+  CHECK(at_least_later(Timestamp{0, 0.2}, Timestamp{0, 0.3}, Timestamp{0, 0.1}));
+  CHECK(!at_least_later(Timestamp{0, 0.2}, Timestamp{0, 0.299999999}, Timestamp{0, 0.1}));
+  CHECK(at_least_later(Timestamp{1305031102, 0.160407}, Timestamp{1305031103, 0.160407},
+                       Timestamp{1, 0.0}));
+  CHECK(!at_least_later(Timestamp{1305031102, 0.160407}, Timestamp{1305031103, 0.160406},
+                        Timestamp{1, 0.0}));
+  std::vector<Timestamp> t;
+  for (int k = 0; k < 10; ++k)
+    t.push_back(Timestamp{0, 0.1 * k});  // 0, 0.1, ..., 0.9 (0.1 * 3 is 0.30000000000000004)
+  const std::vector<PosePair> p = pairs_by_time(t, Timestamp{0, 0.3}, false);
+  REQUIRE(p.size() == 3);
+  CHECK((p[0].i == 0 && p[0].j == 3));
+  CHECK((p[2].i == 6 && p[2].j == 9));
+  const std::vector<PosePair> all = pairs_by_time(t, Timestamp{0, 0.3}, true);
+  REQUIRE(all.size() == 7);
+  CHECK((all[6].i == 6 && all[6].j == 9));
+}
