@@ -9,6 +9,9 @@
   poses.jsonl         the first 20 poses as JSON Lines objects
   transforms.csv      a chain of 4x4 homogeneous transforms (16 numbers, row-major)
   camera_times.txt    camera timestamps (s) at 15 Hz inside the trajectory's span
+  estimate_tum.txt    an estimate of trajectory.csv in TUM format, as a VIO would write it:
+                      its own world frame (yawed 30 degrees and shifted), 20 Hz times
+                      jittered by up to 3 ms, 1 cm position noise, ~0.3 degree rotation noise
 
 Run: python3 samples/generate.py (writes next to itself).
 """
@@ -123,6 +126,31 @@ def main():
                 break
             f.write(f"{t_s:.6f}\n")
             k += 1
+    write_estimate(duration_s)
+
+
+def write_estimate(duration_s):
+    """estimate_tum.txt: est_p = Rz(-30 deg) (p - t), est_q = Rz(-30 deg) q, with noise."""
+    rng = random.Random(15)
+    yaw = math.radians(30.0)
+    shift = (0.5, -0.2, 0.1)
+    qz_inv = (math.cos(yaw / 2), 0.0, 0.0, -math.sin(yaw / 2))
+    c, s = math.cos(-yaw), math.sin(-yaw)
+    with open(os.path.join(HERE, "estimate_tum.txt"), "w") as f:
+        f.write("# timestamp tx ty tz qx qy qz qw\n")
+        for k in range(int(duration_s * 20) + 1):
+            t = k / 20.0 + rng.uniform(-0.003, 0.003)
+            if t < 0:
+                t = 0.0
+            p = (math.cos(0.3 * t), math.sin(0.3 * t), 0.1 * t)
+            d = [p[i] - shift[i] for i in range(3)]
+            e = [c * d[0] - s * d[1] + rng.gauss(0, 0.01), s * d[0] + c * d[1] + rng.gauss(0, 0.01),
+                 d[2] + rng.gauss(0, 0.01)]
+            noise = qexp(tuple(rng.gauss(0, 0.003) for _ in range(3)))
+            q = canon(qmul(qmul(qz_inv, orientation(t)), noise))
+            t_s = T0_NS // 1_000_000_000 + t
+            f.write(f"{t_s:.6f} " + " ".join(fmt(x) for x in e) + " " +
+                    " ".join(fmt(x) for x in (q[1], q[2], q[3], q[0])) + "\n")
 
 
 if __name__ == "__main__":

@@ -152,8 +152,15 @@ void read_rows(Trajectory& traj, TimeAxis& axis, double ref_ups, Context& ctx) {
     if (!t_s)
       traj.source->fail(row, 0,
                         fmt::format("time {} is too far from the first time", row.time_text));
-    if (!traj.t_s.empty() && *t_s <= traj.t_s.back()) {
-      if (*t_s < traj.t_s.back())
+    // The order is checked on the input's own times (against the previous row's, in its unit):
+    // EST's times on REF's time line may all round to one double when the units are mixed up.
+    const std::optional<double> own =
+        traj.stamps.empty() ? 0.0 : seconds_since(stamp, traj.stamps.back(), 1.0);
+    if (!own)
+      traj.source->fail(row, 0,
+                        fmt::format("time {} is too far from the previous row's", row.time_text));
+    if (!traj.stamps.empty() && *own <= 0.0) {
+      if (*own < 0.0)
         traj.source->fail(row, 0,
                           fmt::format("time {} is before the previous row's (line {})",
                                       row.time_text, traj.lines.back()));
