@@ -38,10 +38,12 @@ ape_rot, ape_full, ape_angle_rad or ape_angle_deg), in REF's format. --summary p
 evo's and numpy's).
 
 Examples:
-  rotkit ape --align se3 --summary groundtruth.txt estimate.txt
-  rotkit ape --relation angle --degrees groundtruth.txt estimate.txt
-  rotkit ape --time-unit ns --time-unit-b s --columns 2-8 --from pose --align se3 --summary gt.csv est.txt
-  rotkit ape --align sim3 -v --max-dt 0.02 --offset 0.005 groundtruth.txt monocular.txt)";
+  rotkit ape --align se3 --summary trajectory_tum.txt estimate_tum.txt
+      count rmse mean median std min max sse
+      401 0.01723757890612637 0.015767909036491525 0.015198706464818128 0.006964708978978325 0.0020790915428306714 0.04303933570483615 0.11915078474451803
+  rotkit ape --relation angle --degrees --align posyaw trajectory_tum.txt estimate_tum.txt
+  rotkit ape --time-unit ns --time-unit-b s --from pose --from-b pose:xyzw --align se3 --summary trajectory.csv estimate_tum.txt
+  rotkit ape --align sim3 -v --n-to-align 100 --max-dt 0.02 --offset 0.001 trajectory_tum.txt estimate_tum.txt)";
 
 int run(const TrajectoryOptions& o, Context& ctx) {
   ctx.diag.set_quiet(o.common.quiet);

@@ -48,9 +48,12 @@ Output: one row per pair, REF's time of pose i copied byte for byte and the erro
 ...), or with --summary the header "count rmse mean median std min max sse" and one row.
 
 Examples:
-  rotkit rpe --relation angle --degrees --summary groundtruth.txt estimate.txt
-  rotkit rpe --delta 1 --delta-unit m --all-pairs --summary groundtruth.txt estimate.txt
-  rotkit rpe --delta 0.5 --delta-unit s --align se3 groundtruth.txt estimate.txt)";
+  rotkit rpe --relation angle --degrees --summary trajectory_tum.txt estimate_tum.txt
+      count rmse mean median std min max sse
+      400 0.4525492055136928 0.4196082193469085 0.4122487071809471 0.16949845328967267 0.03810559122028913 0.9512829177465454 81.92031336442984
+  rotkit rpe --delta 1 --delta-unit m --all-pairs --summary trajectory_tum.txt estimate_tum.txt
+  rotkit rpe --delta 0.5 --delta-unit s --align se3 trajectory_tum.txt estimate_tum.txt
+  rotkit rpe --time-unit ns --time-unit-b s --from pose --from-b pose:xyzw --delta 10 --delta-unit deg --pairs-from-ref trajectory.csv estimate_tum.txt)";
 
 /// --delta as a count of frames (a positive integer).
 std::size_t delta_frames(const std::string& text) {
