@@ -54,11 +54,15 @@ int run(const TrajectoryOptions& o, Context& ctx) {
   configure_output(o.common, ctx);
   Trajectory ref, est;
   read_trajectories(o, ctx, ref, est);
-  const AssociatedTrajectories a = associate_and_align(o, ctx, ref, est);
-  std::vector<double> errors(a.ref.size());
-  for (std::size_t k = 0; k < a.ref.size(); ++k)
-    errors[k] = pose_error(between(a.ref[k], a.est[k]), relation.relation) * relation.scale;
-  write_errors(o, ctx, ref, a.ref_rows, errors, "ape_" + relation.name);
+  const Association a = associate_and_align(o, ctx, ref, est);
+  std::vector<double> errors(a.pairs.size());
+  for (std::size_t k = 0; k < a.pairs.size(); ++k) {
+    const Pose& world_T_ref = ref.poses[a.pairs[k].ref];
+    const Pose& world_T_est = est.poses[a.pairs[k].est];
+    errors[k] = pose_error(between(world_T_ref, world_T_est), relation.relation) * relation.scale;
+  }
+  write_errors(
+      o, ctx, ref, [&](std::size_t k) { return a.pairs[k].ref; }, errors, "ape_" + relation.name);
   return 0;
 }
 

@@ -129,29 +129,33 @@ int run(const RpeOptions& o, Context& ctx) {
   configure_output(o.t.common, ctx);
   Trajectory ref, est;
   read_trajectories(o.t, ctx, ref, est);
-  const AssociatedTrajectories a = associate_and_align(o.t, ctx, ref, est);
+  const Association a = associate_and_align(o.t, ctx, ref, est);
   // The poses and times the pairs are chosen on: EST's (aligned) or REF's, of the matched rows.
   const Trajectory& on = o.pairs_from_ref ? ref : est;
-  const std::vector<std::size_t>& rows = o.pairs_from_ref ? a.ref_rows : a.est_rows;
-  std::vector<Timestamp> stamps(rows.size());
-  for (std::size_t k = 0; k < rows.size(); ++k)
-    stamps[k] = on.stamps[rows[k]];
-  const std::vector<Pose>& poses = o.pairs_from_ref ? a.ref : a.est;
+  std::vector<Pose> poses(a.pairs.size());
+  std::vector<Timestamp> stamps(a.pairs.size());
+  for (std::size_t k = 0; k < a.pairs.size(); ++k) {
+    const std::size_t row = o.pairs_from_ref ? a.pairs[k].ref : a.pairs[k].est;
+    poses[k] = on.poses[row];
+    stamps[k] = on.stamps[row];
+  }
   const std::vector<PosePair> pairs = choose_pairs(o, poses, stamps, on.units_per_second);
   if (pairs.empty())
     throw io::ParseError(
         on.name(), 0, "",
         fmt::format("--delta {} {} yields no pair of poses: {} has {}", o.delta, o.delta_unit,
                     on.name(), length_of(poses, stamps, on.units_per_second)));
+  const auto ref_of = [&](std::size_t k) -> const Pose& { return ref.poses[a.pairs[k].ref]; };
+  const auto est_of = [&](std::size_t k) -> const Pose& { return est.poses[a.pairs[k].est]; };
   std::vector<double> errors(pairs.size());
-  std::vector<std::size_t> time_rows(pairs.size());
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     const PosePair& p = pairs[k];
-    const Pose e = between(between(a.ref[p.i], a.ref[p.j]), between(a.est[p.i], a.est[p.j]));
+    const Pose e = between(between(ref_of(p.i), ref_of(p.j)), between(est_of(p.i), est_of(p.j)));
     errors[k] = pose_error(e, relation.relation) * relation.scale;
-    time_rows[k] = a.ref_rows[p.i];
   }
-  write_errors(o.t, ctx, ref, time_rows, errors, "rpe_" + relation.name);
+  write_errors(
+      o.t, ctx, ref, [&](std::size_t k) { return a.pairs[pairs[k].i].ref; }, errors,
+      "rpe_" + relation.name);
   return 0;
 }
 

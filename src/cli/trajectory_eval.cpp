@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <optional>
 
@@ -163,15 +164,21 @@ void read_rows(Trajectory& traj, TimeAxis& axis, double ref_ups, Context& ctx) {
       if (*own < 0.0)
         traj.source->fail(row, 0,
                           fmt::format("time {} is before the previous row's (line {})",
-                                      row.time_text, traj.lines.back()));
+                                      row.time_text, traj.last_line));
       if (repeats++ == 0) first_repeat = row.line;
     }
     traj.poses.push_back(row.pose);
     traj.stamps.push_back(stamp);
     traj.t_s.push_back(*t_s);
-    traj.lines.push_back(row.line);
-    traj.time_texts.append(row.fields[0]);
-    traj.time_ends.push_back(traj.time_texts.size());
+    traj.last_line = row.line;
+    if (traj.keep_time_texts) {
+      traj.time_texts.append(row.fields[0]);
+      if (traj.time_texts.size() > UINT32_MAX)
+        traj.source->fail(row, 0, "the time texts exceed 4 GiB");
+      traj.time_ends.push_back(static_cast<std::uint32_t>(traj.time_texts.size()));
+    }
+    if (traj.first_time.empty()) traj.first_time = row.time_text;
+    traj.last_time = row.time_text;
   }
   if (repeats > 0)
     ctx.diag.note(
@@ -198,6 +205,7 @@ void read_trajectories(const TrajectoryOptions& o, Context& ctx, Trajectory& ref
   est.source = std::make_unique<RowSource>(open_row_input(o.files[1], ctx), o.common, from_est,
                                            trajectory_spec(o.columns_b, "--columns-b"), ctx);
   // Both time lines in seconds since REF's first time, EST's converted to REF's unit first.
+  ref.keep_time_texts = true;
   TimeAxis axis(ref.units_per_second);
   read_rows(ref, axis, ref.units_per_second, ctx);
   read_rows(est, axis, ref.units_per_second, ctx);
@@ -212,9 +220,9 @@ namespace {
   std::string what = fmt::format(
       "no pose of {} is within --max-dt {} s of a pose of {} (--offset {} s): {} spans {} to "
       "{} {}, {} spans {} to {} {}",
-      est.name(), o.max_dt_s, ref.name(), o.offset_s, ref.name(), ref.time_text(0),
-      ref.time_text(ref.size() - 1), time_unit_name(ref.units_per_second), est.name(),
-      est.time_text(0), est.time_text(est.size() - 1), time_unit_name(est.units_per_second));
+      est.name(), o.max_dt_s, ref.name(), o.offset_s, ref.name(), ref.first_time, ref.last_time,
+      time_unit_name(ref.units_per_second), est.name(), est.first_time, est.last_time,
+      time_unit_name(est.units_per_second));
   const std::optional<Timestamp> est_first =
       convert_time_unit(est.stamps[0], est.units_per_second, ref.units_per_second);
   if (est_first) {
@@ -229,15 +237,16 @@ namespace {
   throw io::ParseError(est.name(), 0, "", what);
 }
 
-Similarity compute_alignment(const TrajectoryOptions& o, const Trajectory& est,
-                             const AssociatedTrajectories& a) {
+Similarity compute_alignment(const TrajectoryOptions& o, const Trajectory& ref,
+                             const Trajectory& est, const std::vector<AssociatedPair>& pairs) {
   if (o.align == "none") return Similarity{};
-  if (o.align == "origin") return origin_alignment(a.ref.front(), a.est.front());
-  const std::size_t n = o.n_to_align == 0 ? a.ref.size() : std::min(o.n_to_align, a.ref.size());
+  if (o.align == "origin")
+    return origin_alignment(ref.poses[pairs.front().ref], est.poses[pairs.front().est]);
+  const std::size_t n = o.n_to_align == 0 ? pairs.size() : std::min(o.n_to_align, pairs.size());
   std::vector<Vec3> ref_m(n), est_m(n);
   for (std::size_t k = 0; k < n; ++k) {
-    ref_m[k] = a.ref[k].translation;
-    est_m[k] = a.est[k].translation;
+    ref_m[k] = ref.poses[pairs[k].ref].translation;
+    est_m[k] = est.poses[pairs[k].est].translation;
   }
   const bool rigid3 = o.align == "se3" || o.align == "sim3";
   if (rigid3 && n < 3)
@@ -255,9 +264,9 @@ Similarity compute_alignment(const TrajectoryOptions& o, const Trajectory& est,
   return *s;
 }
 
-void print_alignment(const TrajectoryOptions& o, Context& ctx, const AssociatedTrajectories& a,
+void print_alignment(const TrajectoryOptions& o, Context& ctx, const Association& a,
                      std::size_t ref_rows, std::size_t est_rows) {
-  ctx.diag.line(fmt::format("rotkit: {} pairs matched ({} rows of REF, {} of EST)", a.ref.size(),
+  ctx.diag.line(fmt::format("rotkit: {} pairs matched ({} rows of REF, {} of EST)", a.pairs.size(),
                             ref_rows, est_rows));
   const Similarity& s = a.alignment;
   const Mat3 r = s.rotation.toRotationMatrix();
@@ -271,30 +280,22 @@ void print_alignment(const TrajectoryOptions& o, Context& ctx, const AssociatedT
 
 }  // namespace
 
-AssociatedTrajectories associate_and_align(const TrajectoryOptions& o, Context& ctx,
-                                           const Trajectory& ref, const Trajectory& est) {
-  const std::vector<AssociatedPair> pairs =
-      associate_nearest(ref.t_s, est.t_s, o.max_dt_s, o.offset_s);
-  if (pairs.empty()) no_pair(o, ref, est);
-  AssociatedTrajectories a;
-  a.ref.reserve(pairs.size());
-  a.est.reserve(pairs.size());
-  for (const AssociatedPair& p : pairs) {
-    a.ref.push_back(ref.poses[p.ref]);
-    a.est.push_back(est.poses[p.est]);
-    a.ref_rows.push_back(p.ref);
-    a.est_rows.push_back(p.est);
-  }
-  a.alignment = compute_alignment(o, est, a);
+Association associate_and_align(const TrajectoryOptions& o, Context& ctx, const Trajectory& ref,
+                                Trajectory& est) {
+  Association a;
+  a.pairs = associate_nearest(ref.t_s, est.t_s, o.max_dt_s, o.offset_s);
+  if (a.pairs.empty()) no_pair(o, ref, est);
+  a.alignment = compute_alignment(o, ref, est, a.pairs);
+  // Every row of EST is moved once (a row matched twice is one pose).
   if (o.align != "none")
-    for (Pose& pose : a.est)
+    for (Pose& pose : est.poses)
       pose = apply_similarity(a.alignment, pose);
   if (o.verbose) print_alignment(o, ctx, a, ref.size(), est.size());
   return a;
 }
 
 void write_errors(const TrajectoryOptions& o, Context& ctx, const Trajectory& ref,
-                  const std::vector<std::size_t>& time_rows, const std::vector<double>& errors,
+                  const TimeRow& time_row, const std::vector<double>& errors,
                   const std::string& error_name) {
   RowSink sink(o.common, Representation{}, ctx);
   sink.open(*ref.source);
@@ -312,7 +313,7 @@ void write_errors(const TrajectoryOptions& o, Context& ctx, const Trajectory& re
                        HeaderLines::names_only);
     for (std::size_t k = 0; k < errors.size(); ++k) {
       sink.begin_row();
-      sink.text_field(ref.time_text(time_rows[k]), ref.source->is_json());
+      sink.text_field(ref.time_text(time_row(k)), ref.source->is_json());
       sink.number_field(errors[k]);
       sink.end_row();
     }

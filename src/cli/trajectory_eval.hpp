@@ -4,6 +4,8 @@
 /// associating them by time (core/association.hpp), aligning EST (core/alignment.hpp), and
 /// writing per-pair errors or their summary with the row sink.
 #include <cstddef>
+#include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -44,31 +46,33 @@ struct TrajectoryOptions {
 /// Registers the shared options of `command` ("ape", "rpe") on `app`, in --help's order.
 void add_trajectory_options(CLI::App& app, TrajectoryOptions& o);
 
-/// One input read whole: its poses and exact times in file order.
+/// One input read whole: its poses and exact times in file order, in about 110 bytes a row
+/// (REF, with its time texts) or 80 (EST).
 struct Trajectory {
   std::unique_ptr<RowSource> source;
-  std::vector<Pose> poses;
+  std::vector<Pose> poses;        ///< EST's aligned in place by associate_and_align
   std::vector<Timestamp> stamps;  ///< as read, in the input's --time-unit
   std::vector<double> t_s;        ///< seconds since REF's first time (EST: in REF's time line)
-  std::vector<std::size_t> lines;
+  /// Keep every row's time text (REF: its times are copied to the output).
+  bool keep_time_texts = false;
   std::string time_texts;  ///< the raw time fields, concatenated (time_text(k))
-  std::vector<std::size_t> time_ends;
+  std::vector<std::uint32_t> time_ends;
+  std::string first_time, last_time;  ///< the first and last rows' time texts, for messages
+  std::size_t last_line = 0;
   double units_per_second = 1.0;
 
   const std::string& name() const { return source->input_name(); }
   std::size_t size() const { return poses.size(); }
+  /// Row k's time as read. Precondition: keep_time_texts.
   std::string_view time_text(std::size_t k) const {
     const std::size_t begin = k == 0 ? 0 : time_ends[k - 1];
     return std::string_view(time_texts).substr(begin, time_ends[k] - begin);
   }
 };
 
-/// REF and EST associated and EST aligned: pose k of `ref` and `est` form pair k.
-struct AssociatedTrajectories {
-  std::vector<Pose> ref;
-  std::vector<Pose> est;              ///< aligned
-  std::vector<std::size_t> ref_rows;  ///< the pair's row in REF (for its time)
-  std::vector<std::size_t> est_rows;
+/// REF and EST associated, EST aligned: pair k is REF's row pairs[k].ref and EST's pairs[k].est.
+struct Association {
+  std::vector<AssociatedPair> pairs;
   Similarity alignment;
 };
 
@@ -85,18 +89,21 @@ RelationChoice parse_relation(const TrajectoryOptions& o);
 /// (file:line), times that do not fit; UsageError for bad options.
 void read_trajectories(const TrajectoryOptions& o, Context& ctx, Trajectory& ref, Trajectory& est);
 
-/// Associates REF and EST (--max-dt, --offset) and aligns EST (--align, --n-to-align), printing
-/// the alignment with --verbose. Throws io::ParseError when no pair matches (naming the times
-/// each input spans, and a unit mix-up when the first times suggest one), for too few pairs or
-/// a degenerate point set.
-AssociatedTrajectories associate_and_align(const TrajectoryOptions& o, Context& ctx,
-                                           const Trajectory& ref, const Trajectory& est);
+/// Associates REF and EST (--max-dt, --offset) and aligns EST's poses in place (--align,
+/// --n-to-align), printing the alignment with --verbose. Throws io::ParseError when no pair matches
+/// (naming the times each input spans, and a unit mix-up when the first times suggest one), for too
+/// few pairs or a degenerate point set.
+Association associate_and_align(const TrajectoryOptions& o, Context& ctx, const Trajectory& ref,
+                                Trajectory& est);
 
-/// Writes the errors: one row per error (REF's time text of row time_rows[k], then the error,
+/// Gives the REF row whose time is written with error k.
+using TimeRow = std::function<std::size_t(std::size_t k)>;
+
+/// Writes the errors: one row per error (REF's time text of row time_row(k), then the error,
 /// named `error_name`), or with --summary the header `count rmse mean median std min max sse`
 /// and one row. In REF's output format.
 void write_errors(const TrajectoryOptions& o, Context& ctx, const Trajectory& ref,
-                  const std::vector<std::size_t>& time_rows, const std::vector<double>& errors,
+                  const TimeRow& time_row, const std::vector<double>& errors,
                   const std::string& error_name);
 
 }  // namespace rotkit::cli
