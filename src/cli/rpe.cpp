@@ -84,9 +84,11 @@ std::string length_of(const std::vector<Pose>& poses, const std::vector<Timestam
   for (std::size_t k = 1; k < poses.size(); ++k)
     path_m += (poses[k].translation - poses[k - 1].translation).norm();
   const std::optional<double> duration_s =
-      seconds_since(stamps.back(), stamps.front(), units_per_second);
-  return fmt::format("{} matched poses, a path of {} m over {} s", poses.size(), path_m,
-                     duration_s.value_or(NAN));
+      stamps.empty() ? std::nullopt
+                     : seconds_since(stamps.back(), stamps.front(), units_per_second);
+  std::string what = fmt::format("{} matched poses, a path of {} m", poses.size(), path_m);
+  if (duration_s) what += fmt::format(" over {} s", *duration_s);
+  return what;
 }
 
 std::vector<PosePair> choose_pairs(const RpeOptions& o, const std::vector<Pose>& poses,
@@ -94,6 +96,7 @@ std::vector<PosePair> choose_pairs(const RpeOptions& o, const std::vector<Pose>&
   const std::string& unit = o.delta_unit;
   if (unit == "frames") return pairs_by_index(poses.size(), delta_frames(o.delta), o.all_pairs);
   if (unit == "s") {
+    if (o.t.by_index) throw UsageError("--delta-unit s: the rows of --by-index hold no time");
     Timestamp delta_s;
     if (!parse_timestamp(o.delta, delta_s) || !(delta_s.whole > 0 || delta_s.frac > 0.0))
       throw UsageError(fmt::format("--delta: '{}' is not a positive number of seconds", o.delta));
@@ -133,11 +136,11 @@ int run(const RpeOptions& o, Context& ctx) {
   // The poses and times the pairs are chosen on: EST's (aligned) or REF's, of the matched rows.
   const Trajectory& on = o.pairs_from_ref ? ref : est;
   std::vector<Pose> poses(a.pairs.size());
-  std::vector<Timestamp> stamps(a.pairs.size());
+  std::vector<Timestamp> stamps(o.t.by_index ? 0 : a.pairs.size());
   for (std::size_t k = 0; k < a.pairs.size(); ++k) {
     const std::size_t row = o.pairs_from_ref ? a.pairs[k].ref : a.pairs[k].est;
     poses[k] = on.poses[row];
-    stamps[k] = on.stamps[row];
+    if (!o.t.by_index) stamps[k] = on.stamps[row];
   }
   const std::vector<PosePair> pairs = choose_pairs(o, poses, stamps, on.units_per_second);
   if (pairs.empty())

@@ -10,6 +10,7 @@
 
 #include "cli/options.hpp"
 #include "cli/timestamp.hpp"
+#include "core/slerp.hpp"
 #include "core/statistics.hpp"
 #include "io/errors.hpp"
 
@@ -49,6 +50,14 @@ void add_trajectory_options(CLI::App& app, TrajectoryOptions& o) {
                  "Association: seconds added to EST's times before matching")
       ->capture_default_str()
       ->type_name("S");
+  app.add_option("--assoc", o.assoc,
+                 "Association: nearest (the nearest time within --max-dt, as evo) or "
+                 "interpolate (EST interpolated at every REF time inside its span)")
+      ->capture_default_str()
+      ->type_name("HOW")
+      ->check(CLI::IsMember({"nearest", "interpolate"}));
+  app.add_flag("--by-index", o.by_index,
+               "Pair the rows in order; the rows hold no time (KITTI: --from transform:3x4)");
   app.add_option("--align", o.align,
                  "Alignment of EST onto REF: none, origin, se3, sim3 (with scale), posyaw "
                  "(translation and yaw about z)")
@@ -114,9 +123,9 @@ RelationChoice parse_relation(const TrajectoryOptions& o) {
 
 namespace {
 
-RowSpec trajectory_spec(const std::string& columns, const char* option) {
+RowSpec trajectory_spec(const std::string& columns, const char* option, bool timed) {
   RowSpec spec;
-  spec.time = true;
+  spec.time = timed;
   spec.rotation_columns = columns;
   spec.rotation_option = option;
   spec.json_strings_are_numbers = true;
@@ -136,55 +145,64 @@ Timestamp in_ref_unit(const Trajectory& traj, const Row& row, const Timestamp& t
   return *converted;
 }
 
-/// Reads every data row of `traj`'s source; times relative to `origin` (REF's first time, in
-/// `ref_ups` units per second; unset: this is REF). Decreasing times are an error at their
-/// line; repeated ones are kept with one note.
-void read_rows(Trajectory& traj, TimeAxis& axis, double ref_ups, Context& ctx) {
+/// Repeated times: how many, and the line of the first.
+struct Repeats {
+  std::size_t count = 0;
+  std::size_t first_line = 0;
+};
+
+/// Row `row`'s time: checked against the previous row's and kept (stamps, t_s relative to REF's
+/// first time, texts). Decreasing times are an error at their line; repeated ones are counted.
+void add_time(Trajectory& traj, const Row& row, TimeAxis& axis, double ref_ups, Repeats& repeats) {
+  const Timestamp stamp = traj.source->time(row);
+  const Timestamp in_ref = in_ref_unit(traj, row, stamp, ref_ups);
+  if (!axis.has_origin()) axis.set_origin(in_ref);
+  const std::optional<double> t_s = axis.relative(in_ref);
+  if (!t_s)
+    traj.source->fail(row, 0, fmt::format("time {} is too far from the first time", row.time_text));
+  // The order is checked on the input's own times (against the previous row's, in its unit):
+  // EST's times on REF's time line may all round to one double when the units are mixed up.
+  const std::optional<double> own =
+      traj.stamps.empty() ? 0.0 : seconds_since(stamp, traj.stamps.back(), 1.0);
+  if (!own)
+    traj.source->fail(row, 0,
+                      fmt::format("time {} is too far from the previous row's", row.time_text));
+  if (!traj.stamps.empty() && *own <= 0.0) {
+    if (*own < 0.0)
+      traj.source->fail(row, 0,
+                        fmt::format("time {} is before the previous row's (line {})", row.time_text,
+                                    traj.last_line));
+    if (repeats.count++ == 0) repeats.first_line = row.line;
+  }
+  traj.stamps.push_back(stamp);
+  traj.t_s.push_back(*t_s);
+  if (traj.keep_time_texts) {
+    traj.time_texts.append(row.fields[0]);
+    if (traj.time_texts.size() > UINT32_MAX)
+      traj.source->fail(row, 0, "the time texts exceed 4 GiB");
+    traj.time_ends.push_back(static_cast<std::uint32_t>(traj.time_texts.size()));
+  }
+  if (traj.first_time.empty()) traj.first_time = row.time_text;
+  traj.last_time = row.time_text;
+}
+
+/// Reads every data row of `traj`'s source, with its time unless --by-index (`timed` false);
+/// times relative to REF's first (`axis`, in `ref_ups` units per second).
+void read_rows(Trajectory& traj, TimeAxis& axis, double ref_ups, bool timed, Context& ctx) {
   Row row;
-  std::size_t repeats = 0, first_repeat = 0;
+  Repeats repeats;
   while (traj.source->next(row)) {
     if (row.kind != Row::Kind::data) continue;
     if (!traj.source->has_layout()) traj.source->resolve_layout(row);
     traj.source->decode(row);
-    const Timestamp stamp = traj.source->time(row);
-    const Timestamp in_ref = in_ref_unit(traj, row, stamp, ref_ups);
-    if (!axis.has_origin()) axis.set_origin(in_ref);
-    const std::optional<double> t_s = axis.relative(in_ref);
-    if (!t_s)
-      traj.source->fail(row, 0,
-                        fmt::format("time {} is too far from the first time", row.time_text));
-    // The order is checked on the input's own times (against the previous row's, in its unit):
-    // EST's times on REF's time line may all round to one double when the units are mixed up.
-    const std::optional<double> own =
-        traj.stamps.empty() ? 0.0 : seconds_since(stamp, traj.stamps.back(), 1.0);
-    if (!own)
-      traj.source->fail(row, 0,
-                        fmt::format("time {} is too far from the previous row's", row.time_text));
-    if (!traj.stamps.empty() && *own <= 0.0) {
-      if (*own < 0.0)
-        traj.source->fail(row, 0,
-                          fmt::format("time {} is before the previous row's (line {})",
-                                      row.time_text, traj.last_line));
-      if (repeats++ == 0) first_repeat = row.line;
-    }
+    if (timed) add_time(traj, row, axis, ref_ups, repeats);
     traj.poses.push_back(row.pose);
-    traj.stamps.push_back(stamp);
-    traj.t_s.push_back(*t_s);
     traj.last_line = row.line;
-    if (traj.keep_time_texts) {
-      traj.time_texts.append(row.fields[0]);
-      if (traj.time_texts.size() > UINT32_MAX)
-        traj.source->fail(row, 0, "the time texts exceed 4 GiB");
-      traj.time_ends.push_back(static_cast<std::uint32_t>(traj.time_texts.size()));
-    }
-    if (traj.first_time.empty()) traj.first_time = row.time_text;
-    traj.last_time = row.time_text;
   }
-  if (repeats > 0)
-    ctx.diag.note(
-        fmt::format("{}:{}: {} repeated time{} kept (a time equal to the previous "
-                    "row's)",
-                    traj.name(), first_repeat, repeats, repeats == 1 ? "" : "s"));
+  if (repeats.count > 0)
+    ctx.diag.note(fmt::format("{}:{}: {} repeated time{} kept (a time equal to the previous row's)",
+                              traj.name(), repeats.first_line, repeats.count,
+                              repeats.count == 1 ? "" : "s"));
   if (traj.poses.empty())
     throw io::ParseError(traj.name(), 0, "", "no data row: nothing to evaluate");
 }
@@ -200,15 +218,22 @@ void read_trajectories(const TrajectoryOptions& o, Context& ctx, Trajectory& ref
   const std::string& unit_b = o.time_unit_b.empty() ? o.time_unit : o.time_unit_b;
   if (!parse_time_unit(unit_b, est.units_per_second))
     throw UsageError(fmt::format("--time-unit-b: unknown unit '{}' (s, ms, us, ns)", unit_b));
-  ref.source = std::make_unique<RowSource>(open_row_input(o.files[0], ctx), o.common, from_ref,
-                                           trajectory_spec(o.common.columns, "--columns"), ctx);
-  est.source = std::make_unique<RowSource>(open_row_input(o.files[1], ctx), o.common, from_est,
-                                           trajectory_spec(o.columns_b, "--columns-b"), ctx);
+  ref.source =
+      std::make_unique<RowSource>(open_row_input(o.files[0], ctx), o.common, from_ref,
+                                  trajectory_spec(o.common.columns, "--columns", !o.by_index), ctx);
+  est.source =
+      std::make_unique<RowSource>(open_row_input(o.files[1], ctx), o.common, from_est,
+                                  trajectory_spec(o.columns_b, "--columns-b", !o.by_index), ctx);
   // Both time lines in seconds since REF's first time, EST's converted to REF's unit first.
   ref.keep_time_texts = true;
   TimeAxis axis(ref.units_per_second);
-  read_rows(ref, axis, ref.units_per_second, ctx);
-  read_rows(est, axis, ref.units_per_second, ctx);
+  read_rows(ref, axis, ref.units_per_second, !o.by_index, ctx);
+  read_rows(est, axis, ref.units_per_second, !o.by_index, ctx);
+  if (o.by_index && ref.size() != est.size())
+    throw io::ParseError(
+        ref.size() < est.size() ? ref.name() : est.name(), 0, "",
+        fmt::format("--by-index: {} has {} row{} and {} has {}", ref.name(), ref.size(),
+                    ref.size() == 1 ? "" : "s", est.name(), est.size()));
 }
 
 namespace {
@@ -217,12 +242,18 @@ namespace {
 /// when the first times suggest one.
 [[noreturn]] void no_pair(const TrajectoryOptions& o, const Trajectory& ref,
                           const Trajectory& est) {
-  std::string what = fmt::format(
-      "no pose of {} is within --max-dt {} s of a pose of {} (--offset {} s): {} spans {} to "
-      "{} {}, {} spans {} to {} {}",
-      est.name(), o.max_dt_s, ref.name(), o.offset_s, ref.name(), ref.first_time, ref.last_time,
-      time_unit_name(ref.units_per_second), est.name(), est.first_time, est.last_time,
-      time_unit_name(est.units_per_second));
+  const std::string none =
+      o.assoc == "interpolate"
+          ? fmt::format(
+                "no time of {} is inside the times of {} (--assoc interpolate, --offset "
+                "{} s)",
+                ref.name(), est.name(), o.offset_s)
+          : fmt::format("no pose of {} is within --max-dt {} s of a pose of {} (--offset {} s)",
+                        est.name(), o.max_dt_s, ref.name(), o.offset_s);
+  std::string what =
+      fmt::format("{}: {} spans {} to {} {}, {} spans {} to {} {}", none, ref.name(),
+                  ref.first_time, ref.last_time, time_unit_name(ref.units_per_second), est.name(),
+                  est.first_time, est.last_time, time_unit_name(est.units_per_second));
   const std::optional<Timestamp> est_first =
       convert_time_unit(est.stamps[0], est.units_per_second, ref.units_per_second);
   if (est_first) {
@@ -280,11 +311,60 @@ void print_alignment(const TrajectoryOptions& o, Context& ctx, const Association
 
 }  // namespace
 
+namespace {
+
+/// --assoc interpolate: EST replaced by its poses interpolated at the REF times inside its span
+/// (slerp and linear, core/slerp.hpp), with REF's times; pair k is REF's row and new EST row k.
+std::vector<AssociatedPair> interpolate_est(const TrajectoryOptions& o, Context& ctx,
+                                            const Trajectory& ref, Trajectory& est) {
+  const std::vector<InterpolatedPair> at = associate_interpolated(ref.t_s, est.t_s, o.offset_s);
+  if (at.empty()) return {};
+  std::vector<AssociatedPair> pairs(at.size());
+  std::vector<Pose> poses(at.size());
+  std::vector<Timestamp> stamps(at.size());
+  std::vector<double> t_s(at.size());
+  for (std::size_t k = 0; k < at.size(); ++k) {
+    const InterpolatedPair& p = at[k];
+    poses[k] = interpolate(est.poses[p.est0], est.poses[p.est1], p.fraction);
+    stamps[k] = ref.stamps[p.ref];
+    t_s[k] = ref.t_s[p.ref];
+    pairs[k] = {p.ref, k};
+  }
+  if (at.size() < ref.size())
+    ctx.diag.note(
+        fmt::format("{}: {} of {} rows outside the times of {} left out "
+                    "(--assoc interpolate)",
+                    ref.name(), ref.size() - at.size(), ref.size(), est.name()));
+  est.poses = std::move(poses);
+  est.stamps = std::move(stamps);
+  est.t_s = std::move(t_s);
+  est.units_per_second = ref.units_per_second;
+  return pairs;
+}
+
+std::vector<AssociatedPair> associate(const TrajectoryOptions& o, Context& ctx,
+                                      const Trajectory& ref, Trajectory& est) {
+  if (o.by_index) {
+    std::vector<AssociatedPair> pairs(ref.size());
+    for (std::size_t k = 0; k < pairs.size(); ++k)
+      pairs[k] = {k, k};
+    return pairs;
+  }
+  // Before interpolation replaces EST's times: the message names the times as read.
+  std::vector<AssociatedPair> pairs =
+      o.assoc == "interpolate" ? std::vector<AssociatedPair>{}
+                               : associate_nearest(ref.t_s, est.t_s, o.max_dt_s, o.offset_s);
+  if (o.assoc == "interpolate") pairs = interpolate_est(o, ctx, ref, est);
+  if (pairs.empty()) no_pair(o, ref, est);
+  return pairs;
+}
+
+}  // namespace
+
 Association associate_and_align(const TrajectoryOptions& o, Context& ctx, const Trajectory& ref,
                                 Trajectory& est) {
   Association a;
-  a.pairs = associate_nearest(ref.t_s, est.t_s, o.max_dt_s, o.offset_s);
-  if (a.pairs.empty()) no_pair(o, ref, est);
+  a.pairs = associate(o, ctx, ref, est);
   a.alignment = compute_alignment(o, ref, est, a.pairs);
   // Every row of EST is moved once (a row matched twice is one pose).
   if (o.align != "none")
@@ -309,11 +389,15 @@ void write_errors(const TrajectoryOptions& o, Context& ctx, const Trajectory& re
     sink.end_row();
   } else {
     const std::vector<std::string>& names = ref.source->field_names();
-    sink.write_headers(*ref.source, {names.empty() ? "" : names[0], error_name},
-                       HeaderLines::names_only);
+    const bool timed = ref.keep_time_texts && !ref.time_ends.empty();  // not --by-index
+    if (timed)
+      sink.write_headers(*ref.source, {names.empty() ? "" : names[0], error_name},
+                         HeaderLines::names_only);
+    else
+      sink.write_headers(*ref.source, {error_name}, HeaderLines::names_only);
     for (std::size_t k = 0; k < errors.size(); ++k) {
       sink.begin_row();
-      sink.text_field(ref.time_text(time_row(k)), ref.source->is_json());
+      if (timed) sink.text_field(ref.time_text(time_row(k)), ref.source->is_json());
       sink.number_field(errors[k]);
       sink.end_row();
     }

@@ -35,6 +35,8 @@ struct TrajectoryOptions {
   std::string time_unit_b;      ///< empty: --time-unit
   double max_dt_s = 0.01;
   double offset_s = 0.0;
+  std::string assoc = "nearest";  ///< nearest (evo's) or interpolate
+  bool by_index = false;          ///< rows paired in order, no time field
   std::string align = "none";
   std::size_t n_to_align = 0;  ///< 0: every pair
   std::string relation = "trans";

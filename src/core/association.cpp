@@ -53,4 +53,27 @@ std::vector<AssociatedPair> associate_nearest(std::span<const double> ref_s,
   return pairs;
 }
 
+std::vector<InterpolatedPair> associate_interpolated(std::span<const double> ref_s,
+                                                     std::span<const double> est_s,
+                                                     double offset_s) {
+  std::vector<InterpolatedPair> pairs;
+  if (est_s.empty()) return pairs;
+  const std::size_t last = est_s.size() - 1;
+  const auto est_at = [&](std::size_t k) { return est_s[k] + offset_s; };
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < ref_s.size(); ++i) {
+    const double t = ref_s[i];
+    if (t < est_at(0) || t > est_at(last)) continue;
+    while (k < last && est_at(k + 1) <= t)
+      ++k;
+    if (k == last || est_at(k) == t) {
+      pairs.push_back({i, k, k, 0.0});
+      continue;
+    }
+    const double fraction = (t - est_at(k)) / (est_at(k + 1) - est_at(k));
+    pairs.push_back({i, k, k + 1, fraction});
+  }
+  return pairs;
+}
+
 }  // namespace rotkit

@@ -25,4 +25,22 @@ std::vector<AssociatedPair> associate_nearest(std::span<const double> ref_s,
                                               std::span<const double> est_s, double max_dt_s,
                                               double offset_s = 0.0);
 
+/// One REF time inside EST's time span: EST is interpolated between its rows est0 and est1 =
+/// est0 + 1 (or est0 itself at EST's last time) at `fraction` in [0, 1].
+struct InterpolatedPair {
+  std::size_t ref = 0;
+  std::size_t est0 = 0;
+  std::size_t est1 = 0;
+  double fraction = 0.0;
+};
+
+/// For every REF time t inside [first, last] of EST's times + offset_s, the segment of EST
+/// around it: est0 the last row with est0 + offset <= t whose successor is later than t (a
+/// repeated time's segment of length zero is skipped), fraction (t - est0) / (est1 - est0).
+/// A time equal to an EST row's gives fraction 0 at that row. REF times outside are left out.
+/// O(N + M). Precondition: both sequences non-decreasing.
+std::vector<InterpolatedPair> associate_interpolated(std::span<const double> ref_s,
+                                                     std::span<const double> est_s,
+                                                     double offset_s = 0.0);
+
 }  // namespace rotkit

@@ -216,3 +216,59 @@ TEST_CASE("rpe: time deltas are exact decimals; pairs by REF", "[ape][rpe]") {
   REQUIRE(all.status == 0);
   CHECK(all.out == "0.0 1.5\n0.1 1.5\n0.2 1.5\n0.3 1.5\n");
 }
+
+TEST_CASE("ape --by-index: KITTI rows of 12 numbers, paired in order", "[ape]") {
+  std::string ref, est, shorter;
+  for (int k = 0; k < 4; ++k) {
+    ref += fmt::format("1 0 0 {} 0 1 0 0 0 0 1 0\n", k);
+    est += fmt::format("0 -1 0 {} 1 0 0 0 0 0 1 0.5\n", k);  // 90 degrees about z, z + 0.5
+    if (k < 3) shorter += fmt::format("1 0 0 {} 0 1 0 0 0 0 1 0\n", k);
+  }
+  const Files files = {{"ref.txt", ref}, {"est.txt", est}, {"short.txt", shorter}};
+  const Run trans =
+      run_rotkit({"ape", "--by-index", "--from", "transform:3x4", "ref.txt", "est.txt"}, files);
+  REQUIRE(trans.status == 0);
+  CHECK(trans.out == "0.5\n0.5\n0.5\n0.5\n");
+  const Run angle = run_rotkit({"ape", "--by-index", "--from", "transform:3x4", "--relation",
+                                "angle", "--degrees", "--summary", "ref.txt", "est.txt"},
+                               files);
+  REQUIRE(angle.status == 0);
+  const std::vector<std::vector<std::string>> s = rows_of(angle.out);
+  REQUIRE(s.size() == 1);
+  CHECK(s[0][0] == "4");
+  CHECK(close(number(s[0][1]), 90.0));
+  const Run rpe = run_rotkit(
+      {"rpe", "--by-index", "--from", "transform:3x4", "--delta", "2", "ref.txt", "est.txt"},
+      files);
+  REQUIRE(rpe.status == 0);
+  // (REF_0^-1 REF_2)^-1 (EST_0^-1 EST_2): REF moves 2 along x, EST 2 along its own -y.
+  CHECK(close(number(rpe.out.substr(0, rpe.out.find('\n'))), std::sqrt(8.0)));
+  const Run mismatch =
+      run_rotkit({"ape", "--by-index", "--from", "transform:3x4", "ref.txt", "short.txt"}, files);
+  CHECK(mismatch.status == 1);
+  CHECK(error_message(mismatch) == "short.txt: --by-index: ref.txt has 4 rows and short.txt has 3");
+  CHECK(run_rotkit({"rpe", "--by-index", "--from", "transform:3x4", "--delta-unit", "s", "ref.txt",
+                    "est.txt"},
+                   files)
+            .status == 2);
+}
+
+TEST_CASE("ape --assoc interpolate: REF rows outside EST's span are left out, with a note",
+          "[ape]") {
+  const Files files = {
+      {"ref.txt", "0 0 0 0 0 0 0 1\n0.5 5 0 0 0 0 0 1\n1 10 0 0 0 0 0 1\n2 20 0 0 0 0 0 1\n"},
+      {"est.txt", "0.25 0 0 0 0 0 0 1\n1.25 10 0 0 0 0 0 1\n"}};
+  // EST at 0.5: a quarter of the way, x = 2.5; at 1: x = 7.5. REF's 0 and 2 are outside.
+  const Run run = run_rotkit({"ape", "--assoc", "interpolate", "ref.txt", "est.txt"}, files);
+  REQUIRE(run.status == 0);
+  CHECK(run.out == "0.5 2.5\n1 2.5\n");
+  CHECK(run.err ==
+        "rotkit: warning: ref.txt: 2 of 4 rows outside the times of est.txt left out (--assoc "
+        "interpolate)\n");
+  const Run none =
+      run_rotkit({"ape", "--assoc", "interpolate", "--offset", "5", "ref.txt", "est.txt"}, files);
+  CHECK(none.status == 1);
+  CHECK(error_message(none) ==
+        "est.txt: no time of ref.txt is inside the times of est.txt (--assoc interpolate, "
+        "--offset 5 s): ref.txt spans 0 to 2 s, est.txt spans 0.25 to 1.25 s");
+}

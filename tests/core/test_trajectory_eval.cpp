@@ -276,3 +276,20 @@ TEST_CASE("rpe pairs by time: compared exactly as decimals", "[relative_pairs]")
   REQUIRE(all.size() == 7);
   CHECK((all[6].i == 6 && all[6].j == 9));
 }
+
+TEST_CASE("association: interpolation segments, repeated times and the span's ends",
+          "[association]") {
+  const std::vector<double> est = {1.0, 2.0, 2.0, 4.0};
+  const std::vector<double> ref = {0.5, 1.0, 1.5, 2.0, 3.0, 4.0, 4.5};
+  const std::vector<InterpolatedPair> p = associate_interpolated(ref, est);
+  REQUIRE(p.size() == 5);  // 0.5 and 4.5 are outside [1, 4]
+  CHECK((p[0].ref == 1 && p[0].est0 == 0 && p[0].fraction == 0.0));
+  CHECK((p[1].ref == 2 && p[1].est0 == 0 && p[1].est1 == 1 && p[1].fraction == 0.5));
+  CHECK((p[2].ref == 3 && p[2].est0 == 2 && p[2].fraction == 0.0));  // the last of the repeat
+  CHECK((p[3].ref == 4 && p[3].est0 == 2 && p[3].est1 == 3 && p[3].fraction == 0.5));
+  CHECK((p[4].ref == 5 && p[4].est0 == 3 && p[4].est1 == 3 && p[4].fraction == 0.0));
+  const std::vector<InterpolatedPair> shifted = associate_interpolated(ref, est, -0.5);
+  REQUIRE(shifted.size() == 5);  // EST spans [0.5, 3.5]
+  CHECK((shifted[0].ref == 0 && shifted[0].fraction == 0.0));
+  CHECK(associate_interpolated(ref, std::vector<double>{}).empty());
+}

@@ -24,6 +24,8 @@ The implementation follows the definitions, not evo's code:
   REF0 EST0^-1.
 - errors: E = REF^-1 EST as 4x4 matrices: trans |t(E)|, rot |R(E) - I|_F, full |E - I|_F,
   angle scipy's Rotation.magnitude().
+- --assoc interpolate: EST at every REF time inside its span, scipy's Slerp for the rotation
+  and linear positions.
 - RPE pairs: evo's filters (by index, path, angle with 10 % tolerance for all pairs) and by
   time (first pose at least delta later, exact fractions).
 """
@@ -35,6 +37,7 @@ from fractions import Fraction
 
 import numpy as np
 from scipy.spatial.transform import Rotation as R
+from scipy.spatial.transform import Slerp
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 TRAJ = os.path.join(HERE, "trajectories")
@@ -124,6 +127,31 @@ def associate(ref_t, est_t, max_dt, offset):
             if d[i] <= max_dt:
                 pairs.append((i, j))
     return pairs
+
+
+def interpolate_est(ref_t, est_t, est_T, offset):
+    """EST at every REF time inside its span: scipy's Slerp of the rotations, linear positions;
+    returns the REF rows kept and the interpolated poses."""
+    origin = Fraction(ref_t[0])
+    rel_ref = [Fraction(t) - origin for t in ref_t]
+    rel_est = [Fraction(t) + offset - origin for t in est_t]
+    rows, poses = [], []
+    for i, t in enumerate(rel_ref):
+        if t < rel_est[0] or t > rel_est[-1]:
+            continue
+        k = max(j for j in range(len(rel_est)) if rel_est[j] <= t)
+        if k == len(rel_est) - 1 or rel_est[k] == t:
+            rows.append(i)
+            poses.append(est_T[k])
+            continue
+        u = (float(t) - float(rel_est[k])) / (float(rel_est[k + 1]) - float(rel_est[k]))
+        slerp = Slerp([0.0, 1.0], R.from_matrix([est_T[k][:3, :3], est_T[k + 1][:3, :3]]))
+        T = np.eye(4)
+        T[:3, :3] = slerp([u]).as_matrix()[0]
+        T[:3, 3] = (1 - u) * est_T[k][:3, 3] + u * est_T[k + 1][:3, 3]
+        rows.append(i)
+        poses.append(T)
+    return rows, poses
 
 
 def umeyama(ref_m, est_m, with_scale):
@@ -265,9 +293,14 @@ def statistics(errors):
 def evaluate(case, ref, est):
     ref_t, ref_T = ref
     est_t, est_T = est
-    pairs = associate(ref_t, est_t, Fraction(case.get("max_dt", "0.01")), Fraction(case.get("offset", "0")))
+    if case.get("assoc") == "interpolate":
+        rows, est_raw = interpolate_est(ref_t, est_t, est_T, Fraction(case.get("offset", "0")))
+        pairs = [(i, k) for k, i in enumerate(rows)]
+        est_t = [ref_t[i] for i in rows]
+    else:
+        pairs = associate(ref_t, est_t, Fraction(case.get("max_dt", "0.01")), Fraction(case.get("offset", "0")))
+        est_raw = [est_T[j] for _, j in pairs]
     ref_poses = [ref_T[i] for i, _ in pairs]
-    est_raw = [est_T[j] for _, j in pairs]
     rot, t, c = alignment(case.get("align", "none"), ref_poses, est_raw, case.get("n_to_align"))
     est_poses = [apply(rot, t, c, T) for T in est_raw]
     relation = case.get("relation", "trans")
@@ -293,7 +326,7 @@ def args_of(case):
     args = [case["command"]]
     for key, option in [("align", "--align"), ("relation", "--relation"), ("max_dt", "--max-dt"),
                         ("offset", "--offset"), ("n_to_align", "--n-to-align"), ("delta", "--delta"),
-                        ("delta_unit", "--delta-unit")]:
+                        ("delta_unit", "--delta-unit"), ("assoc", "--assoc")]:
         if key in case:
             args += [option, str(case[key])]
     for key, flag in [("degrees", "--degrees"), ("all_pairs", "--all-pairs"), ("pairs_from_ref", "--pairs-from-ref")]:
@@ -315,7 +348,10 @@ CASES = [
     {"command": "ape", "align": "se3", "relation": "angle", "degrees": True},
     {"command": "ape", "align": "sim3", "max_dt": "0.004"},
     {"command": "ape", "align": "sim3", "offset": "-0.003", "max_dt": "0.0025"},
+    {"command": "ape", "assoc": "interpolate", "align": "sim3"},
+    {"command": "ape", "assoc": "interpolate", "offset": "0.1", "relation": "angle"},
     {"command": "rpe", "align": "sim3"},
+    {"command": "rpe", "assoc": "interpolate", "align": "se3", "delta": "0.5", "delta_unit": "s"},
     {"command": "rpe", "align": "sim3", "relation": "angle", "degrees": True},
     {"command": "rpe", "align": "sim3", "delta": "5", "all_pairs": True, "relation": "full"},
     {"command": "rpe", "align": "sim3", "delta": "7", "pairs_from_ref": True, "relation": "rot"},
