@@ -33,6 +33,8 @@ const Command kCommands[] = {
      setup_ape},
     {"rpe", "Relative pose error of an estimated trajectory against a reference (evo's RPE)",
      setup_rpe},
+    {"align", "The similarity aligning an estimated trajectory onto a reference (Umeyama)",
+     setup_align},
     {"__commands", "List subcommands and options (for completions)", setup_commands_dump},
 };
 

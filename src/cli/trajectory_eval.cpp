@@ -16,7 +16,7 @@
 
 namespace rotkit::cli {
 
-void add_trajectory_options(CLI::App& app, TrajectoryOptions& o) {
+void add_trajectory_options(CLI::App& app, TrajectoryOptions& o, bool evaluation) {
   o.common.from = kTrajectoryFrom;
   app.add_option("-f,--from", o.common.from,
                  "Representation of REF's poses after the time (default: the TUM layout "
@@ -58,29 +58,36 @@ void add_trajectory_options(CLI::App& app, TrajectoryOptions& o) {
       ->check(CLI::IsMember({"nearest", "interpolate"}));
   app.add_flag("--by-index", o.by_index,
                "Pair the rows in order; the rows hold no time (KITTI: --from transform:3x4)");
-  app.add_option("--align", o.align,
-                 "Alignment of EST onto REF: none, origin, se3, sim3 (with scale), posyaw "
-                 "(translation and yaw about z)")
-      ->capture_default_str()
-      ->type_name("KIND")
-      ->check(CLI::IsMember({"none", "origin", "se3", "sim3", "posyaw"}));
+  if (evaluation) {
+    app.add_option("--align", o.align,
+                   "Alignment of EST onto REF: none, origin, se3, sim3 (with scale), posyaw "
+                   "(translation and yaw about z)")
+        ->capture_default_str()
+        ->type_name("KIND")
+        ->check(CLI::IsMember({"none", "origin", "se3", "sim3", "posyaw"}));
+  }
   app.add_option("--n-to-align", o.n_to_align,
                  "Align on the first N matched pairs only (se3, sim3, posyaw; default: all)")
       ->type_name("N")
       ->check(CLI::PositiveNumber);
-  app.add_option("-r,--relation", o.relation,
-                 "Error of a pair: trans (|t|), rot (|R - I|_F), full (|E - I|_F), angle "
-                 "(|Log R|, rad or --degrees)")
-      ->capture_default_str()
-      ->type_name("REL")
-      ->check(CLI::IsMember({"trans", "rot", "full", "angle"}));
-  app.add_flag("-d,--degrees", o.common.degrees,
-               "The angle relation in degrees (and the angles of --from/--from-b unless they "
-               "say :rad)");
-  app.add_flag("--summary", o.summary,
-               "Print only count rmse mean median std min max sse of the errors");
-  app.add_flag("-v,--verbose", o.verbose,
-               "Print the alignment (rotation, translation, scale) and the pair count on stderr");
+  if (evaluation) {
+    app.add_option("-r,--relation", o.relation,
+                   "Error of a pair: trans (|t|), rot (|R - I|_F), full (|E - I|_F), angle "
+                   "(|Log R|, rad or --degrees)")
+        ->capture_default_str()
+        ->type_name("REL")
+        ->check(CLI::IsMember({"trans", "rot", "full", "angle"}));
+    app.add_flag("-d,--degrees", o.common.degrees,
+                 "The angle relation in degrees (and the angles of --from/--from-b unless they "
+                 "say :rad)");
+    app.add_flag("--summary", o.summary,
+                 "Print only count rmse mean median std min max sse of the errors");
+    app.add_flag("-v,--verbose", o.verbose,
+                 "Print the alignment (rotation, translation, scale) and the pair count on stderr");
+  } else {
+    app.add_flag("-d,--degrees", o.common.degrees,
+                 "Angles in degrees: of --to, and of --from/--from-b unless they say :rad");
+  }
   app.add_option("--input-format", o.common.input_format,
                  "Input format of REF and EST: auto, csv, semicolon, tsv, ssv, json, jsonl")
       ->capture_default_str()
@@ -283,13 +290,13 @@ Similarity compute_alignment(const TrajectoryOptions& o, const Trajectory& ref,
   if (rigid3 && n < 3)
     throw io::ParseError(
         est.name(), 0, "",
-        fmt::format("--align {} needs at least 3 matched pairs, got {}", o.align, n));
+        fmt::format("{} alignment needs at least 3 matched pairs, got {}", o.align, n));
   const std::optional<Similarity> s =
       rigid3 ? umeyama_alignment(ref_m, est_m, o.align == "sim3") : posyaw_alignment(ref_m, est_m);
   if (!s)
     throw io::ParseError(
         est.name(), 0, "",
-        fmt::format("--align {}: the {} matched positions are degenerate ({}): the alignment is "
+        fmt::format("{} alignment: the {} matched positions are degenerate ({}): the alignment is "
                     "not determined",
                     o.align, n, rigid3 ? "all equal or on one line" : "all equal in x and y"));
   return *s;

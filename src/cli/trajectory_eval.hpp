@@ -45,8 +45,9 @@ struct TrajectoryOptions {
   std::vector<std::string> files;
 };
 
-/// Registers the shared options of `command` ("ape", "rpe") on `app`, in --help's order.
-void add_trajectory_options(CLI::App& app, TrajectoryOptions& o);
+/// Registers the shared options on `app`, in --help's order: inputs and association, then with
+/// `evaluation` (ape, rpe) --align, --relation, --summary and --verbose.
+void add_trajectory_options(CLI::App& app, TrajectoryOptions& o, bool evaluation = true);
 
 /// One input read whole: its poses and exact times in file order, in about 110 bytes a row
 /// (REF, with its time texts) or 80 (EST).

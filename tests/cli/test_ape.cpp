@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
@@ -173,11 +174,11 @@ TEST_CASE("ape, rpe: bad input is an error that says what and where", "[ape]") {
         "row's)\n");
   const Run few = run_rotkit({"ape", "--align", "se3", "plane.txt", "two.txt"}, files);
   CHECK(few.status == 1);
-  CHECK(error_message(few) == "two.txt: --align se3 needs at least 3 matched pairs, got 2");
+  CHECK(error_message(few) == "two.txt: se3 alignment needs at least 3 matched pairs, got 2");
   const Run degenerate = run_rotkit({"ape", "--align", "sim3", "line.txt", "line.txt"}, files);
   CHECK(degenerate.status == 1);
   CHECK(error_message(degenerate) ==
-        "line.txt: --align sim3: the 5 matched positions are degenerate (all equal or on one "
+        "line.txt: sim3 alignment: the 5 matched positions are degenerate (all equal or on one "
         "line): the alignment is not determined");
   CHECK(run_rotkit({"ape", "--align", "se3", "plane.txt", "plane.txt"}, files).status == 0);
   const Run none = run_rotkit({"ape", "plane.txt", "late.txt"}, files);
@@ -271,4 +272,38 @@ TEST_CASE("ape --assoc interpolate: REF rows outside EST's span are left out, wi
   CHECK(error_message(none) ==
         "est.txt: no time of ref.txt is inside the times of est.txt (--assoc interpolate, "
         "--offset 5 s): ref.txt spans 0 to 2 s, est.txt spans 0.25 to 1.25 s");
+}
+
+TEST_CASE("align: the reference's se3, sim3 and posyaw alignments as one row", "[ape][align]") {
+  const nlohmann::json& cases = rotkit::testing::reference("ape_reference.json")["cases"];
+  const std::vector<std::pair<std::string, std::string>> kinds = {
+      {"se3", ""}, {"sim3", "--scale"}, {"posyaw", "--yaw-only"}};
+  for (const auto& [kind, flag] : kinds) {
+    INFO(kind);
+    const nlohmann::json* expected = nullptr;
+    for (const nlohmann::json& c : cases)
+      if (c["args"].size() == 5 && c["args"][0] == "ape" && c["args"][2] == kind) expected = &c;
+    REQUIRE(expected != nullptr);
+    std::vector<std::string> args = {"align", "--to", "transform:3x4"};
+    if (!flag.empty()) args.push_back(flag);
+    args.insert(args.end(), {"ref.txt", "est.txt"});
+    const Run run = run_rotkit(args, reference_inputs());
+    REQUIRE(run.status == 0);
+    CHECK(run.out.substr(0, run.out.find('\n')) ==
+          "T11 T12 T13 T14 T21 T22 T23 T24 T31 T32 T33 T34 scale");
+    std::istringstream row(run.out.substr(run.out.find('\n') + 1));
+    std::vector<double> v;
+    for (std::string f; row >> f;)
+      v.push_back(number(f));
+    REQUIRE(v.size() == 13);
+    const nlohmann::json& al = (*expected)["alignment"];
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j)
+        CHECK(close(v[4 * i + j], al["rotation"][3 * i + j].get<double>()));
+      CHECK(close(v[4 * i + 3], al["translation"][i].get<double>()));
+    }
+    CHECK(close(v[12], al["scale"].get<double>()));
+  }
+  CHECK(run_rotkit({"align", "--scale", "--yaw-only", "ref.txt", "est.txt"}, reference_inputs())
+            .status == 2);
 }
