@@ -39,7 +39,7 @@ Pairs (--delta D, --delta-unit): frames (default, D = 1): (0, D), (D, 2D), ...; 
 length of the path, deg or rad: by the summed rotation angle, as evo's filters (the first pair
 of m starts where the path first reaches D, as in evo); s: by time, which evo lacks (the TUM
 benchmark's RPE over a duration): a pair ends at the first pose at least D seconds after its
-start (times compared exactly as decimals), the next starts there. --all-pairs: every pose i
+start (times compared exactly as decimals, to 9 decimal places), the next starts there. --all-pairs: every pose i
 with frames (i, i + D); m: the j whose path from i is nearest D, within 10 % (evo's tolerance);
 deg/rad: every j whose direct angle from i is within 10 % of D; s: the first pose at least D
 later. A --delta that yields no pair is an error naming the trajectory's length.
