@@ -1,0 +1,415 @@
+#include "cli/trajectory_eval.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <numbers>
+#include <optional>
+
+#include <fmt/format.h>
+
+#include "cli/options.hpp"
+#include "cli/timestamp.hpp"
+#include "core/slerp.hpp"
+#include "core/statistics.hpp"
+#include "io/errors.hpp"
+
+namespace rotkit::cli {
+
+void add_trajectory_options(CLI::App& app, TrajectoryOptions& o, bool evaluation) {
+  o.common.from = kTrajectoryFrom;
+  app.add_option("-f,--from", o.common.from,
+                 "Representation of REF's poses after the time (default: the TUM layout "
+                 "tx ty tz qx qy qz qw)")
+      ->capture_default_str()
+      ->type_name("REP");
+  app.add_option("--from-b", o.from_b, "Representation of EST's poses (default: --from)")
+      ->type_name("REP");
+  app.add_option("-c,--columns", o.common.columns,
+                 "REF's pose fields: 1-based indices, ranges (2-8) or header names; default: "
+                 "every field after the time")
+      ->type_name("LIST");
+  app.add_option("--columns-b", o.columns_b, "EST's pose fields (default: after the time)")
+      ->type_name("LIST");
+  app.add_option("--time-unit", o.time_unit,
+                 "Unit of REF's times, and of EST's unless --time-unit-b: s, ms, us, ns "
+                 "(EuRoC: ns)")
+      ->capture_default_str()
+      ->type_name("UNIT")
+      ->check(CLI::IsMember({"s", "ms", "us", "ns"}));
+  app.add_option("--time-unit-b", o.time_unit_b,
+                 "Unit of EST's times when it differs (TUM: s; default: --time-unit)")
+      ->type_name("UNIT")
+      ->check(CLI::IsMember({"s", "ms", "us", "ns"}));
+  app.add_option("--max-dt", o.max_dt_s,
+                 "Association: the largest time difference of a matched pair, in seconds")
+      ->capture_default_str()
+      ->type_name("S")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--offset", o.offset_s,
+                 "Association: seconds added to EST's times before matching")
+      ->capture_default_str()
+      ->type_name("S");
+  app.add_option("--assoc", o.assoc,
+                 "Association: nearest (the nearest time within --max-dt, as evo) or "
+                 "interpolate (EST interpolated at every REF time inside its span)")
+      ->capture_default_str()
+      ->type_name("HOW")
+      ->check(CLI::IsMember({"nearest", "interpolate"}));
+  app.add_flag("--by-index", o.by_index,
+               "Pair the rows in order; the rows hold no time (KITTI: --from transform:3x4)");
+  if (evaluation) {
+    app.add_option("--align", o.align,
+                   "Alignment of EST onto REF: none, origin, se3, sim3 (with scale), posyaw "
+                   "(translation and yaw about z)")
+        ->capture_default_str()
+        ->type_name("KIND")
+        ->check(CLI::IsMember({"none", "origin", "se3", "sim3", "posyaw"}));
+  }
+  app.add_option("--n-to-align", o.n_to_align,
+                 "Align on the first N matched pairs only (se3, sim3, posyaw; default: all)")
+      ->type_name("N")
+      ->check(CLI::PositiveNumber);
+  if (evaluation) {
+    app.add_option("-r,--relation", o.relation,
+                   "Error of a pair: trans (|t|), rot (|R - I|_F), full (|E - I|_F), angle "
+                   "(|Log R|, rad or --degrees)")
+        ->capture_default_str()
+        ->type_name("REL")
+        ->check(CLI::IsMember({"trans", "rot", "full", "angle"}));
+    app.add_flag("-d,--degrees", o.common.degrees,
+                 "The angle relation in degrees (and the angles of --from/--from-b unless they "
+                 "say :rad)");
+    app.add_flag("--summary", o.summary,
+                 "Print only count rmse mean median std min max sse of the errors");
+    app.add_flag("-v,--verbose", o.verbose,
+                 "Print the alignment (rotation, translation, scale) and the pair count on stderr");
+  } else {
+    app.add_flag("-d,--degrees", o.common.degrees,
+                 "Angles in degrees: of --to, and of --from/--from-b unless they say :rad");
+  }
+  app.add_option("--input-format", o.common.input_format,
+                 "Input format of REF and EST: auto, csv, semicolon, tsv, ssv, json, jsonl")
+      ->capture_default_str()
+      ->type_name("FMT");
+  app.add_option("--header-lines", o.common.header_lines,
+                 "Exactly N leading lines of REF and EST are headers (default: detect)")
+      ->type_name("N")
+      ->check(CLI::NonNegativeNumber);
+  add_output_options(app, o.common);
+  app.add_flag("-q,--quiet", o.common.quiet, "No warnings on stderr");
+  app.add_flag("--strict", o.common.strict,
+               "Warnings about the data (a normalized quaternion, a projected matrix) are errors");
+  app.add_option("files", o.files, "REF and EST: two files, or one file and - (stdin)")
+      ->type_name("FILE")
+      ->expected(2)
+      ->required();
+}
+
+RelationChoice parse_relation(const TrajectoryOptions& o) {
+  RelationChoice c;
+  if (o.relation == "trans") {
+    c.relation = PoseRelation::translation;
+    c.name = "trans";
+  } else if (o.relation == "rot") {
+    c.relation = PoseRelation::rotation;
+    c.name = "rot";
+  } else if (o.relation == "full") {
+    c.relation = PoseRelation::full;
+    c.name = "full";
+  } else if (o.relation == "angle") {
+    c.relation = PoseRelation::angle;
+    c.name = o.common.degrees ? "angle_deg" : "angle_rad";
+    c.scale = o.common.degrees ? 180.0 / std::numbers::pi : 1.0;
+  } else {
+    throw UsageError(
+        fmt::format("--relation: unknown relation '{}' (trans, rot, full, angle)", o.relation));
+  }
+  return c;
+}
+
+namespace {
+
+RowSpec trajectory_spec(const std::string& columns, const char* option, bool timed) {
+  RowSpec spec;
+  spec.time = timed;
+  spec.rotation_columns = columns;
+  spec.rotation_option = option;
+  spec.json_strings_are_numbers = true;
+  return spec;
+}
+
+/// `t` (in `from` units per second) in REF's unit, for REF's time line.
+Timestamp in_ref_unit(const Trajectory& traj, const Row& row, const Timestamp& t,
+                      double ref_units_per_second) {
+  const std::optional<Timestamp> converted =
+      convert_time_unit(t, traj.units_per_second, ref_units_per_second);
+  if (!converted)
+    traj.source->fail(
+        row, 0,
+        fmt::format("time {} {} does not fit in {} (|t| < 9e18)", row.time_text,
+                    time_unit_name(traj.units_per_second), time_unit_name(ref_units_per_second)));
+  return *converted;
+}
+
+/// Repeated times: how many, and the line of the first.
+struct Repeats {
+  std::size_t count = 0;
+  std::size_t first_line = 0;
+};
+
+/// Row `row`'s time: checked against the previous row's and kept (stamps, t_s relative to REF's
+/// first time, texts). Decreasing times are an error at their line; repeated ones are counted.
+void add_time(Trajectory& traj, const Row& row, TimeAxis& axis, double ref_ups, Repeats& repeats) {
+  const Timestamp stamp = traj.source->time(row);
+  const Timestamp in_ref = in_ref_unit(traj, row, stamp, ref_ups);
+  if (!axis.has_origin()) axis.set_origin(in_ref);
+  const std::optional<double> t_s = axis.relative(in_ref);
+  if (!t_s)
+    traj.source->fail(row, 0, fmt::format("time {} is too far from the first time", row.time_text));
+  // The order is checked on the input's own times (against the previous row's, in its unit):
+  // EST's times on REF's time line may all round to one double when the units are mixed up.
+  const std::optional<double> own =
+      traj.stamps.empty() ? 0.0 : seconds_since(stamp, traj.stamps.back(), 1.0);
+  if (!own)
+    traj.source->fail(row, 0,
+                      fmt::format("time {} is too far from the previous row's", row.time_text));
+  if (!traj.stamps.empty() && *own <= 0.0) {
+    if (*own < 0.0)
+      traj.source->fail(row, 0,
+                        fmt::format("time {} is before the previous row's (line {})", row.time_text,
+                                    traj.last_line));
+    if (repeats.count++ == 0) repeats.first_line = row.line;
+  }
+  traj.stamps.push_back(stamp);
+  traj.t_s.push_back(*t_s);
+  if (traj.keep_time_texts) {
+    traj.time_texts.append(row.fields[0]);
+    if (traj.time_texts.size() > UINT32_MAX)
+      traj.source->fail(row, 0, "the time texts exceed 4 GiB");
+    traj.time_ends.push_back(static_cast<std::uint32_t>(traj.time_texts.size()));
+  }
+  if (traj.first_time.empty()) traj.first_time = row.time_text;
+  traj.last_time = row.time_text;
+}
+
+/// Reads every data row of `traj`'s source, with its time unless --by-index (`timed` false);
+/// times relative to REF's first (`axis`, in `ref_ups` units per second).
+void read_rows(Trajectory& traj, TimeAxis& axis, double ref_ups, bool timed, Context& ctx) {
+  Row row;
+  Repeats repeats;
+  while (traj.source->next(row)) {
+    if (row.kind != Row::Kind::data) continue;
+    if (!traj.source->has_layout()) traj.source->resolve_layout(row);
+    traj.source->decode(row);
+    if (timed) add_time(traj, row, axis, ref_ups, repeats);
+    traj.poses.push_back(row.pose);
+    traj.last_line = row.line;
+  }
+  if (repeats.count > 0)
+    ctx.diag.note(fmt::format("{}:{}: {} repeated time{} kept (a time equal to the previous row's)",
+                              traj.name(), repeats.first_line, repeats.count,
+                              repeats.count == 1 ? "" : "s"));
+  if (traj.poses.empty())
+    throw io::ParseError(traj.name(), 0, "", "no data row: nothing to evaluate");
+}
+
+}  // namespace
+
+void read_trajectories(const TrajectoryOptions& o, Context& ctx, Trajectory& ref, Trajectory& est) {
+  const Representation from_ref = resolve_representation(o.common.from, o.common.degrees, "--from");
+  const Representation from_est = resolve_representation(
+      o.from_b.empty() ? o.common.from : o.from_b, o.common.degrees, "--from-b");
+  if (!parse_time_unit(o.time_unit, ref.units_per_second))
+    throw UsageError(fmt::format("--time-unit: unknown unit '{}' (s, ms, us, ns)", o.time_unit));
+  const std::string& unit_b = o.time_unit_b.empty() ? o.time_unit : o.time_unit_b;
+  if (!parse_time_unit(unit_b, est.units_per_second))
+    throw UsageError(fmt::format("--time-unit-b: unknown unit '{}' (s, ms, us, ns)", unit_b));
+  ref.source =
+      std::make_unique<RowSource>(open_row_input(o.files[0], ctx), o.common, from_ref,
+                                  trajectory_spec(o.common.columns, "--columns", !o.by_index), ctx);
+  est.source =
+      std::make_unique<RowSource>(open_row_input(o.files[1], ctx), o.common, from_est,
+                                  trajectory_spec(o.columns_b, "--columns-b", !o.by_index), ctx);
+  // Both time lines in seconds since REF's first time, EST's converted to REF's unit first.
+  ref.keep_time_texts = true;
+  TimeAxis axis(ref.units_per_second);
+  read_rows(ref, axis, ref.units_per_second, !o.by_index, ctx);
+  read_rows(est, axis, ref.units_per_second, !o.by_index, ctx);
+  if (o.by_index && ref.size() != est.size())
+    throw io::ParseError(
+        ref.size() < est.size() ? ref.name() : est.name(), 0, "",
+        fmt::format("--by-index: {} has {} row{} and {} has {}", ref.name(), ref.size(),
+                    ref.size() == 1 ? "" : "s", est.name(), est.size()));
+}
+
+namespace {
+
+/// The error for no matched pair: the times each input spans, in its unit, and a unit mix-up
+/// when the first times suggest one.
+[[noreturn]] void no_pair(const TrajectoryOptions& o, const Trajectory& ref,
+                          const Trajectory& est) {
+  const std::string none =
+      o.assoc == "interpolate"
+          ? fmt::format(
+                "no time of {} is inside the times of {} (--assoc interpolate, --offset "
+                "{} s)",
+                ref.name(), est.name(), o.offset_s)
+          : fmt::format("no pose of {} is within --max-dt {} s of a pose of {} (--offset {} s)",
+                        est.name(), o.max_dt_s, ref.name(), o.offset_s);
+  std::string what =
+      fmt::format("{}: {} spans {} to {} {}, {} spans {} to {} {}", none, ref.name(),
+                  ref.first_time, ref.last_time, time_unit_name(ref.units_per_second), est.name(),
+                  est.first_time, est.last_time, time_unit_name(est.units_per_second));
+  const std::optional<Timestamp> est_first =
+      convert_time_unit(est.stamps[0], est.units_per_second, ref.units_per_second);
+  if (est_first) {
+    const std::optional<UnitMismatch> m =
+        detect_unit_mismatch(ref.stamps[0], *est_first, ref.units_per_second, est.units_per_second);
+    if (m)
+      what += fmt::format(
+          "; the times look like different units: give each its unit, e.g. --time-unit {} "
+          "--time-unit-b {}",
+          time_unit_name(m->units_per_second_a), time_unit_name(m->units_per_second_b));
+  }
+  throw io::ParseError(est.name(), 0, "", what);
+}
+
+Similarity compute_alignment(const TrajectoryOptions& o, const Trajectory& ref,
+                             const Trajectory& est, const std::vector<AssociatedPair>& pairs) {
+  if (o.align == "none") return Similarity{};
+  if (o.align == "origin")
+    return origin_alignment(ref.poses[pairs.front().ref], est.poses[pairs.front().est]);
+  const std::size_t n = o.n_to_align == 0 ? pairs.size() : std::min(o.n_to_align, pairs.size());
+  std::vector<Vec3> ref_m(n), est_m(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    ref_m[k] = ref.poses[pairs[k].ref].translation;
+    est_m[k] = est.poses[pairs[k].est].translation;
+  }
+  const bool rigid3 = o.align == "se3" || o.align == "sim3";
+  if (rigid3 && n < 3)
+    throw io::ParseError(
+        est.name(), 0, "",
+        fmt::format("{} alignment needs at least 3 matched pairs, got {}", o.align, n));
+  const std::optional<Similarity> s =
+      rigid3 ? umeyama_alignment(ref_m, est_m, o.align == "sim3") : posyaw_alignment(ref_m, est_m);
+  if (!s)
+    throw io::ParseError(
+        est.name(), 0, "",
+        fmt::format("{} alignment: the {} matched positions are degenerate ({}): the alignment is "
+                    "not determined",
+                    o.align, n, rigid3 ? "all equal or on one line" : "all equal in x and y"));
+  return *s;
+}
+
+void print_alignment(const TrajectoryOptions& o, Context& ctx, const Association& a,
+                     std::size_t ref_rows, std::size_t est_rows) {
+  ctx.diag.line(fmt::format("rotkit: {} pairs matched ({} rows of REF, {} of EST)", a.pairs.size(),
+                            ref_rows, est_rows));
+  const Similarity& s = a.alignment;
+  const Mat3 r = s.rotation.toRotationMatrix();
+  ctx.diag.line(fmt::format("rotkit: alignment {}: p_ref = s R p_est + t", o.align));
+  for (int i = 0; i < 3; ++i)
+    ctx.diag.line(fmt::format("rotkit:   R[{}] = {} {} {}", i, r(i, 0), r(i, 1), r(i, 2)));
+  ctx.diag.line(fmt::format("rotkit:   t = {} {} {}", s.translation.x(), s.translation.y(),
+                            s.translation.z()));
+  ctx.diag.line(fmt::format("rotkit:   s = {}", s.scale));
+}
+
+}  // namespace
+
+namespace {
+
+/// --assoc interpolate: EST replaced by its poses interpolated at the REF times inside its span
+/// (slerp and linear, core/slerp.hpp), with REF's times; pair k is REF's row and new EST row k.
+std::vector<AssociatedPair> interpolate_est(const TrajectoryOptions& o, Context& ctx,
+                                            const Trajectory& ref, Trajectory& est) {
+  const std::vector<InterpolatedPair> at = associate_interpolated(ref.t_s, est.t_s, o.offset_s);
+  if (at.empty()) return {};
+  std::vector<AssociatedPair> pairs(at.size());
+  std::vector<Pose> poses(at.size());
+  std::vector<Timestamp> stamps(at.size());
+  std::vector<double> t_s(at.size());
+  for (std::size_t k = 0; k < at.size(); ++k) {
+    const InterpolatedPair& p = at[k];
+    poses[k] = interpolate(est.poses[p.est0], est.poses[p.est1], p.fraction);
+    stamps[k] = ref.stamps[p.ref];
+    t_s[k] = ref.t_s[p.ref];
+    pairs[k] = {p.ref, k};
+  }
+  if (at.size() < ref.size())
+    ctx.diag.note(
+        fmt::format("{}: {} of {} rows outside the times of {} left out "
+                    "(--assoc interpolate)",
+                    ref.name(), ref.size() - at.size(), ref.size(), est.name()));
+  est.poses = std::move(poses);
+  est.stamps = std::move(stamps);
+  est.t_s = std::move(t_s);
+  est.units_per_second = ref.units_per_second;
+  return pairs;
+}
+
+std::vector<AssociatedPair> associate(const TrajectoryOptions& o, Context& ctx,
+                                      const Trajectory& ref, Trajectory& est) {
+  if (o.by_index) {
+    std::vector<AssociatedPair> pairs(ref.size());
+    for (std::size_t k = 0; k < pairs.size(); ++k)
+      pairs[k] = {k, k};
+    return pairs;
+  }
+  // Before interpolation replaces EST's times: the message names the times as read.
+  std::vector<AssociatedPair> pairs =
+      o.assoc == "interpolate" ? std::vector<AssociatedPair>{}
+                               : associate_nearest(ref.t_s, est.t_s, o.max_dt_s, o.offset_s);
+  if (o.assoc == "interpolate") pairs = interpolate_est(o, ctx, ref, est);
+  if (pairs.empty()) no_pair(o, ref, est);
+  return pairs;
+}
+
+}  // namespace
+
+Association associate_and_align(const TrajectoryOptions& o, Context& ctx, const Trajectory& ref,
+                                Trajectory& est) {
+  Association a;
+  a.pairs = associate(o, ctx, ref, est);
+  a.alignment = compute_alignment(o, ref, est, a.pairs);
+  // Every row of EST is moved once (a row matched twice is one pose).
+  if (o.align != "none")
+    for (Pose& pose : est.poses)
+      pose = apply_similarity(a.alignment, pose);
+  if (o.verbose) print_alignment(o, ctx, a, ref.size(), est.size());
+  return a;
+}
+
+void write_errors(const TrajectoryOptions& o, Context& ctx, const Trajectory& ref,
+                  const TimeRow& time_row, const std::vector<double>& errors,
+                  const std::string& error_name) {
+  RowSink sink(o.common, Representation{}, ctx);
+  sink.open(*ref.source);
+  if (o.summary) {
+    const SummaryStatistics s = summarize(errors);
+    sink.write_names({"count", "rmse", "mean", "median", "std", "min", "max", "sse"});
+    sink.begin_row();
+    sink.text_field(std::to_string(s.count), false);
+    for (double x : {s.rms, s.mean, s.median, s.std, s.min, s.max, s.sse})
+      sink.number_field(x);
+    sink.end_row();
+  } else {
+    const std::vector<std::string>& names = ref.source->field_names();
+    const bool timed = ref.keep_time_texts && !ref.time_ends.empty();  // not --by-index
+    if (timed)
+      sink.write_headers(*ref.source, {names.empty() ? "" : names[0], error_name},
+                         HeaderLines::names_only);
+    else
+      sink.write_headers(*ref.source, {error_name}, HeaderLines::names_only);
+    for (std::size_t k = 0; k < errors.size(); ++k) {
+      sink.begin_row();
+      if (timed) sink.text_field(ref.time_text(time_row(k)), ref.source->is_json());
+      sink.number_field(errors[k]);
+      sink.end_row();
+    }
+  }
+  sink.finish();
+}
+
+}  // namespace rotkit::cli
