@@ -28,7 +28,8 @@ struct CommonOptions {
   std::string input_format = "auto";
   int header_lines = -1;
   std::string columns;
-  std::string format;  ///< empty: the input's format
+  std::string format;      ///< empty: the input's format
+  bool no_header = false;  ///< --no-header: no header lines in the output
   int precision = -1;
   bool line_buffered = false;
   bool quiet = false;

@@ -20,6 +20,7 @@ io::InputFormat input_format_option(const CommonOptions& o) {
 
 io::OutputOptions output_options_like(const CommonOptions& o, const io::RecordReader& reader) {
   io::OutputOptions out = output_format_option(o);
+  if (!reader.is_json()) out.input_delimiter = reader.delimiter();
   if (!o.format.empty()) return out;
   switch (reader.format()) {
     case io::InputFormat::semicolon:

@@ -51,6 +51,9 @@ void add_output_options(CLI::App& app, CommonOptions& o) {
                  "double)")
       ->type_name("N")
       ->check(CLI::Range(0, 17));
+  app.add_flag("--no-header", o.no_header,
+               "Write no header lines (the input's header is still read, so --columns can name "
+               "its fields): for output split into blocks, e.g. by GNU parallel --pipe --header 1");
   app.add_flag("--line-buffered", o.line_buffered,
                "Flush after every row (the default when stdout is a terminal)");
   app.add_option("-j,--threads", o.threads,

@@ -14,7 +14,7 @@ void add_representation_options(CLI::App& app, CommonOptions& o, const std::stri
                                 const std::string& to_default);
 /// -i/--input, --input-format, --header-lines, --columns.
 void add_input_options(CLI::App& app, CommonOptions& o);
-/// --format, --precision, --line-buffered.
+/// --format, --precision, --no-header, --line-buffered, --threads.
 void add_output_options(CLI::App& app, CommonOptions& o);
 /// --quiet, --strict, --skip-invalid.
 void add_check_options(CLI::App& app, CommonOptions& o);

@@ -25,6 +25,7 @@ struct RandomOptions {
   std::string format = "csv";
   int precision = -1;
   bool header = false;
+  bool no_header = false;  ///< --no-header: not even text's header
   bool line_buffered = false;
 };
 
@@ -65,7 +66,9 @@ int run(const RandomOptions& o, Context& ctx) {
   io::RecordWriter writer(ctx.out, out_options);
   const auto names = field_names(to);
   if (writer.is_json() || out_options.format == io::OutputFormat::text) writer.set_names(names);
-  if (o.header || out_options.format == io::OutputFormat::text) writer.names_line("", names);
+  if (o.header && o.no_header) throw UsageError("random: give --header or --no-header, not both");
+  if (!o.no_header && (o.header || out_options.format == io::OutputFormat::text))
+    writer.names_line("", names);
   const std::uint64_t seed = seed_given ? seed_value : std::random_device{}();
   RotationSampler sampler(seed);
   std::array<double, 16> values;
@@ -101,6 +104,7 @@ Runner setup_random(CLI::App& app) {
       ->type_name("N")
       ->check(CLI::Range(0, 17));
   app.add_flag("--header", o->header, "Start csv, tsv and ssv output with a line of field names");
+  app.add_flag("--no-header", o->no_header, "No header line, not even text's");
   app.add_flag("--line-buffered", o->line_buffered,
                "Flush after every row (the default when stdout is a terminal)");
   app.footer(kRandomExamples);

@@ -115,9 +115,14 @@ void RowSink::write_headers(const RowSource& source, const std::vector<std::stri
   open(source);
   const bool fit = source.has_layout() && source.layout().names_fit && !names.empty();
   if (fit && writer_->is_json()) writer_->set_names(names);
+  // JSON objects name their fields by keys: text output gets them as its header line.
+  if (fit && source.is_json() && !o_.no_header) writer_->names_line("", names);
   for (const RowSource::HeldLine& h : source.held_lines()) {
+    if (h.header && o_.no_header) continue;
     if (h.header && h.line == source.names_line() && fit && !source.is_json())
       writer_->names_line(source.names_prefix(), names);
+    else if (h.header && which == HeaderLines::all)
+      writer_->header_line(h.text);
     else if (which == HeaderLines::all)
       writer_->raw_line(h.text);
   }
@@ -126,7 +131,7 @@ void RowSink::write_headers(const RowSource& source, const std::vector<std::stri
 void RowSink::write_names(const std::vector<std::string>& names) {
   if (writer_->is_json())
     writer_->set_names(names);
-  else
+  else if (!o_.no_header)
     writer_->names_line("", names);
 }
 
@@ -158,6 +163,14 @@ void RowSink::write_in_place(const RowSource& source, const Row& row, io::Record
     const Encoded e = checked_encode(to_, o_.strict, row.pose, rotation, count, gimbal_rows);
     if (e == Encoded::not_finite) source.fail(row, source.layout().rotation_cols[0], kOverflow);
     if (e == Encoded::gimbal_lock_strict) source.fail(row, RowLayout::npos, gimbal_lock_error(to_));
+  }
+  for (const OutputField& f : in_place_.fields) {
+    if (f.kind != OutputField::Kind::input) continue;
+    try {
+      w.check_field(row.fields[f.index], json_fields_);
+    } catch (const io::UnwritableField& e) {
+      source.fail(row, f.index, e.what());
+    }
   }
   w.begin_row();
   for (const OutputField& f : in_place_.fields) {

@@ -78,6 +78,10 @@ size_t nested_end(std::string_view text, size_t i) {
 
 }  // namespace
 
+std::string json_string_value(std::string_view quoted) {
+  return nlohmann::json::parse(quoted).get<std::string>();
+}
+
 void JsonScanner::fail(size_t line, const std::string& what) const {
   throw ParseError(name_, line, "", what);
 }
@@ -248,8 +252,11 @@ void JsonScanner::parse_row(std::string_view text, size_t line,
       if (std::find(keys_.begin(), keys_.begin() + k, keys_[k]) != keys_.begin() + k)
         throw ParseError(name_, line, std::string(keys_[k]), "duplicate key");
     objects_ = true;
-    for (auto k : keys_)
+    for (auto k : keys_) {
       names_.emplace_back(k);
+      key_values_.push_back(
+          json_string_value(text.substr(k.data() - text.data() - 1, k.size() + 2)));
+    }
   }
   map_object(line, fields);
 }

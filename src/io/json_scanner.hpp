@@ -11,6 +11,11 @@
 
 namespace rotkit::io {
 
+/// The value of a JSON string: `quoted` (with its quotes) with its escapes decoded, \uXXXX
+/// (surrogate pairs included) as UTF-8. Precondition: a valid JSON string, as the scanner's
+/// values and keys are.
+std::string json_string_value(std::string_view quoted);
+
 class JsonScanner {
  public:
   explicit JsonScanner(std::string input_name) : name_(std::move(input_name)) {}
@@ -32,8 +37,8 @@ class JsonScanner {
 
   /// Rows are objects (fields are named by their keys).
   bool objects() const { return objects_; }
-  /// The keys of the first object row.
-  const std::vector<std::string>& names() const { return names_; }
+  /// The keys of the first object row, their escapes decoded (json_string_value).
+  const std::vector<std::string>& names() const { return key_values_; }
 
  private:
   /// Scans one character of the document outside the current element; false if it belongs to
@@ -69,7 +74,8 @@ class JsonScanner {
   // The rows.
   bool objects_ = false;
   bool arrays_seen_ = false;
-  std::vector<std::string> names_;
+  std::vector<std::string> names_;       // the keys as written (escapes kept), for matching
+  std::vector<std::string> key_values_;  // the same keys decoded
   std::vector<std::string_view> values_;
   std::vector<std::string_view> keys_;
   std::vector<bool> seen_;

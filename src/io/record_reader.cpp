@@ -28,6 +28,30 @@ bool is_blank(std::string_view s) {
   return trim(s).empty();
 }
 
+// One past the closing quote of the quoted field at line[i] (a doubled quote inside is one
+// quote), or the line's end.
+size_t quoted_end(std::string_view line, size_t i) {
+  for (++i; i < line.size(); ++i) {
+    if (line[i] != '"') continue;
+    if (i + 1 < line.size() && line[i + 1] == '"') {
+      ++i;
+      continue;
+    }
+    return i + 1;
+  }
+  return line.size();
+}
+
+// `c` occurs in `line` outside double quotes.
+bool has_unquoted(std::string_view line, char c) {
+  bool quoted = false;
+  for (char ch : line) {
+    if (ch == '"') quoted = !quoted;
+    if (ch == c && !quoted) return true;
+  }
+  return false;
+}
+
 // Fast check for the common all-ASCII line, eight bytes at a time; a line with a NUL byte or a
 // byte >= 0x80 gets the full UTF-8 validation. Per 8-byte word x: a byte >= 0x80 sets its high
 // bit in x; a zero byte (the lowest one, which no borrow reaches) sets it in x - 0x01..01, and a
@@ -102,6 +126,7 @@ void RecordReader::split(std::string_view line, std::vector<std::string_view>& f
         ++i;
       if (i >= line.size()) break;
       const size_t start = i;
+      if (line[i] == '"') i = quoted_end(line, i);  // "a b": the spaces inside do not split
       while (i < line.size() && line[i] != ' ' && line[i] != '\t')
         ++i;
       fields.push_back(line.substr(start, i - start));
@@ -112,20 +137,7 @@ void RecordReader::split(std::string_view line, std::vector<std::string_view>& f
   size_t start = 0;
   while (true) {
     size_t i = start;
-    if (i < line.size() && line[i] == '"') {  // quoted field: delimiters inside do not split
-      ++i;
-      while (i < line.size()) {
-        if (line[i] == '"') {
-          if (i + 1 < line.size() && line[i + 1] == '"') {
-            i += 2;
-            continue;
-          }
-          ++i;
-          break;
-        }
-        ++i;
-      }
-    }
+    if (i < line.size() && line[i] == '"') i = quoted_end(line, i);  // delimiters inside stay
     const void* p = std::memchr(line.data() + i, d, line.size() - i);
     if (p == nullptr) {
       fields.push_back(line.substr(start));
@@ -163,11 +175,12 @@ bool RecordReader::looks_numeric(std::string_view line) const {
 
 void RecordReader::detect_from(std::string_view line) {
   if (format_ != InputFormat::automatic) return;
-  if (line.find('\t') != std::string_view::npos)
+  // Delimiters inside quoted fields ("a;b" in a CSV row) are data, not the dialect's.
+  if (has_unquoted(line, '\t'))
     format_ = InputFormat::tsv;
-  else if (line.find(';') != std::string_view::npos)
+  else if (has_unquoted(line, ';'))
     format_ = InputFormat::semicolon;
-  else if (line.find(',') != std::string_view::npos)
+  else if (has_unquoted(line, ','))
     format_ = InputFormat::csv;
   else
     format_ = InputFormat::whitespace;
@@ -294,7 +307,16 @@ void RecordReader::take_field_names() {
     split(t, parts);
     for (auto p : parts) {
       p = trim(p);
-      if (p.size() >= 2 && p.front() == '"' && p.back() == '"') p = p.substr(1, p.size() - 2);
+      if (p.size() >= 2 && p.front() == '"' && p.back() == '"') {  // "k""q" is k"q
+        std::string name;
+        const std::string_view inner = p.substr(1, p.size() - 2);
+        for (size_t i = 0; i < inner.size(); ++i) {
+          name.push_back(inner[i]);
+          if (inner[i] == '"' && i + 1 < inner.size() && inner[i + 1] == '"') ++i;
+        }
+        names_.push_back(std::move(name));
+        continue;
+      }
       names_.emplace_back(p);
     }
     while (!names_.empty() && names_.back().empty())

@@ -7,11 +7,13 @@
 #include <exception>
 #include <iterator>
 #include <mutex>
+#include <set>
 #include <thread>
 
 #include <unistd.h>
 
 #include "errors.hpp"
+#include "json_scanner.hpp"
 #include "number.hpp"
 
 namespace rotkit::io {
@@ -40,7 +42,111 @@ void append_json_string(fmt::memory_buffer& b, std::string_view s) {
   b.push_back('"');
 }
 
+// End of the field of delimited text starting at line[i]: a quoted field runs to its closing
+// quote (a doubled quote inside), then to the delimiter, as RecordReader splits.
+size_t field_end(std::string_view line, size_t i, char d) {
+  if (i < line.size() && line[i] == '"') {
+    for (++i; i < line.size(); ++i) {
+      if (line[i] != '"') continue;
+      if (i + 1 < line.size() && line[i + 1] == '"') {
+        ++i;
+        continue;
+      }
+      ++i;
+      break;
+    }
+  }
+  const auto stop = [d](char c) { return d == ' ' ? (c == ' ' || c == '\t') : c == d; };
+  while (i < line.size() && !stop(line[i]))
+    ++i;
+  return i;
+}
+
+// The fields of a line of delimited text (whitespace: runs of spaces and tabs separate).
+std::vector<std::string_view> split_fields(std::string_view line, char d) {
+  std::vector<std::string_view> out;
+  size_t i = 0;
+  while (true) {
+    if (d == ' ') {
+      while (i < line.size() && (line[i] == ' ' || line[i] == '\t'))
+        ++i;
+      if (i >= line.size()) break;
+    }
+    const size_t end = field_end(line, i, d);
+    out.push_back(line.substr(i, end - i));
+    if (end >= line.size()) break;
+    i = end + 1;
+  }
+  return out;
+}
+
+bool needs_quotes(std::string_view value, OutputFormat format, char delimiter) {
+  const bool spaced = format != OutputFormat::csv;
+  if (value.empty()) return spaced;
+  if (value.front() == '#') return true;
+  for (char c : value) {
+    if (c == delimiter || c == '"' || c == ',' || c == ';' || c == '\t') return true;
+    if (spaced && c == ' ') return true;
+  }
+  return false;
+}
+
 }  // namespace
+
+std::string delimited_value(std::string_view field) {
+  if (field.size() < 2 || field.front() != '"' || field.back() != '"') return std::string(field);
+  std::string out;
+  const std::string_view inner = field.substr(1, field.size() - 2);
+  out.reserve(inner.size());
+  for (size_t i = 0; i < inner.size(); ++i) {
+    out.push_back(inner[i]);
+    if (inner[i] == '"' && i + 1 < inner.size() && inner[i + 1] == '"') ++i;
+  }
+  return out;
+}
+
+void append_text_field(fmt::memory_buffer& out, std::string_view value, OutputFormat format,
+                       char delimiter) {
+  for (char ch : value) {
+    const unsigned char c = static_cast<unsigned char>(ch);
+    if ((c < 0x20 && c != '\t') || c == 0x7f)
+      throw UnwritableField(fmt::format(
+          "the field holds a {} ('{}'), which a line of text output cannot hold; use --format "
+          "json or jsonl",
+          c == '\n' || c == '\r' ? "line break" : "control character", printable(value)));
+  }
+  if (!needs_quotes(value, format, delimiter)) {
+    append(out, value);
+    return;
+  }
+  out.push_back('"');
+  for (char ch : value) {
+    out.push_back(ch);
+    if (ch == '"') out.push_back('"');
+  }
+  out.push_back('"');
+}
+
+std::vector<std::string> unique_keys(const std::vector<std::string>& names) {
+  std::vector<std::string> keys = names;
+  for (size_t i = 0; i < keys.size(); ++i)
+    if (keys[i].empty()) keys[i] = std::to_string(i + 1);
+  std::set<std::string> taken(keys.begin(), keys.end());
+  std::set<std::string> seen;
+  for (std::string& key : keys) {
+    if (seen.insert(key).second) continue;
+    for (int k = 2;; ++k) {
+      std::string candidate = fmt::format("{}_{}", key, k);
+      if (taken.count(candidate) == 0) {
+        key = std::move(candidate);
+        break;
+      }
+    }
+    taken.insert(key);
+    seen.insert(key);
+  }
+  return keys;
+}
 
 /// The writer thread and the one block it may hold: the caller fills the next block meanwhile.
 struct OutputSink::Async {
@@ -228,13 +334,18 @@ void RecordWriter::raw_line(std::string_view line) {
 void RecordWriter::names_line(std::string_view prefix, const std::vector<std::string>& names) {
   if (is_json()) return;
   auto& b = sink_.buffer();
+  // The alignment of whitespace-separated or text input is no part of another dialect's line.
+  if (!same_dialect() && options_.format != OutputFormat::text)
+    prefix.remove_prefix(std::min(prefix.find_first_not_of(" \t"), prefix.size()));
   append(b, prefix);
+  fmt::memory_buffer name;
   for (size_t i = 0; i < names.size(); ++i) {
-    const size_t start = b.size();
+    name.clear();
+    append_text_field(name, names[i], options_.format, options_.delimiter);
     if (options_.format == OutputFormat::text) {
       if (i > 0) b.push_back(' ');
       const size_t w = std::max(kTextWidth, names[i].size());
-      const size_t pad = w > names[i].size() ? w - names[i].size() : 0;
+      const size_t pad = w > name.size() ? w - name.size() : 0;
       if (i == 0 && pad > prefix.size()) {
         for (size_t k = prefix.size(); k < pad; ++k)
           b.push_back(' ');
@@ -242,14 +353,31 @@ void RecordWriter::names_line(std::string_view prefix, const std::vector<std::st
         for (size_t k = 0; k < pad; ++k)
           b.push_back(' ');
       }
-      (void)start;
     } else if (i > 0) {
       b.push_back(options_.delimiter);
     }
-    append(b, names[i]);
+    b.append(name.data(), name.data() + name.size());
   }
   b.push_back('\n');
   sink_.row_done();
+}
+
+bool RecordWriter::same_dialect() const {
+  return !is_json() && options_.format != OutputFormat::text && options_.input_delimiter != 0 &&
+         options_.input_delimiter == options_.delimiter;
+}
+
+void RecordWriter::header_line(std::string_view line) {
+  if (is_json()) return;
+  if (same_dialect() || options_.input_delimiter == 0) {
+    raw_line(line);
+    return;
+  }
+  const size_t lead = std::min(line.find_first_not_of(" \t#"), line.size());
+  std::vector<std::string> names;
+  for (std::string_view f : split_fields(line.substr(lead), options_.input_delimiter))
+    names.push_back(delimited_value(f));
+  names_line(line.substr(0, lead), names);
 }
 
 void RecordWriter::begin_row() {
@@ -291,18 +419,36 @@ void RecordWriter::pad_to_column(size_t start) {
 void RecordWriter::raw_field(std::string_view text, bool json_text) {
   separator();
   auto& b = sink_.buffer();
-  if (is_json()) {
-    if (json_text || is_json_number(text))
+  if (json_text) {
+    if (is_json())
       append(b, text);
-    else
-      append_json_string(b, text);
-  } else {
-    if (json_text && text.size() >= 2 && text.front() == '"')
-      text = text.substr(1, text.size() - 2);
+    else if (!text.empty() && text.front() == '"')
+      append_text_field(b, json_string_value(text), options_.format, options_.delimiter);
+    else  // a number, true, false, an object or an array as its JSON text; null as nothing
+      append_text_field(b, text == "null" ? std::string_view() : text, options_.format,
+                        options_.delimiter);
+  } else if (same_dialect()) {
     append(b, text);
+  } else {
+    const std::string value = delimited_value(text);
+    if (!is_json())
+      append_text_field(b, value, options_.format, options_.delimiter);
+    else if (is_json_number(value))
+      append(b, value);
+    else
+      append_json_string(b, value);
   }
   pad_to_column(field_start_);
   ++field_index_;
+}
+
+void RecordWriter::check_field(std::string_view text, bool json_text) const {
+  if (is_json() || (!json_text && same_dialect())) return;
+  fmt::memory_buffer scratch;
+  if (json_text && !text.empty() && text.front() == '"')
+    append_text_field(scratch, json_string_value(text), options_.format, options_.delimiter);
+  else if (!json_text)
+    append_text_field(scratch, delimited_value(text), options_.format, options_.delimiter);
 }
 
 void RecordWriter::number_field(double x) {

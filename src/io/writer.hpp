@@ -1,6 +1,7 @@
 #pragma once
 /// Buffered output and the row writer for every output format.
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -85,28 +86,68 @@ struct OutputOptions {
   OutputFormat format = OutputFormat::csv;
   char delimiter = ',';  ///< for csv (',' or ';' when the input was semicolon-separated)
   int precision = -1;    ///< < 0: shortest round-trip
+  /// The delimiter of the delimited text that copied fields come from (',' ';' '\t', or ' ' for
+  /// whitespace-separated input); 0: none (JSON input, values computed or given as arguments).
+  /// Fields of the same dialect as the output are copied byte for byte.
+  char input_delimiter = 0;
 };
 
-/// Writes rows field by field. Text formats: fields joined by the delimiter; `text` right-aligns
-/// each field in a column of fixed width. JSON formats: a row is an object when names were given
-/// (set_names), else an array; `json` wraps all rows in one array.
+/// A copied field that the output format cannot hold: a line break or another control
+/// character (but tab) in a field of csv, tsv, ssv or text output, which rotkit could not read
+/// back. The caller names the row and field.
+class UnwritableField : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// The value of a field of delimited text: a quoted field ("a,b" or "say ""hi"" twice") without
+/// its quotes and with "" read as one quote; any other field as it is.
+std::string delimited_value(std::string_view field);
+
+/// `value` as one field of `format` (csv, tsv, ssv, text) with `delimiter`, appended to `out`:
+/// in double quotes, a quote doubled, when it holds the delimiter, a quote, any of ',' ';' tab
+/// (which the automatic format detection looks for), whitespace (tsv, ssv, text), starts with
+/// '#' (a comment line) or is empty (ssv, text: an empty field would vanish); as it is
+/// otherwise. Throws UnwritableField for a control character other than tab.
+void append_text_field(fmt::memory_buffer& out, std::string_view value, OutputFormat format,
+                       char delimiter);
+
+/// JSON keys from field names: each name once. A repeated name gets the first of _2, _3, ...
+/// that no other key has ("X", "X", "X" -> "X", "X_2", "X_3"); an empty name is its 1-based
+/// column number.
+std::vector<std::string> unique_keys(const std::vector<std::string>& names);
+
+/// Writes rows field by field. Text formats: fields joined by the delimiter, quoted by
+/// append_text_field's rules; `text` right-aligns each field in a column of fixed width. JSON
+/// formats: a row is an object when names were given (set_names), else an array; `json` wraps
+/// all rows in one array. Copied fields carry their value between formats: a quoted CSV field
+/// is its text, a JSON string its decoded text, whatever the output's quoting or escaping.
 class RecordWriter {
  public:
   RecordWriter(OutputSink& sink, OutputOptions options);
 
-  /// Field names for JSON objects and for the `text` header; empty for arrays.
-  void set_names(std::vector<std::string> names) { names_ = std::move(names); }
+  /// Field names for JSON objects (made unique: unique_keys); empty for arrays.
+  void set_names(const std::vector<std::string>& names) { names_ = unique_keys(names); }
   const std::vector<std::string>& names() const { return names_; }
 
   /// A header or comment line copied byte for byte (dropped in JSON formats, which have no
   /// comments).
   void raw_line(std::string_view line);
-  /// A header line built from names: prefix (e.g. "#"), then the names joined as fields.
+  /// A header line built from names: prefix (e.g. "#"), then the names joined as fields
+  /// (quoted by append_text_field's rules). Nothing in JSON formats.
   void names_line(std::string_view prefix, const std::vector<std::string>& names);
+  /// A header line of delimited text (split by `input_delimiter`, with its quoted fields)
+  /// written in this output's dialect: as it is when the dialect is the same, otherwise a
+  /// leading '#' and spaces kept and the fields re-quoted. Nothing in JSON formats.
+  void header_line(std::string_view line);
 
   void begin_row();
-  /// A field copied from the input. `json_text`: it is JSON text (from JSON input).
+  /// A field copied from the input. `json_text`: it is JSON text (from JSON input); otherwise a
+  /// field of delimited text (quoted or not) or a plain value. Throws UnwritableField.
   void raw_field(std::string_view text, bool json_text);
+  /// Throws UnwritableField when raw_field(text, json_text) would: called for every field of a
+  /// row before the row is begun, so that an error leaves no half row.
+  void check_field(std::string_view text, bool json_text) const;
   void number_field(double x);
   void end_row();
   /// Closes the JSON array; call once at the end (also when no rows were written).
@@ -120,6 +161,8 @@ class RecordWriter {
  private:
   void separator();
   void pad_to_column(size_t start);
+  /// The input's dialect is the output's: copied fields and header lines stay byte for byte.
+  bool same_dialect() const;
 
   OutputSink& sink_;
   OutputOptions options_;

@@ -662,3 +662,24 @@ TEST_CASE("a large JSON document is read row by row", "[record_reader][json]") {
   }
   CHECK(n == 20000);
 }
+
+TEST_CASE("quoted fields of whitespace-separated input keep their spaces",
+          "[record_reader][quoting]") {
+  const Read r = read_text("\"t s\" qw\n1 \"a b\"  \"say \"\"hi there\"\"\" \"\" 2\n");
+  CHECK(r.format == InputFormat::whitespace);
+  CHECK(r.names == V{"t s", "qw"});
+  CHECK(r.data(0) == V{"1", "\"a b\"", "\"say \"\"hi there\"\"\"", "\"\"", "2"});
+}
+
+TEST_CASE("delimiters inside quoted fields do not decide the format", "[record_reader][quoting]") {
+  CHECK(read_text("1,\"a;b\",2\n").format == InputFormat::csv);
+  CHECK(read_text("1,\"a\tb\",2\n").format == InputFormat::csv);
+  CHECK(read_text("1 \"a,b\" 2\n").format == InputFormat::whitespace);
+  CHECK(read_text("1\t\"a;b,c\"\t2\n").format == InputFormat::tsv);
+  CHECK(read_text("1;\"a,b\";2\n").format == InputFormat::semicolon);
+}
+
+TEST_CASE("a quoted header name has its doubled quotes read as one", "[record_reader][quoting]") {
+  const Read r = read_text("t,\"k\"\"q\",\"a,b\"\n1,2,3\n");
+  CHECK(r.names == V{"t", "k\"q", "a,b"});
+}

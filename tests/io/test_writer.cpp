@@ -210,7 +210,9 @@ TEST_CASE("JSON output: non-finite numbers are null", "[writer]") {
 }
 
 TEST_CASE("text formats: JSON string fields lose their quotes", "[writer]") {
-  const std::string out = written(opts(OutputFormat::csv), [&](RecordWriter& w) {
+  OutputOptions csv_from_csv = opts(OutputFormat::csv);
+  csv_from_csv.input_delimiter = ',';
+  const std::string out = written(csv_from_csv, [&](RecordWriter& w) {
     w.begin_row();
     w.raw_field("\"cam0\"", true);
     w.raw_field("12", true);
@@ -463,4 +465,145 @@ TEST_CASE("OutputSink async is ignored for a string target", "[writer]") {
   sink.number(0.25, -1);
   sink.flush();
   CHECK(out == "0.25");
+}
+
+namespace {
+
+/// One copied field written as a row of `o`'s format.
+std::string one_field(const OutputOptions& o, std::string_view text, bool json_text) {
+  return written(o, [&](RecordWriter& w) {
+    w.begin_row();
+    w.raw_field(text, json_text);
+    w.end_row();
+    w.finish();
+  });
+}
+
+OutputOptions from(OutputFormat f, char input_delimiter) {
+  OutputOptions o = opts(f);
+  o.input_delimiter = input_delimiter;
+  return o;
+}
+
+}  // namespace
+
+TEST_CASE("delimited_value: a quoted field's text", "[writer][quoting]") {
+  using rotkit::io::delimited_value;
+  CHECK(delimited_value("\"a,b\"") == "a,b");
+  CHECK(delimited_value("\"say \"\"hi\"\"\"") == "say \"hi\"");
+  CHECK(delimited_value("\"\"") == "");
+  CHECK(delimited_value("\"\"\"\"") == "\"");
+  CHECK(delimited_value(" id-7 ") == " id-7 ");
+  CHECK(delimited_value("\"") == "\"");  // one quote is no quoted field
+  CHECK(delimited_value("a\"b") == "a\"b");
+}
+
+TEST_CASE("append_text_field quotes by each format's rules", "[writer][quoting]") {
+  const auto field = [](std::string_view v, OutputFormat f, char d = ',') {
+    fmt::memory_buffer b;
+    rotkit::io::append_text_field(b, v, f, d);
+    return fmt::to_string(b);
+  };
+  CHECK(field("cam0", OutputFormat::csv) == "cam0");
+  CHECK(field("a,b", OutputFormat::csv) == "\"a,b\"");
+  CHECK(field("a;b", OutputFormat::csv) == "\"a;b\"");  // else detected as ';'-separated
+  CHECK(field("1,5", OutputFormat::csv, ';') == "\"1,5\"");
+  CHECK(field("say \"hi\"", OutputFormat::csv) == "\"say \"\"hi\"\"\"");
+  CHECK(field("x y", OutputFormat::csv) == "x y");
+  CHECK(field("", OutputFormat::csv).empty());
+  CHECK(field("#3", OutputFormat::csv) == "\"#3\"");  // else the row is a comment
+  for (OutputFormat f : {OutputFormat::tsv, OutputFormat::ssv, OutputFormat::text}) {
+    CHECK(field("x y", f, f == OutputFormat::tsv ? '\t' : ' ') == "\"x y\"");
+    CHECK(field("a\tb", f, f == OutputFormat::tsv ? '\t' : ' ') == "\"a\tb\"");
+    CHECK(field("a,b", f, f == OutputFormat::tsv ? '\t' : ' ') == "\"a,b\"");
+    CHECK(field("q\"", f, f == OutputFormat::tsv ? '\t' : ' ') == "\"q\"\"\"");
+    CHECK(field("", f, f == OutputFormat::tsv ? '\t' : ' ') == "\"\"");
+    CHECK(field("1.5", f, f == OutputFormat::tsv ? '\t' : ' ') == "1.5");
+  }
+  CHECK_THROWS_AS(field("a\nb", OutputFormat::csv), rotkit::io::UnwritableField);
+  CHECK_THROWS_AS(field("a\rb", OutputFormat::ssv, ' '), rotkit::io::UnwritableField);
+  CHECK_THROWS_WITH(field(std::string_view("a\x01"
+                                           "b",
+                                           3),
+                          OutputFormat::tsv, '\t'),
+                    Catch::Contains("control character") && Catch::Contains("--format json"));
+}
+
+TEST_CASE("unique_keys: repeated names get _2, _3", "[writer][quoting]") {
+  using rotkit::io::unique_keys;
+  CHECK(unique_keys({"t", "X", "Y", "Z", "X", "Y", "Z", "X"}) ==
+        V{"t", "X", "Y", "Z", "X_2", "Y_2", "Z_2", "X_3"});
+  CHECK(unique_keys({"X", "X", "X_2"}) == V{"X", "X_3", "X_2"});  // no clash with a given name
+  CHECK(unique_keys({"", "a", ""}) == V{"1", "a", "3"});
+  CHECK(unique_keys({"2", ""}) == V{"2", "2_2"});
+  CHECK(unique_keys({}).empty());
+  // JSON output with repeated names: every key once, parsed back by a JSON library.
+  const std::string out = written(opts(OutputFormat::jsonl), [&](RecordWriter& w) {
+    w.set_names({"X", "X", "X"});
+    w.begin_row();
+    for (double x : {1.0, 2.0, 3.0})
+      w.number_field(x);
+    w.end_row();
+  });
+  CHECK(out == "{\"X\":1,\"X_2\":2,\"X_3\":3}\n");
+  CHECK(nlohmann::json::parse(out).size() == 3);
+}
+
+TEST_CASE("copied fields carry their value from CSV to every format", "[writer][quoting]") {
+  const std::string quoted = "\"say \"\"hi\"\", a;b\"";  // say "hi", a;b
+  CHECK(one_field(from(OutputFormat::csv, ','), quoted, false) == quoted + "\n");
+  CHECK(one_field(from(OutputFormat::csv, ';'), quoted, false) == quoted + "\n");
+  CHECK(one_field(from(OutputFormat::tsv, ','), quoted, false) == quoted + "\n");
+  CHECK(one_field(from(OutputFormat::ssv, ','), quoted, false) == quoted + "\n");
+  CHECK(one_field(from(OutputFormat::jsonl, ','), quoted, false) == "[\"say \\\"hi\\\", a;b\"]\n");
+  CHECK(one_field(from(OutputFormat::jsonl, ','), "\"1.5\"", false) == "[1.5]\n");
+  CHECK(one_field(from(OutputFormat::ssv, ','), "\"x y\"", false) == "\"x y\"\n");
+  CHECK(one_field(from(OutputFormat::ssv, ','), "x y", false) == "\"x y\"\n");
+  CHECK(one_field(from(OutputFormat::csv, ','), " id-7 ", false) == " id-7 \n");  // byte for byte
+  CHECK(one_field(from(OutputFormat::csv, ' '), "\"x y\"", false) == "x y\n");
+  CHECK(one_field(from(OutputFormat::csv, ';'), "1,5", false) == "\"1,5\"\n");
+  CHECK(one_field(from(OutputFormat::tsv, ';'), "1,5", false) == "\"1,5\"\n");
+}
+
+TEST_CASE("copied fields carry their value from JSON to every format", "[writer][quoting]") {
+  const OutputOptions csv = from(OutputFormat::csv, 0);
+  CHECK(one_field(csv, "\"a,b\"", true) == "\"a,b\"\n");
+  CHECK(one_field(csv, "\"q\\\"x\"", true) == "\"q\"\"x\"\n");
+  CHECK(one_field(csv, "\"caf\\u00e9 \\ud83d\\ude00\"", true) == "caf\xc3\xa9 \xf0\x9f\x98\x80\n");
+  CHECK(one_field(csv, "{\"a\":1,\"b\":2}", true) == "\"{\"\"a\"\":1,\"\"b\"\":2}\"\n");
+  CHECK(one_field(csv, "[1,2]", true) == "\"[1,2]\"\n");
+  CHECK(one_field(csv, "null", true) == "\n");
+  CHECK(one_field(csv, "true", true) == "true\n");
+  CHECK(one_field(csv, "-1.5e3", true) == "-1.5e3\n");
+  CHECK(one_field(from(OutputFormat::ssv, 0), "\"x y\"", true) == "\"x y\"\n");
+  CHECK(one_field(from(OutputFormat::jsonl, 0), "\"q\\\"x\\n\"", true) == "[\"q\\\"x\\n\"]\n");
+  CHECK_THROWS_AS(one_field(csv, "\"a\\nb\"", true), rotkit::io::UnwritableField);
+}
+
+TEST_CASE("check_field finds an unwritable field before the row", "[writer][quoting]") {
+  std::string out;
+  OutputSink sink(&out);
+  RecordWriter w(sink, from(OutputFormat::csv, 0));
+  CHECK_THROWS_AS(w.check_field("\"a\\nb\"", true), rotkit::io::UnwritableField);
+  CHECK_NOTHROW(w.check_field("\"a,b\"", true));
+  CHECK_NOTHROW(w.check_field("{\"a\":1}", true));
+  RecordWriter j(sink, from(OutputFormat::jsonl, 0));
+  CHECK_NOTHROW(j.check_field("\"a\\nb\"", true));
+  sink.flush();
+  CHECK(out.empty());
+}
+
+TEST_CASE("header_line: a header in the output's dialect", "[writer][quoting]") {
+  const auto header = [](const OutputOptions& o, std::string_view line) {
+    return written(o, [&](RecordWriter& w) { w.header_line(line); });
+  };
+  CHECK(header(from(OutputFormat::tsv, ';'), "#t;q w;\"a;b\"") == "#t\t\"q w\"\t\"a;b\"\n");
+  OutputOptions semicolon = from(OutputFormat::csv, ';');
+  semicolon.delimiter = ';';
+  CHECK(header(semicolon, "t;x") == "t;x\n");  // same dialect: as it is
+  CHECK(header(from(OutputFormat::csv, ';'), "t;x") == "t,x\n");
+  CHECK(header(from(OutputFormat::csv, ' '), "# t  tx\tqw") == "# t,tx,qw\n");
+  CHECK(header(from(OutputFormat::ssv, ','), "#timestamp [ns],p_x [m]") ==
+        "#\"timestamp [ns]\" \"p_x [m]\"\n");
+  CHECK(header(from(OutputFormat::jsonl, ','), "t,x").empty());
 }
