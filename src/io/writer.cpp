@@ -130,7 +130,7 @@ void append_text_field(fmt::memory_buffer& out, std::string_view value, OutputFo
 std::vector<std::string> unique_keys(const std::vector<std::string>& names) {
   std::vector<std::string> keys = names;
   for (size_t i = 0; i < keys.size(); ++i)
-    if (keys[i].empty()) keys[i] = std::to_string(i + 1);
+    if (keys[i].empty()) keys[i] = fmt::format("field_{}", i + 1);
   std::set<std::string> taken(keys.begin(), keys.end());
   std::set<std::string> seen;
   for (std::string& key : keys) {

@@ -113,8 +113,8 @@ void append_text_field(fmt::memory_buffer& out, std::string_view value, OutputFo
                        char delimiter);
 
 /// JSON keys from field names: each name once. A repeated name gets the first of _2, _3, ...
-/// that no other key has ("X", "X", "X" -> "X", "X_2", "X_3"); an empty name is its 1-based
-/// column number.
+/// that no other key has ("X", "X", "X" -> "X", "X_2", "X_3"); an empty name is field_N, N its
+/// 1-based column (not a number: as a text header name it must not start like a number).
 std::vector<std::string> unique_keys(const std::vector<std::string>& names);
 
 /// Writes rows field by field. Text formats: fields joined by the delimiter, quoted by

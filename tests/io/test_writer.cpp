@@ -534,8 +534,8 @@ TEST_CASE("unique_keys: repeated names get _2, _3", "[writer][quoting]") {
   CHECK(unique_keys({"t", "X", "Y", "Z", "X", "Y", "Z", "X"}) ==
         V{"t", "X", "Y", "Z", "X_2", "Y_2", "Z_2", "X_3"});
   CHECK(unique_keys({"X", "X", "X_2"}) == V{"X", "X_3", "X_2"});  // no clash with a given name
-  CHECK(unique_keys({"", "a", ""}) == V{"1", "a", "3"});
-  CHECK(unique_keys({"2", ""}) == V{"2", "2_2"});
+  CHECK(unique_keys({"", "a", ""}) == V{"field_1", "a", "field_3"});
+  CHECK(unique_keys({"field_2", ""}) == V{"field_2", "field_2_2"});
   CHECK(unique_keys({}).empty());
   // JSON output with repeated names: every key once, parsed back by a JSON library.
   const std::string out = written(opts(OutputFormat::jsonl), [&](RecordWriter& w) {
