@@ -62,6 +62,13 @@ endforeach()
 
 add_subdirectory(fuzz)
 
+# README "Beyond one machine": the GNU parallel recipes give one process's output byte for byte
+# (skipped when parallel is not installed).
+add_test(NAME "parallel: GNU parallel recipes give one process's output byte for byte"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/parallel_recipes.sh $<TARGET_FILE:rotkit>)
+set_tests_properties("parallel: GNU parallel recipes give one process's output byte for byte"
+  PROPERTIES SKIP_RETURN_CODE 77)
+
 add_test(NAME "layering: core and io do not include upper layers"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.sh ${PROJECT_SOURCE_DIR}/src)
 
