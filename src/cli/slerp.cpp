@@ -148,6 +148,8 @@ class KeyframeReader {
   /// The keyframes' time axis: seconds since the first keyframe's time, its origin.
   const TimeAxis& axis() const { return axis_; }
   const Timestamp& origin() const { return axis_.origin(); }
+  /// The first keyframe's time as written (without a quoted field's quotes).
+  const std::string& first_text() const { return first_text_; }
   const Timestamp& last() const { return last_; }
   /// The output's field names (the time field's name, then `to`'s), empty when the keyframes
   /// have no header that names their fields.
@@ -256,6 +258,7 @@ class QuerySource {
     } else {
       name_ = "--rate";
       check_rate_count(o, interp, keyframes, units_per_second);
+      clock_ = RateClock::make(keyframes.first_text(), units_per_second, o.rate_hz);
     }
   }
 
@@ -268,7 +271,9 @@ class QuerySource {
       text_ = format(stamp);
       return QueryTime{relative(stamp, text_, 0), text_, false, 0};
     }
-    // --rate: the k-th time is the first keyframe's plus k / HZ seconds, in the keyframes' unit.
+    if (clock_) return next_tick();
+    // --rate from a time with an exponent: the k-th time is the first keyframe's plus k / HZ
+    // seconds, in the keyframes' unit, in doubles.
     double offset = static_cast<double>(index_++) * units_per_second_ / o_.rate_hz;
     if (units_per_second_ == 1e9) offset = std::round(offset);
     const double time_s = offset / units_per_second_;
@@ -280,6 +285,20 @@ class QuerySource {
   const std::string& name() const { return name_; }
 
  private:
+  /// --rate's next time, exact in decimal (RateClock); -p rounds it, but whole nanoseconds stay
+  /// integers.
+  std::optional<QueryTime> next_tick() {
+    const std::uint64_t k = index_++;
+    const double time_s = clock_->offset_s(k);
+    if (time_s > interp_.end_time_s()) return std::nullopt;
+    text_ = clock_->text(k);
+    const bool whole_ns = units_per_second_ == 1e9 && text_.find('.') == std::string::npos;
+    Timestamp t;
+    if (o_.common.precision >= 0 && !whole_ns && parse_timestamp(text_, t))
+      text_ = format_timestamp(t, o_.common.precision);
+    return QueryTime{time_s, text_, false, 0};
+  }
+
   static constexpr double kMaxRateRows = 1e9;
 
   /// A --rate that would write more rows than anyone wants is a usage error, not a hang: the
@@ -343,6 +362,7 @@ class QuerySource {
   std::vector<Timestamp> list_;
   size_t index_ = 0;
   std::string text_;
+  std::optional<RateClock> clock_;  ///< --rate from a plain decimal time
   std::string name_;
 };
 
@@ -488,7 +508,8 @@ Runner setup_slerp(CLI::App& app) {
       ->allow_extra_args(false);
   app.add_option("--rate", o->rate_hz,
                  "Keyframes: query times from the first keyframe's time every 1/HZ seconds "
-                 "(see --time-unit) up to the last one; more than 1e9 is an error")
+                 "(see --time-unit) up to the last one, exact in decimal (to the ns at most); "
+                 "more than 1e9 is an error")
       ->type_name("HZ")
       ->check(positive_number());
   app.add_option("--extrapolate", o->extrapolate,

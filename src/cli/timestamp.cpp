@@ -1,6 +1,7 @@
 #include "cli/timestamp.hpp"
 
 #include <cmath>
+#include <cstdlib>
 
 #include <fmt/format.h>
 
@@ -10,6 +11,42 @@
 namespace rotkit::cli {
 
 namespace {
+
+__int128 pow10(int n) {
+  __int128 p = 1;
+  for (int i = 0; i < n; ++i)
+    p *= 10;
+  return p;
+}
+
+// A plain decimal: sign, integer digits, fraction digits. False for anything else.
+bool split_decimal(std::string_view t, bool& negative, std::string_view& whole,
+                   std::string_view& frac) {
+  while (!t.empty() && (t.front() == ' ' || t.front() == '\t'))
+    t.remove_prefix(1);
+  while (!t.empty() && (t.back() == ' ' || t.back() == '\t'))
+    t.remove_suffix(1);
+  if (t.size() >= 2 && t.front() == '"' && t.back() == '"') t = t.substr(1, t.size() - 2);
+  negative = !t.empty() && t.front() == '-';
+  if (!t.empty() && (t.front() == '-' || t.front() == '+')) t.remove_prefix(1);
+  const size_t dot = t.find('.');
+  whole = t.substr(0, dot);
+  frac = dot == std::string_view::npos ? std::string_view() : t.substr(dot + 1);
+  const auto digits = [](std::string_view s) {
+    for (char c : s)
+      if (c < '0' || c > '9') return false;
+    return true;
+  };
+  return (!whole.empty() || !frac.empty()) && digits(whole) && digits(frac) && whole.size() <= 19 &&
+         frac.size() <= 18;
+}
+
+__int128 digits_value(std::string_view s) {
+  __int128 v = 0;
+  for (char c : s)
+    v = v * 10 + (c - '0');
+  return v;
+}
 
 std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t'))
@@ -150,6 +187,66 @@ std::string finer_unit_note(std::string_view input, std::size_t line, std::strin
   return fmt::format(
       "{}:{}: time {} read as seconds; it looks like ns (or us, ms): give --time-unit", input, line,
       shown_time);
+}
+
+}  // namespace rotkit::cli
+
+namespace rotkit::cli {
+
+std::optional<RateClock> RateClock::make(std::string_view origin_text, double units_per_second,
+                                         double rate_hz) {
+  bool negative = false;
+  std::string_view whole, frac;
+  if (!split_decimal(origin_text, negative, whole, frac)) return std::nullopt;
+  // The rate as n / 10^m.
+  int m = 0;
+  while (m <= 6 && rate_hz * std::pow(10.0, m) != std::round(rate_hz * std::pow(10.0, m)))
+    ++m;
+  if (m > 6 || !(rate_hz > 0.0) || rate_hz * std::pow(10.0, m) > 1e15) return std::nullopt;
+  const __int128 n = static_cast<__int128>(std::llround(rate_hz * std::pow(10.0, m)));
+  const __int128 unit = static_cast<__int128>(std::llround(units_per_second));
+  // Whole nanoseconds at most, unless the origin has more decimals.
+  const int finest = units_per_second >= 1e9   ? 0
+                     : units_per_second >= 1e6 ? 3
+                     : units_per_second >= 1e3 ? 6
+                                               : 9;
+  const int d0 = static_cast<int>(frac.size());
+  int d = d0;
+  while (d < finest && (unit * pow10(m + d)) % n != 0)
+    ++d;
+  RateClock c;
+  c.decimals_ = d;
+  c.origin_ticks_ = digits_value(whole) * pow10(d) + digits_value(frac) * pow10(d - d0);
+  if (negative) c.origin_ticks_ = -c.origin_ticks_;
+  c.numerator_ = unit * pow10(m + d);
+  c.denominator_ = n;
+  c.ticks_per_second_ = static_cast<double>(unit * pow10(d));
+  return c;
+}
+
+__int128 RateClock::ticks(std::uint64_t k) const {
+  // Rounded to the nearest tick, halves away from zero (exact when the period terminates).
+  return (static_cast<__int128>(k) * numerator_ * 2 + denominator_) / (2 * denominator_);
+}
+
+std::string RateClock::text(std::uint64_t k) const {
+  const __int128 t = origin_ticks_ + ticks(k);
+  const __int128 a = t < 0 ? -t : t;
+  const __int128 scale = pow10(decimals_);
+  std::string whole;
+  for (__int128 w = a / scale; whole.empty() || w > 0; w /= 10)
+    whole.insert(whole.begin(), static_cast<char>('0' + static_cast<int>(w % 10)));
+  std::string frac(static_cast<size_t>(decimals_), '0');
+  __int128 f = a % scale;
+  for (int i = decimals_ - 1; i >= 0; --i, f /= 10)
+    frac[static_cast<size_t>(i)] = static_cast<char>('0' + static_cast<int>(f % 10));
+  while (!frac.empty() && frac.back() == '0')
+    frac.pop_back();
+  return (t < 0 ? "-" : "") + whole + (frac.empty() ? "" : "." + frac);
+}
+
+double RateClock::offset_s(std::uint64_t k) const {
+  return static_cast<double>(ticks(k)) / ticks_per_second_;
 }
 
 }  // namespace rotkit::cli

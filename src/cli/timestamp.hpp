@@ -3,6 +3,8 @@
 /// arithmetic), printing them without losing a digit, the --time-unit names, and the note for a
 /// time that looks like nanoseconds read as seconds.
 #include <cstddef>
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -32,6 +34,35 @@ const char* time_unit_name(double units_per_second);
 /// notation: its shortest round-trip digits ("1700000000.025", "1403636579758555648", "0.5"),
 /// or `precision` >= 0 decimals ("0.500", rounded, carrying into the integer part).
 std::string format_timestamp(const Timestamp& t, int precision = -1);
+
+/// The times of a rate, computed exactly in decimal: step k is the origin plus k / rate_hz
+/// seconds, as integer ticks of 10^-D of the times' unit, D the origin's decimals or more (up
+/// to whole nanoseconds) so that a terminating period (1/10 s, 1/4 s) is exact; a period that
+/// does not terminate (1/30 s) is rounded to the nearest tick at the finest D (ns). 0.1 s at
+/// 10 Hz is 0.1, 0.2, ... (not 0.20000000000000001), 1305031099.0659 s at 10 Hz steps to
+/// 1305031099.1659.
+class RateClock {
+ public:
+  /// nullopt when `origin_text` (surrounding spaces allowed, a quoted field's quotes removed) is
+  /// not a plain decimal (an exponent, more than 19 integer or 18 fraction digits) or the rate is
+  /// not a decimal of at most 6 fraction digits; the caller then computes in doubles.
+  static std::optional<RateClock> make(std::string_view origin_text, double units_per_second,
+                                       double rate_hz);
+  /// Step k's time, shortest: no trailing zeros in the fraction ("1305031099.1659", "2").
+  std::string text(std::uint64_t k) const;
+  /// Step k's offset from the origin in seconds.
+  double offset_s(std::uint64_t k) const;
+
+ private:
+  RateClock() = default;
+  __int128 ticks(std::uint64_t k) const;
+
+  int decimals_ = 0;           ///< D: a tick is 10^-D of the unit
+  __int128 origin_ticks_ = 0;  ///< the origin in ticks
+  __int128 numerator_ = 0;     ///< ticks per step = numerator_ / denominator_
+  __int128 denominator_ = 1;
+  double ticks_per_second_ = 1;
+};
 
 /// The note for a first time that looks_like_finer_unit (core/timestamp.hpp) when read as
 /// seconds: "<input>:<line>: time <shown_time> read as seconds; it looks like ns (or us, ms):
