@@ -83,10 +83,11 @@ Pose as_decoded(const Pose& pose, const Representation& to, std::string_view inp
   Representation rep;
   rep.kind = to.has_translation() ? RepKind::pose : RepKind::quat;
   const size_t first = to.has_translation() ? 0 : 3;
+  static constexpr std::array<const char*, 7> kNames = {"tx", "ty", "tz", "qw", "qx", "qy", "qz"};
   for (size_t i = first; i < v.size(); ++i)
     if (!std::isfinite(v[i]))
       throw io::ParseError(std::string(input), line, std::to_string(leading_fields + i - first + 1),
-                           fmt::format("'{}' is not a finite number", v[i]));
+                           fmt::format("{}: its {} is {}", kOverflow, kNames[i], v[i]));
   Pose out;
   rotkit::decode(rep, std::span<const double>(v.data() + first, v.size() - first), out);
   return out;

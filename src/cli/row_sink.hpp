@@ -73,7 +73,8 @@ InPlaceLayout in_place_layout(const RowSource& source, const Representation& to,
 /// the translation zero when `to` has none. For poses computed from command-line arguments
 /// (compose A B, inverse ROT, slerp's two rotations), so that they are written as a row of
 /// their text would be. A number that is not finite throws io::ParseError at `input`:`line` and
-/// its field (`leading_fields` fields come before the pose's): "'inf' is not a finite number".
+/// its field (`leading_fields` fields come before the pose's): kOverflow and what overflowed
+/// ("...: its tx is inf"); nobody typed that inf.
 Pose as_decoded(const Pose& pose, const Representation& to, std::string_view input, size_t line,
                 size_t leading_fields = 0);
 

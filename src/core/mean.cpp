@@ -61,14 +61,27 @@ bool QuaternionMean::ambiguous() const {
 bool PoseMean::add(const Pose& pose, double weight) {
   if (!pose.translation.allFinite()) return false;
   if (!rotation_.add(pose.rotation, weight)) return false;
-  weighted_translation_sum_ += weight * pose.translation;
+  for (int i = 0; i < 3; ++i) {
+    int& e = translation_exponent_[i];
+    double& sum = weighted_translation_sum_[i];
+    double next = sum + std::ldexp(weight, -e) * pose.translation[i];
+    if (!std::isfinite(next) && e == 0) {
+      // Scaled by a power of two from now on: exact, and 2^64 of headroom.
+      e = kScaledExponent;
+      next = std::ldexp(sum, -e) + std::ldexp(weight, -e) * pose.translation[i];
+    }
+    sum = next;
+  }
   return true;
 }
 
 std::optional<Pose> PoseMean::result() const {
   const std::optional<Quat> q = rotation_.result();
   if (!q) return std::nullopt;
-  return Pose{*q, weighted_translation_sum_ / rotation_.total_weight()};
+  Vec3 mean = weighted_translation_sum_ / rotation_.total_weight();
+  for (int i = 0; i < 3; ++i)
+    mean[i] = std::ldexp(mean[i], translation_exponent_[i]);
+  return Pose{*q, mean};
 }
 
 }  // namespace rotkit

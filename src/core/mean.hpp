@@ -2,6 +2,7 @@
 /// Averages of rotations and poses: the chordal L2 mean of unit quaternions (Markley, Cheng,
 /// Crassidis & Oshman, "Averaging quaternions", J. Guidance, Control, and Dynamics 30(4), 2007),
 /// as a streaming accumulator.
+#include <array>
 #include <cstddef>
 #include <optional>
 
@@ -53,7 +54,10 @@ class QuaternionMean {
 };
 
 /// Weighted mean of rigid motions: the QuaternionMean of the rotations and the weighted
-/// arithmetic mean of the translations (the two are averaged independently).
+/// arithmetic mean of the translations (the two are averaged independently). The translation
+/// sum does not overflow: once a coordinate's sum would exceed the range of a double (two
+/// 1.7e308), that coordinate's sum is kept scaled by 2^-64 (exact: a power of two), so that a
+/// mean that is representable is returned finite; the other coordinates are not scaled.
 class PoseMean {
  public:
   /// Rejected (returns false, the mean is unchanged) as QuaternionMean::add, or when the
@@ -68,7 +72,10 @@ class PoseMean {
 
  private:
   QuaternionMean rotation_;
+  /// Coordinate i times 2^-translation_exponent_[i].
   Vec3 weighted_translation_sum_ = Vec3::Zero();
+  std::array<int, 3> translation_exponent_{};  ///< 0, or kScaledExponent after an overflow
+  static constexpr int kScaledExponent = 64;
 };
 
 }  // namespace rotkit

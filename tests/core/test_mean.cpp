@@ -210,3 +210,32 @@ TEST_CASE("mean matches scipy's Rotation.mean", "[mean]") {
     CHECK(distance(pose_mean.result()->rotation, *mean.result()) == 0.0);
   }
 }
+
+TEST_CASE("mean translation near the range of a double does not overflow", "[mean]") {
+  const double big = 1.7e308;
+  PoseMean m;
+  REQUIRE(m.add(Pose{Quat::Identity(), Vec3(big, 0.0, -1e-300)}));
+  REQUIRE(m.add(Pose{Quat::Identity(), Vec3(big, 0.0, 0.0)}));
+  const auto r = m.result();
+  REQUIRE(r);
+  CHECK(r->translation.x() == big);  // (2 big) / 2, exact: the sum kept scaled by 2^-64
+  CHECK(r->translation.y() == 0.0);
+  CHECK(r->translation.z() == -5e-301);  // a coordinate that did not overflow is not scaled
+  // Weights scale too, and opposite signs cancel.
+  PoseMean w;
+  REQUIRE(w.add(Pose{Quat::Identity(), Vec3(big, -big, 1.0)}, 3.0));
+  REQUIRE(w.add(Pose{Quat::Identity(), Vec3(big, big, 1.0)}, 1.0));
+  const auto rw = w.result();
+  REQUIRE(rw);
+  CHECK(rw->translation.x() == big);
+  CHECK(rw->translation.y() == Approx(-big / 2.0).epsilon(1e-15));  // 3 big rounds
+  CHECK(rw->translation.z() == 1.0);
+  // Below the range nothing changes: the plain weighted mean, bit for bit.
+  PoseMean s;
+  REQUIRE(s.add(Pose{Quat::Identity(), Vec3(0.1, 0.2, 0.3)}, 2.0));
+  REQUIRE(s.add(Pose{Quat::Identity(), Vec3(0.7, 0.5, 0.3)}, 1.0));
+  const auto rs = s.result();
+  REQUIRE(rs);
+  CHECK(rs->translation.x() == (2.0 * 0.1 + 0.7) / 3.0);
+  CHECK(rs->translation.y() == (2.0 * 0.2 + 0.5) / 3.0);
+}
