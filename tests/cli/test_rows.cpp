@@ -176,6 +176,7 @@ TEST_CASE("as_decoded: a computed pose as its text would be read", "[rows]") {
   CHECK(as_decoded(p, pose_rep, "<args>", 1).translation == p.translation);
   p.translation.x() = std::numeric_limits<double>::infinity();
   CHECK(parse_error([&] { as_decoded(p, pose_rep, "<args>", 3, 1); }) ==
-        "<args>:3:2: 'inf' is not a finite number");
+        "<args>:3:2: the result is not finite (it overflows the range of a double): its tx is "
+        "inf");
   CHECK(as_decoded(p, quat, "<args>", 3, 1).translation == Vec3::Zero());
 }
