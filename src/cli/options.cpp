@@ -43,7 +43,8 @@ void add_input_options(CLI::App& app, CommonOptions& o) {
 
 void add_output_options(CLI::App& app, CommonOptions& o) {
   app.add_option("-F,--format", o.format,
-                 "Output format: csv, tsv, ssv (space-separated), json, jsonl, text (aligned); "
+                 "Output format: csv, tsv, ssv (space-separated), json, jsonl, text (aligned in "
+                 "columns 24 wide); "
                  "default: the input's format and delimiter (csv for values on the command line)")
       ->type_name("FMT");
   app.add_option("-p,--precision", o.precision,

@@ -95,7 +95,8 @@ Runner setup_random(CLI::App& app) {
       ->type_name("REP");
   app.add_flag("-d,--degrees", o->degrees, "Angles in degrees (unless --to says :rad)");
   app.add_option("-F,--format", o->format,
-                 "Output format: csv, tsv, ssv (space-separated), json, jsonl, text (aligned)")
+                 "Output format: csv, tsv, ssv (space-separated), json, jsonl, text (aligned in "
+                 "columns 24 wide)")
       ->capture_default_str()
       ->type_name("FMT");
   app.add_option("-p,--precision", o->precision,

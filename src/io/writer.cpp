@@ -20,7 +20,10 @@ namespace rotkit::io {
 
 namespace {
 
-constexpr size_t kTextWidth = 12;
+// Every column of text output is this wide, whatever the data: a 19-digit timestamp and the
+// longest shortest number (kShortestMax) fit, and output written in parts (by several
+// processes) joins aligned.
+constexpr size_t kTextWidth = kShortestMax;
 
 void append(fmt::memory_buffer& b, std::string_view s) {
   b.append(s.data(), s.data() + s.size());
@@ -317,10 +320,7 @@ RecordWriter::RecordWriter(OutputSink& sink, OutputOptions options)
     : sink_(sink), options_(options) {
   if (options_.format == OutputFormat::tsv) options_.delimiter = '\t';
   if (options_.format == OutputFormat::ssv) options_.delimiter = ' ';
-  if (options_.format == OutputFormat::text) {
-    options_.delimiter = ' ';
-    if (options_.precision < 0) options_.precision = 6;
-  }
+  if (options_.format == OutputFormat::text) options_.delimiter = ' ';
 }
 
 void RecordWriter::raw_line(std::string_view line) {
@@ -344,7 +344,7 @@ void RecordWriter::names_line(std::string_view prefix, const std::vector<std::st
     append_text_field(name, names[i], options_.format, options_.delimiter);
     if (options_.format == OutputFormat::text) {
       if (i > 0) b.push_back(' ');
-      const size_t w = std::max(kTextWidth, names[i].size());
+      const size_t w = kTextWidth;
       const size_t pad = w > name.size() ? w - name.size() : 0;
       if (i == 0 && pad > prefix.size()) {
         for (size_t k = prefix.size(); k < pad; ++k)
@@ -406,8 +406,7 @@ void RecordWriter::pad_to_column(size_t start) {
   if (options_.format != OutputFormat::text) return;
   auto& b = sink_.buffer();
   const size_t len = b.size() - start;
-  const size_t w =
-      std::max(kTextWidth, field_index_ < names_.size() ? names_[field_index_].size() : size_t{0});
+  const size_t w = kTextWidth;
   if (len >= w) return;
   // Right-align: shift the field right by the padding.
   const size_t pad = w - len;

@@ -118,7 +118,8 @@ void append_text_field(fmt::memory_buffer& out, std::string_view value, OutputFo
 std::vector<std::string> unique_keys(const std::vector<std::string>& names);
 
 /// Writes rows field by field. Text formats: fields joined by the delimiter, quoted by
-/// append_text_field's rules; `text` right-aligns each field in a column of fixed width. JSON
+/// append_text_field's rules; `text` right-aligns each field in a column 24 wide (a field that
+/// is wider takes its width, then one space), the same for every column and every input. JSON
 /// formats: a row is an object when names were given (set_names), else an array; `json` wraps
 /// all rows in one array. Copied fields carry their value between formats: a quoted CSV field
 /// is its text, a JSON string its decoded text, whatever the output's quoting or escaping.

@@ -181,10 +181,12 @@ TEST_CASE("convert: output formats", "[convert]") {
         "{\"t\":1,\"rx\":0,\"ry\":0,\"rz\":0}\n{\"t\":2,\"rx\":" + pi + ",\"ry\":0,\"rz\":0}\n");
   CHECK(run("json") == "[\n{\"t\":1,\"rx\":0,\"ry\":0,\"rz\":0},\n{\"t\":2,\"rx\":" + pi +
                            ",\"ry\":0,\"rz\":0}\n]\n");
-  CHECK(run("text") ==
-        "#          t           rx           ry           rz\n"
-        "           1     0.000000     0.000000     0.000000\n"
-        "           2     3.141593     0.000000     0.000000\n");
+  // text: every column 24 wide (right-aligned), the numbers shortest as in csv.
+  const auto col = [](const std::string& s) { return std::string(24 - s.size(), ' ') + s; };
+  CHECK(run("text") == "#" + col("t").substr(1) + " " + col("rx") + " " + col("ry") + " " +
+                           col("rz") + "\n" + col("1") + " " + col("0") + " " + col("0") + " " +
+                           col("0") + "\n" + col("2") + " " + col(pi) + " " + col("0") + " " +
+                           col("0") + "\n");
   CHECK(usage_error({"--format", "xml"}).find("--format: unknown format 'xml'") == 0);
 }
 

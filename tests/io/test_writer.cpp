@@ -242,7 +242,7 @@ TEST_CASE("raw lines and names lines", "[writer]") {
   CHECK(j.empty());
 }
 
-TEST_CASE("text output: aligned columns, 6 decimals by default", "[writer]") {
+TEST_CASE("text output: columns 24 wide, shortest numbers by default", "[writer]") {
   const V names{"t", "qw", "qx", "qy", "a_long_field_name"};
   const std::string out = written(opts(OutputFormat::text), [&](RecordWriter& w) {
     w.set_names(names);
@@ -256,10 +256,24 @@ TEST_CASE("text output: aligned columns, 6 decimals by default", "[writer]") {
     w.end_row();
     w.finish();
   });
-  const std::string want =
-      "#          t           qw           qx           qy a_long_field_name\n"
-      "1700000000000000000     1.000000     0.000000    -0.500000          0.707107\n";
+  const auto col = [](const std::string& s) { return std::string(24 - s.size(), ' ') + s; };
+  const std::string want = "#" + col("t").substr(1) + " " + col("qw") + " " + col("qx") + " " +
+                           col("qy") + " " + col("a_long_field_name") + "\n" +
+                           col("1700000000000000000") + " " + col("1") + " " + col("0") + " " +
+                           col("-0.5") + " " + col("0.7071067811865476") + "\n";
   CHECK(out == want);
+  // The widths do not depend on the data: a row alone, a row after others, the same text.
+  const auto row = [](double x) {
+    return written(opts(OutputFormat::text), [&](RecordWriter& w) {
+      w.begin_row();
+      w.raw_field("1700000000000000000", false);
+      w.number_field(x);
+      w.end_row();
+    });
+  };
+  CHECK(row(1.0) == col("1700000000000000000") + " " + col("1") + "\n");
+  CHECK(row(-1.2345678901234567e-308) ==
+        col("1700000000000000000") + " " + col("-1.2345678901234567e-308") + "\n");
   // Every field right-aligned at the end of its column, except where a field is wider.
   const std::string aligned = written(opts(OutputFormat::text), [&](RecordWriter& w) {
     w.set_names({"a", "b"});
@@ -269,9 +283,7 @@ TEST_CASE("text output: aligned columns, 6 decimals by default", "[writer]") {
     w.number_field(2.0);
     w.end_row();
   });
-  CHECK(aligned ==
-        "           a            b\n"
-        "           1     2.000000\n");
+  CHECK(aligned == col("a") + " " + col("b") + "\n" + col("1") + " " + col("2") + "\n");
 }
 
 TEST_CASE("text output keeps a given precision", "[writer]") {
@@ -281,7 +293,7 @@ TEST_CASE("text output keeps a given precision", "[writer]") {
     w.number_field(-0.25);
     w.end_row();
   });
-  CHECK(out == "        1.00        -0.25\n");
+  CHECK(out == std::string(20, ' ') + "1.00" + std::string(20, ' ') + "-0.25\n");
 }
 
 TEST_CASE("OutputSink buffers and flushes", "[writer]") {
