@@ -25,6 +25,7 @@ struct RandomOptions {
   std::string format = "csv";
   int precision = -1;
   bool header = false;
+  bool no_header = false;  ///< --no-header: not even text's header
   bool line_buffered = false;
 };
 
@@ -65,7 +66,9 @@ int run(const RandomOptions& o, Context& ctx) {
   io::RecordWriter writer(ctx.out, out_options);
   const auto names = field_names(to);
   if (writer.is_json() || out_options.format == io::OutputFormat::text) writer.set_names(names);
-  if (o.header || out_options.format == io::OutputFormat::text) writer.names_line("", names);
+  if (o.header && o.no_header) throw UsageError("random: give --header or --no-header, not both");
+  if (!o.no_header && (o.header || out_options.format == io::OutputFormat::text))
+    writer.names_line("", names);
   const std::uint64_t seed = seed_given ? seed_value : std::random_device{}();
   RotationSampler sampler(seed);
   std::array<double, 16> values;
@@ -92,7 +95,8 @@ Runner setup_random(CLI::App& app) {
       ->type_name("REP");
   app.add_flag("-d,--degrees", o->degrees, "Angles in degrees (unless --to says :rad)");
   app.add_option("-F,--format", o->format,
-                 "Output format: csv, tsv, ssv (space-separated), json, jsonl, text (aligned)")
+                 "Output format: csv, tsv, ssv (space-separated), json, jsonl, text (aligned in "
+                 "columns 24 wide)")
       ->capture_default_str()
       ->type_name("FMT");
   app.add_option("-p,--precision", o->precision,
@@ -101,6 +105,7 @@ Runner setup_random(CLI::App& app) {
       ->type_name("N")
       ->check(CLI::Range(0, 17));
   app.add_flag("--header", o->header, "Start csv, tsv and ssv output with a line of field names");
+  app.add_flag("--no-header", o->no_header, "No header line, not even text's");
   app.add_flag("--line-buffered", o->line_buffered,
                "Flush after every row (the default when stdout is a terminal)");
   app.footer(kRandomExamples);
