@@ -31,8 +31,9 @@ void add_input_options(CLI::App& app, CommonOptions& o) {
       ->capture_default_str()
       ->type_name("FMT");
   app.add_option("--header-lines", o.header_lines,
-                 "Exactly N leading lines are headers (default: the leading lines that do not "
-                 "start like a number)")
+                 "Exactly N leading lines are headers (default: the leading lines before the first "
+                 "row with numbers in the rotation's fields; a line that starts like a number is "
+                 "data; more than 3 header lines and no data is an error)")
       ->type_name("N")
       ->check(CLI::NonNegativeNumber);
   app.add_option("-c,--columns", o.columns,

@@ -159,6 +159,9 @@ RowSource::RowSource(RowInput input, const CommonOptions& o, const Representatio
   reader_ = std::make_unique<io::RecordReader>(std::move(input.bytes), std::move(input.name),
                                                format, from_arguments_ ? 0 : o.header_lines);
   layout_.from = from;
+  // Header detection: a line that does not start like a number is the first data row when the
+  // layout finds numbers in its rotation's fields (a name or an id before them passes through).
+  reader_->set_data_row_test([this](const io::Record& rec) { return is_data_row(rec); });
 }
 
 RowSource::~RowSource() = default;
@@ -180,14 +183,14 @@ bool RowSource::next(Row& row) {
   return false;
 }
 
-void RowSource::resolve_layout(const Row& row) {
+RowLayout RowSource::layout_of(const io::Record& rec) const {
   RowLayout layout;
   layout.from = layout_.from;
-  layout.field_count = row.fields.size();
-  layout.effective_count = effective_field_count(*row.record_);
-  layout.first_line = row.line;
+  layout.field_count = rec.fields.size();
+  layout.effective_count = effective_field_count(rec);
+  layout.first_line = rec.line;
   const LayoutInput in{reader_->input_name(),
-                       row.line,
+                       rec.line,
                        reader_->field_names(),
                        reader_->json_objects(),
                        layout.field_count,
@@ -204,7 +207,31 @@ void RowSource::resolve_layout(const Row& row) {
   const auto& names = reader_->field_names();
   layout.names_fit = !names.empty() &&
                      (names.size() == layout.field_count || names.size() == layout.effective_count);
-  layout_ = std::move(layout);
+  return layout;
+}
+
+bool RowSource::is_data_row(const io::Record& rec) const {
+  RowLayout layout;
+  try {
+    layout = layout_of(rec);
+  } catch (const std::exception&) {
+    return false;  // options or a field count that do not fit: not the first data row
+  }
+  const auto is_number = [&](size_t col) {
+    double x;
+    return col < rec.fields.size() && io::parse_double(unquote(rec.fields[col]), x);
+  };
+  if (layout.rotation_cols.empty() && layout.number_cols.empty()) {
+    Timestamp t;
+    return layout.time_col < rec.fields.size() &&
+           parse_timestamp(unquote(rec.fields[layout.time_col]), t);
+  }
+  return std::all_of(layout.rotation_cols.begin(), layout.rotation_cols.end(), is_number) &&
+         std::all_of(layout.number_cols.begin(), layout.number_cols.end(), is_number);
+}
+
+void RowSource::resolve_layout(const Row& row) {
+  layout_ = layout_of(*row.record_);
   has_layout_ = true;
   unquote_numbers_ = spec_.json_strings_are_numbers || !reader_->is_json();
 }

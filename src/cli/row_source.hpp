@@ -252,6 +252,13 @@ class RowSource {
   void classify(std::string_view line, size_t line_no, Row& row) const;
 
  private:
+  /// The layout of the rows whose first data row is `rec` (RowSpec); throws as
+  /// resolve_default_layout.
+  RowLayout layout_of(const io::Record& rec) const;
+  /// Header detection's data-row test: the layout fits `rec` and finds numbers in its rotation's
+  /// fields and extra numbers' fields (without either: a time in its time field).
+  bool is_data_row(const io::Record& rec) const;
+
   std::unique_ptr<io::RecordReader> reader_;
   CommonOptions o_;
   RowSpec spec_;

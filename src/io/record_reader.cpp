@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <cstring>
 
+#include <fmt/format.h>
+
 #include "errors.hpp"
 #include "utf8.hpp"
 
@@ -28,24 +30,51 @@ bool is_blank(std::string_view s) {
   return trim(s).empty();
 }
 
-// Fast check for the common all-ASCII line, eight bytes at a time; a line with a NUL byte or a
-// byte >= 0x80 gets the full UTF-8 validation. Per 8-byte word x: a byte >= 0x80 sets its high
-// bit in x; a zero byte (the lowest one, which no borrow reaches) sets it in x - 0x01..01, and a
-// borrow only starts at a zero byte: no false negative, and a false positive only costs the
-// full check.
+// A byte that makes a text line binary data unless the full check clears it: below 0x20 (a
+// control character; tab is allowed) or 0x80 and above (UTF-8 to validate).
+bool suspect(unsigned char c) {
+  return c < 0x20 || c >= 0x80;
+}
+
+// What is binary in a line, the first problem in it, or empty: a NUL byte or invalid UTF-8, or
+// a control character other than tab (the CR of a CRLF line end is not part of the line).
+std::string binary_data_error(std::string_view s) {
+  size_t i = 0;
+  while (i < s.size()) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    if (c != 0 && c < 0x20 && c != '\t')
+      return fmt::format("binary data (control character 0x{:02X}) in the input", c);
+    const size_t n = c != 0 && c < 0x80 ? 1 : utf8_sequence_length(s.substr(i));
+    if (n == 0) return "binary data (a NUL byte or invalid UTF-8) in the input";
+    i += n;
+  }
+  return {};
+}
+
+// Fast check for the common all-ASCII line, eight bytes at a time; a word with a byte below 0x20
+// or >= 0x80 gets a byte-wise look, and a line with a suspect byte other than tab gets the full
+// check (binary_data_error). Per 8-byte word x: a byte >= 0x80 sets its high bit in x; a byte
+// below 0x20 (the lowest such one, which no borrow reaches) sets it in x - 0x20..20, and a borrow
+// only starts at such a byte: no false negative, and a false positive only costs the byte-wise
+// look.
 bool line_is_text(std::string_view s) {
-  constexpr uint64_t kOnes = 0x0101010101010101, kHighs = 0x8080808080808080;
+  constexpr uint64_t kSpaces = 0x2020202020202020, kHighs = 0x8080808080808080;
   const char* p = s.data();
   const size_t n = s.size();
   size_t i = 0;
   for (; i + 8 <= n; i += 8) {
     uint64_t x;
     std::memcpy(&x, p + i, 8);
-    if (((x - kOnes) | x) & kHighs) return is_text(s);
+    if (((x - kSpaces) | x) & kHighs) {
+      for (size_t k = i; k < i + 8; ++k) {
+        const unsigned char c = static_cast<unsigned char>(p[k]);
+        if (c != '\t' && suspect(c)) return binary_data_error(s).empty();
+      }
+    }
   }
   for (; i < n; ++i) {
     const unsigned char c = static_cast<unsigned char>(p[i]);
-    if (c == 0 || c >= 0x80) return is_text(s);
+    if (c != '\t' && suspect(c)) return binary_data_error(s).empty();
   }
   return true;
 }
@@ -142,7 +171,12 @@ bool RecordReader::read_line(std::string_view& line) {
 }
 
 void RecordReader::check_text(std::string_view line, size_t line_no) const {
-  if (!line_is_text(line))
+  if (!line_is_text(line)) throw ParseError(name_, line_no, "", binary_data_error(line));
+}
+
+void RecordReader::check_json_text(std::string_view text, size_t line_no) const {
+  // JSON text spans lines: its whitespace (newlines included) is the JSON scanner's to check.
+  if (!is_text(text))
     throw ParseError(name_, line_no, "", "binary data (a NUL byte or invalid UTF-8) in the input");
 }
 
@@ -200,7 +234,7 @@ bool RecordReader::next(Record& rec) {
 bool RecordReader::pop_held(Record& rec) {
   Held h = std::move(held_.front());
   held_.pop_front();
-  if (h.binary) check_text(std::string_view("\0", 1), h.line);  // throws
+  if (!h.binary_error.empty()) throw ParseError(name_, h.line, "", h.binary_error);
   held_text_ = std::move(h.text);
   rec.kind = h.kind;
   rec.line = h.line;
@@ -212,12 +246,13 @@ bool RecordReader::pop_held(Record& rec) {
 void RecordReader::read_leading_lines() {
   // Leading header lines are held back until the first data row fixes the dialect.
   std::string_view line;
-  int count = 0;
+  int count = 0;    // header lines (with --header-lines N: every kind)
+  int counted = 0;  // header lines other than '#' and blank lines
   while (read_line(line)) {
     const size_t no = lines_.line_number();
     if (!line_is_text(line)) {
       // Reported in its place, after the header lines before it, and the search goes on.
-      held_.push_back(Held{Record::Kind::comment, no, std::string(), true});
+      held_.push_back(Held{Record::Kind::comment, no, std::string(), binary_data_error(line)});
       continue;
     }
     detect_json(line);
@@ -225,11 +260,16 @@ void RecordReader::read_leading_lines() {
       begin_json(line, no);
       return;
     }
-    const bool header = header_lines_ >= 0 ? count < header_lines_ : !looks_numeric(line);
     const std::string_view t = trim(line);
-    if (!header && (t.empty() || t.front() == '#')) {
+    const bool comment = t.empty() || t.front() == '#';
+    bool header;
+    if (header_lines_ >= 0)
+      header = count < header_lines_;
+    else
+      header = comment || (!looks_numeric(line) && !passes_data_row_test(line, no));
+    if (!header && comment) {
       // After --header-lines N headers, blank and '#' lines are comments, as later on.
-      held_.push_back(Held{Record::Kind::comment, no, std::string(line)});
+      held_.push_back(Held{Record::Kind::comment, no, std::string(line), {}});
       continue;
     }
     if (!header) {
@@ -239,13 +279,45 @@ void RecordReader::read_leading_lines() {
       first_data_pending_ = true;
       break;
     }
-    held_.push_back(Held{Record::Kind::header, no, std::string(line)});
+    held_.push_back(Held{Record::Kind::header, no, std::string(line), {}});
     ++count;
+    if (!comment) ++counted;
     if (held_.size() > 10000)
       throw ParseError(name_, no, "",
                        "no numeric data in the first 10000 lines (use --header-lines N)");
   }
+  if (!first_data_pending_ && header_lines_ < 0) check_data_found(counted);
   if (format_ == InputFormat::automatic) format_ = InputFormat::csv;
+}
+
+bool RecordReader::passes_data_row_test(std::string_view line, size_t no) {
+  if (!data_row_test_) return false;
+  const InputFormat format = format_;
+  detect_from(line);
+  take_field_names();
+  Record candidate;
+  candidate.kind = Record::Kind::data;
+  candidate.line = no;
+  candidate.text = line;
+  split(line, candidate.fields);
+  if (data_row_test_(candidate)) return true;
+  format_ = format;
+  names_.clear();
+  names_line_ = 0;
+  names_prefix_.clear();
+  return false;
+}
+
+void RecordReader::check_data_found(int header_count) const {
+  if (header_count <= kMaxHeaderLinesWithoutData) return;
+  for (const Held& h : held_)
+    if (!h.binary_error.empty()) return;  // reported in its place, a more precise error
+  size_t lines = 0;
+  for (const Held& h : held_)
+    if (h.kind == Record::Kind::header && !is_blank(h.text)) ++lines;
+  throw ParseError(
+      name_, 0, "",
+      fmt::format("no data rows: {} lines read as headers; use --header-lines", lines));
 }
 
 void RecordReader::detect_json(std::string_view line) {
@@ -276,6 +348,9 @@ void RecordReader::begin_json(std::string_view line, size_t no) {
 }
 
 void RecordReader::take_field_names() {
+  names_.clear();
+  names_line_ = 0;
+  names_prefix_.clear();
   for (auto it = held_.rbegin(); it != held_.rend(); ++it) {
     if (is_blank(it->text)) continue;
     std::string_view t = it->text;
@@ -335,7 +410,7 @@ bool RecordReader::next_json(Record& rec) {
       std::string_view line;
       if (!read_line(line)) return false;
       no = lines_.line_number();
-      check_text(line, no);
+      check_json_text(line, no);
       if (is_blank(line)) {
         rec.kind = Record::Kind::comment;
         rec.line = no;
@@ -364,7 +439,7 @@ void RecordReader::parse_json_row(std::string_view text, size_t line, Record& re
   rec.line = line;
   rec.text = text;
   rec.fields.clear();
-  check_text(text, line);
+  check_json_text(text, line);
   json_.parse_row(text, line, rec.fields);
 }
 

@@ -1,9 +1,11 @@
 #pragma once
 /// Row input in every supported format, streaming: CSV (comma or semicolon), TSV, whitespace-
 /// separated text, JSON (an array of arrays or of objects) and JSON Lines. The format is detected
-/// from the content unless given. Leading non-numeric lines of text input are headers; later
-/// blank and '#' lines are comments; both pass through to the output.
+/// from the content unless given. Leading lines of text input before the first data row are
+/// headers (RecordReader's constructor says which lines are data); later blank and '#' lines are
+/// comments; both pass through to the output.
 #include <deque>
+#include <functional>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -30,12 +32,30 @@ struct Record {
   std::vector<std::string_view> fields;
 };
 
+/// The most leading header lines ('#' and blank lines not counted) an input without a data row
+/// may have; more is an error ("no data rows: N lines read as headers; use --header-lines").
+inline constexpr int kMaxHeaderLinesWithoutData = 3;
+
 class RecordReader {
  public:
-  /// header_lines < 0: detect (leading lines that do not start like a number are headers);
-  /// otherwise exactly that many leading lines are headers.
+  /// Whether a leading line that does not start like a number is the first data row: called
+  /// with the line split in the dialect detected from it, field_names() those of the header
+  /// lines before it. The caller's layout decides (RowSource: numbers in the rotation's fields).
+  using DataRowTest = std::function<bool(const Record& candidate)>;
+
+  /// header_lines < 0: detect. A leading line that starts like a number (a digit, sign, '.',
+  /// "inf", "nan", after spaces and an opening quote) is the first data row, whatever else is
+  /// wrong with it; so is a line that passes the data-row test (set_data_row_test); '#' lines,
+  /// blank lines and the other lines before the first data row are headers. An input that ends
+  /// without a data row after more than kMaxHeaderLinesWithoutData header lines (not counting
+  /// '#' and blank lines) is an error. header_lines >= 0: exactly that many leading lines are
+  /// headers.
   RecordReader(std::unique_ptr<ByteSource> source, std::string input_name,
                InputFormat format = InputFormat::automatic, int header_lines = -1);
+
+  /// The data-row test of header detection (see the constructor); none: only lines that start
+  /// like a number are data. Set before the first call to next().
+  void set_data_row_test(DataRowTest test) { data_row_test_ = std::move(test); }
 
   /// Next record; false at end of input. Throws ParseError for binary input, malformed JSON and
   /// JSON object rows whose keys differ from the first row's.
@@ -86,13 +106,20 @@ class RecordReader {
   void parse_json_row(std::string_view text, size_t line, Record& record);
   void detect_from(std::string_view first_data_line);
   void check_text(std::string_view line, size_t line_no) const;
+  void check_json_text(std::string_view text, size_t line_no) const;
   bool looks_numeric(std::string_view line) const;
+  /// A leading line that does not start like a number passes the data-row test: the dialect
+  /// (when detected) and the field names stay as the test saw them; otherwise both are undone.
+  bool passes_data_row_test(std::string_view line, size_t line_no);
+  /// The error of an input without a data row after too many header lines (none: returns).
+  void check_data_found(int header_count) const;
 
   LineReader lines_;
   std::string name_;
   JsonScanner json_;
   InputFormat format_;
   int header_lines_;
+  DataRowTest data_row_test_;
   bool started_ = false;
   bool fatal_ = false;              // a JSON document error: next() returns false after it
   std::vector<std::string> names_;  // text input: the fields of the last header line
@@ -103,7 +130,7 @@ class RecordReader {
     Record::Kind kind;
     size_t line;
     std::string text;
-    bool binary = false;  // a binary line: next() throws for it in its place
+    std::string binary_error;  // a binary line: next() throws this for it in its place
   };
   std::deque<Held> held_;   // header lines held back until the first data row
   std::string held_text_;   // storage of the held record being returned

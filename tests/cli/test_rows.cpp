@@ -179,3 +179,102 @@ TEST_CASE("as_decoded: a computed pose as its text would be read", "[rows]") {
         "<args>:3:2: 'inf' is not a finite number");
   CHECK(as_decoded(p, quat, "<args>", 3, 1).translation == Vec3::Zero());
 }
+
+namespace {
+
+/// The held header lines and the first data row's line and fields of `text` read with `spec`.
+struct FirstRow {
+  std::vector<std::string> headers;
+  size_t line = 0;
+  std::vector<std::string> fields;
+};
+
+FirstRow first_row(const std::string& text, RowSpec spec, const std::string& from = "quat",
+                   const CommonOptions& o = CommonOptions{}) {
+  Run r;
+  RowSource source(text_input(text, "in.csv"), o, resolve_representation(from, false, "--from"),
+                   std::move(spec), r.ctx);
+  Row row;
+  FirstRow first;
+  while (source.next(row))
+    if (row.kind == Row::Kind::data) break;
+  for (const auto& h : source.held_lines())
+    if (h.header) first.headers.push_back(h.text);
+  if (row.kind != Row::Kind::data || row.fields.empty()) return first;
+  first.line = row.line;
+  for (auto f : row.fields)
+    first.fields.emplace_back(f);
+  return first;
+}
+
+}  // namespace
+
+TEST_CASE("header detection: numbers in the rotation's fields make the first data row",
+          "[rows][headers]") {
+  using V = std::vector<std::string>;
+  {  // A row id before the rotation passes through; the header names it.
+    const FirstRow f = first_row("id,qw,qx,qy,qz\nkf_0001,1,0,0,0\n", RowSpec{});
+    CHECK(f.headers == V{"id,qw,qx,qy,qz"});
+    CHECK(f.line == 2);
+    CHECK(f.fields == V{"kf_0001", "1", "0", "0", "0"});
+  }
+  {  // NA, or nothing, in the first field.
+    CHECK(first_row("NA,1,0,0,0\n", RowSpec{}).line == 1);
+    CHECK(first_row(",1,0,0,0\n", RowSpec{}).line == 1);
+    CHECK(first_row("\"NA\",\"1\",0,0,0\n", RowSpec{}).line == 1);  // quoted CSV numbers
+  }
+  {  // Too few fields for the representation: a header (the next line is the data).
+    const FirstRow f = first_row("label,1,0\nx,1,0,0,0\n", RowSpec{});
+    CHECK(f.headers == V{"label,1,0"});
+    CHECK(f.line == 2);
+  }
+  {  // --columns by name: the names of the header before the candidate.
+    RowSpec spec;
+    spec.rotation_columns = "qw,qx,qy,qz";
+    const FirstRow f = first_row("qw,qx,qy,qz,id\n1,0,0,0,kf_1\n", spec);
+    CHECK(f.line == 2);
+    const FirstRow g = first_row("id,qw,qx,qy,qz,note\nkf_1,1,0,0,0,ok\n", spec);
+    CHECK(g.headers == V{"id,qw,qx,qy,qz,note"});
+    CHECK(g.line == 2);
+  }
+  {  // A rotation field that is a word: a header line.
+    const FirstRow f = first_row("a,b,c,d\nkf,1,x,0,0\n1,0,0,0\n", RowSpec{});
+    CHECK(f.headers == V{"a,b,c,d", "kf,1,x,0,0"});
+    CHECK(f.line == 3);
+  }
+  {  // A subcommand's own rule (integrate's time and three rates): the rates decide, and a word
+     // in the time field is then a bad time, not a header.
+    RowSpec spec;
+    spec.rotation = false;
+    spec.time = true;
+    spec.number_count = 3;
+    const FirstRow f = first_row("t,wx,wy,wz\nkf_0001,0.1,0,0\n", spec);
+    CHECK(f.headers == V{"t,wx,wy,wz"});
+    CHECK(f.line == 2);
+  }
+  {  // Only a time (slerp's --at): a time in the time field.
+    RowSpec spec;
+    spec.rotation = false;
+    spec.time = true;
+    CHECK(first_row("label\nkf\n", spec).line == 0);
+    const FirstRow f = first_row("label\n\"1.5\"\n", spec);
+    CHECK(f.line == 2);
+  }
+  {  // --header-lines N wins over the test.
+    CommonOptions o;
+    o.header_lines = 2;
+    const FirstRow f = first_row("title\nkf_0000,1,0,0,0\nkf_0001,1,0,0,0\n", RowSpec{}, "quat", o);
+    CHECK(f.headers == V{"title", "kf_0000,1,0,0,0"});
+    CHECK(f.line == 3);
+  }
+}
+
+TEST_CASE("header detection: no data rows after more than 3 header lines is an error",
+          "[rows][headers]") {
+  CHECK(parse_error([] { first_row("a\nb\nc\nd\n", RowSpec{}); }) ==
+        "in.csv: no data rows: 4 lines read as headers; use --header-lines");
+  CHECK(parse_error([] {
+          first_row("#include <x>\n#include <y>\nint main() {\n}\n", RowSpec{});
+        }) == "no error");  // two counted lines: an input without rows
+  CHECK(first_row("a\nb\nc\n", RowSpec{}).headers.size() == 3);
+}

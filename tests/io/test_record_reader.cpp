@@ -1,5 +1,6 @@
 // io/record_reader: format detection, headers and comments, field splitting, JSON documents and
 // JSON Lines, and the errors of bad input.
+#include <cstdlib>
 #include <memory>
 #include <string>
 #include <vector>
@@ -295,6 +296,109 @@ TEST_CASE("nan and inf start data lines, words start headers", "[record_reader]"
   CHECK(infx.names == V{"information", "x"});
 }
 
+/// Reads `text` with a data-row test: the candidate's fields 2 to 5 (1-based) are numbers.
+/// `names_seen` gets the field names the test saw on each call.
+Read read_with_test(const std::string& text, std::vector<V>* names_seen = nullptr) {
+  RecordReader r(string_source(text), "in.txt");
+  r.set_data_row_test([&r, names_seen](const Record& rec) {
+    if (names_seen) names_seen->push_back(r.field_names());
+    if (rec.fields.size() != 5) return false;
+    for (size_t i = 1; i < 5; ++i) {
+      const std::string f(rec.fields[i]);
+      char* end = nullptr;
+      std::strtod(f.c_str(), &end);
+      if (f.empty() || *end != '\0') return false;
+    }
+    return true;
+  });
+  return read_all(r);
+}
+
+TEST_CASE("a non-numeric first field is data when the data-row test passes", "[record_reader]") {
+  std::vector<V> seen;
+  const Read r = read_with_test("id,qw,qx,qy,qz\nkf_0001,1,0,0,0\nkf_0002,0,1,0,0\n", &seen);
+  CHECK(r.count(Kind::header) == 1);
+  CHECK(r.names == V{"id", "qw", "qx", "qy", "qz"});
+  CHECK(r.data(0) == V{"kf_0001", "1", "0", "0", "0"});
+  CHECK(r.data(1) == V{"kf_0002", "0", "1", "0", "0"});
+  // The test saw the header line without names, then the data row with the header's names.
+  REQUIRE(seen.size() == 2);
+  CHECK(seen[0].empty());
+  CHECK(seen[1] == V{"id", "qw", "qx", "qy", "qz"});
+  // NA and an empty first field: the first data row, not a header.
+  const Read na = read_with_test("NA,1,0,0,0\n2,0,1,0,0\n");
+  CHECK(na.count(Kind::header) == 0);
+  CHECK(na.data(0) == V{"NA", "1", "0", "0", "0"});
+  const Read empty = read_with_test(",1,0,0,0\n2,0,1,0,0\n");
+  CHECK(empty.count(Kind::header) == 0);
+  CHECK(empty.data(0) == V{"", "1", "0", "0", "0"});
+  // The candidate is split in the dialect of its own line.
+  const Read semi = read_with_test("id;a;b;c;d\nk;1;0;0;0\n");
+  CHECK(semi.format == InputFormat::semicolon);
+  CHECK(semi.data(0) == V{"k", "1", "0", "0", "0"});
+}
+
+TEST_CASE("a failed data-row test undoes the dialect it tried", "[record_reader]") {
+  // "x;y" tried as semicolon data and failed: the data line's commas decide.
+  const Read r = read_with_test("x;y\n1,2\n");
+  CHECK(r.format == InputFormat::csv);
+  CHECK(r.data(0) == V{"1", "2"});
+  CHECK(r.names == V{"x;y"});
+}
+
+TEST_CASE("a line that starts like a number is data whatever the data-row test says",
+          "[record_reader]") {
+  std::vector<V> seen;
+  const Read r = read_with_test("-1,x\n", &seen);
+  CHECK(seen.empty());  // not asked
+  CHECK(r.count(Kind::header) == 0);
+  CHECK(r.data(0) == V{"-1", "x"});
+}
+
+TEST_CASE("no data row after more than 3 header lines is an error", "[record_reader]") {
+  {
+    const ParseError e = error_of("a\nb\nc\nd\n");
+    CHECK(e.located() == "in.txt: no data rows: 4 lines read as headers; use --header-lines");
+  }
+  {  // '#' and blank lines are not counted (TUM-style comment headers), but are named.
+    const Read r = read_text("# a\n\n# b\nx\ny\nz\n");
+    CHECK(r.count(Kind::header) == 6);
+    const ParseError e = error_of("# a\n\n# b\nw\nx\ny\nz\n");
+    CHECK(std::string(e.what()) == "no data rows: 6 lines read as headers; use --header-lines");
+  }
+  {  // Three header lines without data are an input without rows.
+    const Read r = read_text("a\nb\nc\n");
+    CHECK(r.count(Kind::header) == 3);
+  }
+  {  // --header-lines N: exactly N, no limit.
+    const Read r = read_text("a\nb\nc\nd\ne\n", InputFormat::automatic, 5);
+    CHECK(r.count(Kind::header) == 5);
+  }
+  {  // Headers followed by data: any number of them.
+    const Read r = read_text("a\nb\nc\nd\ne\n1,2\n");
+    CHECK(r.count(Kind::header) == 5);
+    CHECK(r.data(0) == V{"1", "2"});
+  }
+}
+
+TEST_CASE("control characters other than tab are binary data", "[record_reader]") {
+  CHECK(error_of("1,2\x1b[0m,3\n").located() ==
+        "in.txt:1: binary data (control character 0x1B) in the input");
+  CHECK(error_of("1,2\n3,4\r5\n").located() ==
+        "in.txt:2: binary data (control character 0x0D) in the input");
+  CHECK(error_of("# head\x0c\n1,2\n").line() == 1);
+  // The first problem in the line is the one named.
+  CHECK(std::string(error_of(std::string("1,\x00\x01", 4)).what()) ==
+        "binary data (a NUL byte or invalid UTF-8) in the input");
+  // Tab, and the CR of a CRLF line end, are text.
+  const Read r = read_text("1\t2\r\n3\t4\r\n");
+  CHECK(r.format == InputFormat::tsv);
+  CHECK(r.data(0) == V{"1", "2"});
+  CHECK(r.data(1) == V{"3", "4"});
+  const Read csv = read_text("1,\t2\r\n", InputFormat::csv);
+  CHECK(csv.data(0) == V{"1", "\t2"});
+}
+
 TEST_CASE("blank and '#' lines after the first data row are comments", "[record_reader]") {
   const Read r = read_text("1,2\n\n# note\n  \n3,4\n#\n");
   REQUIRE(r.recs.size() == 6);
@@ -391,7 +495,8 @@ TEST_CASE("binary data is an error, never a header", "[record_reader]") {
   }
 }
 
-TEST_CASE("a NUL or non-UTF-8 byte is found wherever it is in a long line", "[record_reader]") {
+TEST_CASE("a NUL, non-UTF-8 or control byte is found wherever it is in a long line",
+          "[record_reader]") {
   // The ASCII check reads eight bytes at a time: every position of a word and of the tail.
   const std::string line = "0.5,0.25,0.125,0.0625,0.03125,0.015625,0.0078125,1.5";  // 6 * 8 + 4
   REQUIRE(line.size() == 52);
@@ -401,13 +506,11 @@ TEST_CASE("a NUL or non-UTF-8 byte is found wherever it is in a long line", "[re
       std::string text = first + line + "\n";
       text[first.size() + pos] = bad;
       INFO("byte " << int(static_cast<unsigned char>(bad)) << " at " << pos);
-      if (bad == '\x01') {  // a control byte is text: the line is then a bad number, not binary
-        CHECK(read_text(text).recs.size() == 2);
-        continue;
-      }
       const ParseError e = error_of(text);
       CHECK(e.line() == 2);
-      CHECK(std::string(e.what()) == "binary data (a NUL byte or invalid UTF-8) in the input");
+      CHECK(std::string(e.what()) ==
+            (bad == '\x01' ? "binary data (control character 0x01) in the input"
+                           : "binary data (a NUL byte or invalid UTF-8) in the input"));
     }
     // Well-formed UTF-8 there (in a comment line) is text.
     std::string comment = "#" + line;
