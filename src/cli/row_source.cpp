@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "cli/columns.hpp"
 #include "cli/fields.hpp"
@@ -207,7 +208,29 @@ RowLayout RowSource::layout_of(const io::Record& rec) const {
   const auto& names = reader_->field_names();
   layout.names_fit = !names.empty() &&
                      (names.size() == layout.field_count || names.size() == layout.effective_count);
+  if (from_arguments_) check_argument_count(layout);
   return layout;
+}
+
+void RowSource::check_argument_count(const RowLayout& layout) const {
+  const size_t used = layout.rotation_cols.size() + layout.number_cols.size() +
+                      (layout.time_col != RowLayout::npos ? 1 : 0);
+  if (used == layout.effective_count) return;
+  const size_t rotation = layout.rotation_cols.size(), numbers = layout.number_cols.size();
+  // Named as given: a transform with automatic rows takes 16 or 12.
+  const std::string count = fmt::format("{}", fmt::join(rotation_counts(layout_.from), " or "));
+  std::string wanted;
+  if (rotation > 0 && numbers > 0)
+    wanted = fmt::format("{} numbers for {} and {} more", count, to_string(layout_.from), numbers);
+  else if (rotation > 0)
+    wanted = fmt::format("{} numbers for {}", count, to_string(layout_.from));
+  else
+    wanted = fmt::format("{} numbers", numbers);
+  throw io::ParseError(
+      reader_->input_name(), layout.first_line, "",
+      fmt::format("expected {}, got {} (values on the command line are exactly "
+                  "one {})",
+                  wanted, layout.effective_count, rotation > 0 ? "rotation" : "vector"));
 }
 
 bool RowSource::is_data_row(const io::Record& rec) const {

@@ -258,6 +258,9 @@ class RowSource {
   /// Header detection's data-row test: the layout fits `rec` and finds numbers in its rotation's
   /// fields and extra numbers' fields (without either: a time in its time field).
   bool is_data_row(const io::Record& rec) const;
+  /// Values on the command line are exactly the layout's fields (one rotation, or one vector):
+  /// else io::ParseError "expected 3 numbers for euler:ZYX:deg, got 4 (...)".
+  void check_argument_count(const RowLayout& layout) const;
 
   std::unique_ptr<io::RecordReader> reader_;
   CommonOptions o_;

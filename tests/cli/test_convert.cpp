@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
 #include <catch2/catch.hpp>
 
 #include "cli/row_pipeline.hpp"
@@ -440,4 +441,40 @@ TEST_CASE("run_rows: --skip-invalid with a per-row operation", "[convert][stream
   CHECK(t.run("1,0,0,0\n0,1,0,0\n1,0,0,0\n", "x", "quat", step) == 1);
   CHECK(t.out == "1,0,0,0\n1,0,0,0\n");
   CHECK(t.err == "rotkit: error: x:2: no half turns\n");
+}
+
+TEST_CASE("convert: values on the command line are exactly one rotation", "[convert][args]") {
+  // Each representation's exact count converts; one more number is an error naming the count.
+  struct Case {
+    const char* rep;
+    std::vector<std::string> values;
+  };
+  const std::vector<Case> cases = {
+      {"quat", {"1", "0", "0", "0"}},
+      {"quat:xyzw", {"0", "0", "0", "1"}},
+      {"euler:ZYX:deg", {"90", "0", "0"}},
+      {"rotvec", {"0", "0", "0"}},
+      {"axis-angle", {"1", "0", "0", "0"}},
+      {"matrix", {"1", "0", "0", "0", "1", "0", "0", "0", "1"}},
+      {"pose", {"1", "2", "3", "1", "0", "0", "0"}},
+      {"mrp", {"0", "0", "0"}},
+  };
+  for (const Case& c : cases) {
+    INFO(c.rep);
+    std::vector<std::string> args = {"--from", c.rep, "--to", "matrix"};
+    args.insert(args.end(), c.values.begin(), c.values.end());
+    CHECK(convert(args).status == 0);
+    args.push_back("0");
+    const Run more = convert(args);
+    CHECK(more.status == 1);
+    CHECK(error_message(more) ==
+          fmt::format("<args>:1: expected {} numbers for {}, got {} (values on the command line "
+                      "are exactly one rotation)",
+                      c.values.size(), c.rep, c.values.size() + 1));
+    CHECK(more.out.empty());
+  }
+  // A word before the numbers is not a pass-through field.
+  CHECK(error_message(convert({"--to", "rotvec", "kf_0001", "1", "0", "0", "0"})) ==
+        "<args>:1: expected 4 numbers for quat, got 5 (values on the command line are exactly "
+        "one rotation)");
 }
