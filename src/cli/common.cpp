@@ -32,9 +32,9 @@ Modifiers: :deg / :rad  angles of euler, rotvec and axis-angle (--degrees sets b
            :passive (or :inv)  the numbers describe the frame (coordinate) transformation,
                       the inverse of the active rotation (world->camera matrices)
 Conventions: active rotations of points, Hamilton product, R = R2 R1 applies R1 first.
-Outputs are canonical: quaternion w >= 0, rotation angle in [0, pi], Euler angles with the
-first and third in [-pi, pi] and the middle in [-pi/2, pi/2] (Tait-Bryan) or [0, pi] (proper
-Euler); at gimbal lock the third angle is set to 0 (one warning per stream).)";
+Outputs are canonical: every quaternion (JPL too) w >= 0, rotation angle in [0, pi], Euler
+angles with the first and third in [-pi, pi] and the middle in [-pi/2, pi/2] (Tait-Bryan) or
+[0, pi] (proper Euler); at gimbal lock the third angle is set to 0 (one warning per stream).)";
 
 void reject_input_with_arguments(const CommonOptions& o, const std::string& command,
                                  const std::string& what) {

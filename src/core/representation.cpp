@@ -118,9 +118,9 @@ Quat read_quat(const Representation& rep, const double* v) {
 }
 
 void write_quat(const Representation& rep, const Quat& q_hamilton, double* out) {
-  // The sign is fixed once, on the Hamilton quaternion; the JPL one is its conjugate (same w).
-  const Quat h = canonical(q_hamilton);
-  const Quat q = rep.jpl ? h.conjugate() : h;
+  // The sign is fixed on the quaternion as written (the JPL one is the conjugate): w > 0, or at
+  // w = 0 the first non-zero of x, y, z positive, in the output's own components.
+  const Quat q = canonical(rep.jpl ? q_hamilton.conjugate() : q_hamilton);
   if (rep.scalar_last) {
     out[0] = q.x(), out[1] = q.y(), out[2] = q.z(), out[3] = q.w();
   } else {

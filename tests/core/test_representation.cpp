@@ -95,20 +95,49 @@ TEST_CASE("every representation round-trips every fixture below 1e-14 rad", "[re
   CHECK(worst < 1e-14);
 }
 
+TEST_CASE("JPL outputs with w = 0 are canonical in their own components", "[representation]") {
+  // Hamilton (0, 1, 0, 0) is JPL (0, -1, 0, 0): written with x > 0, as scipy's canonical rule.
+  for (const Quat& h : {Quat(0, 1, 0, 0), Quat(0, -1, 0, 0), Quat(0, 0, -1, 0), Quat(0, 0, 0, 1),
+                        Quat(0, 0.6, -0.8, 0), Quat(0, 0, 0.6, -0.8)}) {
+    Pose p;
+    p.rotation = h;
+    double b[16];
+    encode(rep("quat:jpl"), p, b);
+    const Quat jpl(b[3], b[0], b[1], b[2]);
+    // The same rotation (the conjugate of h, up to sign) with its first non-zero vector part > 0.
+    CHECK(std::abs(std::abs(jpl.coeffs().dot(h.conjugate().coeffs())) - 1.0) < 1e-15);
+    const double first = b[0] != 0 ? b[0] : (b[1] != 0 ? b[1] : b[2]);
+    CHECK(b[3] == 0);
+    CHECK(first > 0);
+    encode(rep("quat:jpl:wxyz"), p, b);
+    CHECK(Quat(b[0], b[1], b[2], b[3]).coeffs() == jpl.coeffs());
+  }
+}
+
 TEST_CASE("outputs are canonical", "[representation]") {
   for (const auto& [label, q] : fixtures()) {
     INFO(label);
     Pose p;
     p.rotation = Quat(-q.w(), -q.x(), -q.y(), -q.z());  // the sign must not matter
     double b[16];
+    // Every quaternion output, as written: w >= 0, at w = 0 the first non-zero of x, y, z > 0.
+    const auto canonical_as_written = [](double w, double x, double y, double z) {
+      if (w != 0) return w > 0;
+      const double first = x != 0 ? x : (y != 0 ? y : z);
+      return first > 0;
+    };
     encode(rep("quat"), p, b);
-    CHECK(b[0] >= 0);
-    if (b[0] == 0) {
-      const double first = b[1] != 0 ? b[1] : (b[2] != 0 ? b[2] : b[3]);
-      CHECK(first > 0);
-    }
+    CHECK(canonical_as_written(b[0], b[1], b[2], b[3]));
+    encode(rep("quat:xyzw"), p, b);
+    CHECK(canonical_as_written(b[3], b[0], b[1], b[2]));
+    encode(rep("quat:jpl"), p, b);
+    CHECK(canonical_as_written(b[3], b[0], b[1], b[2]));
     encode(rep("quat:jpl:wxyz"), p, b);
-    CHECK(b[0] >= 0);
+    CHECK(canonical_as_written(b[0], b[1], b[2], b[3]));
+    encode(rep("pose"), p, b);
+    CHECK(canonical_as_written(b[3], b[4], b[5], b[6]));
+    encode(rep("pose:xyzw"), p, b);
+    CHECK(canonical_as_written(b[6], b[3], b[4], b[5]));
     encode(rep("rotvec"), p, b);
     CHECK(Vec3(b[0], b[1], b[2]).norm() <= kPi * (1 + 4e-16));
     encode(rep("axis-angle"), p, b);
