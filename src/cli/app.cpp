@@ -5,6 +5,9 @@
 #include <sstream>
 #include <vector>
 
+#include <cerrno>
+
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <fmt/format.h>
@@ -51,6 +54,30 @@ void flush_quietly(io::OutputSink& out) {
   } catch (const io::BrokenPipe&) {
   } catch (const io::WriteError&) {
   }
+}
+
+/// Which of the standard file descriptors 0, 1, 2 were closed when the process started.
+struct ClosedStreams {
+  bool in = false, out = false, err = false;
+};
+
+/// Checks fds 0-2 (fcntl F_GETFD) and opens /dev/null on each closed one, so that no file
+/// opened later gets its number and is read as stdin or written as stdout (`diff FILE -` with
+/// stdin closed would otherwise read FILE twice). Returns which were closed.
+ClosedStreams guard_standard_streams() {
+  ClosedStreams closed;
+  bool* const flags[3] = {&closed.in, &closed.out, &closed.err};
+  for (int fd = 0; fd < 3; ++fd) {
+    if (fcntl(fd, F_GETFD) != -1 || errno != EBADF) continue;
+    *flags[fd] = true;
+    // The lowest free number: fd itself, since the lower ones are open by now.
+    const int got = ::open("/dev/null", fd == 0 ? O_RDONLY : O_WRONLY);
+    if (got >= 0 && got != fd) {
+      ::dup2(got, fd);
+      ::close(got);
+    }
+  }
+  return closed;
 }
 
 }  // namespace
@@ -136,11 +163,24 @@ int run(std::span<const std::string> args, Environment& env) {
 }
 
 int main(int argc, char** argv) {
+  // A closed stdout or stderr fails at once: every run writes to stdout, and the messages of
+  // stderr would be lost (exit 1, nothing said). A closed stdin fails when it is read.
+  const ClosedStreams closed = guard_standard_streams();
+  if (closed.err) return 1;
+  if (closed.out) {
+    Diagnostics(nullptr, colour_messages(isatty(2) == 1)).error("standard output is closed");
+    return 1;
+  }
   std::signal(SIGPIPE, SIG_IGN);  // a closed stdout shows up as EPIPE from write(2)
   const std::vector<std::string> args(argv + (argc > 0 ? 1 : 0), argv + argc);
   io::OutputSink out(1, isatty(1) == 1);
   Environment env{out};
   env.stderr_is_terminal = isatty(2) == 1;
+  if (closed.in)
+    env.open = [](const std::string& path) {
+      if (path == "-") throw io::InputError("<stdin>: cannot read: standard input is closed");
+      return io::open_input(path);
+    };
   return run(args, env);
 }
 

@@ -30,7 +30,9 @@ struct Environment {
 int run(std::span<const std::string> args, Environment& env);
 
 /// The process: ignores SIGPIPE (a closed stdout is EPIPE, exit status 0) and runs argv on the
-/// process's stdin, stdout, stderr and files.
+/// process's stdin, stdout, stderr and files. A standard stream closed at start is an error
+/// (exit 1): stdout or stderr at once, stdin when it is read; its number is held by /dev/null
+/// so that no file opened later aliases it.
 int main(int argc, char** argv);
 
 }  // namespace rotkit::cli

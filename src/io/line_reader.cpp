@@ -24,7 +24,6 @@ class FdSource : public ByteSource {
       const ssize_t r = ::read(fd_, buf, n);
       if (r >= 0) return static_cast<size_t>(r);
       if (errno == EINTR) continue;
-      if (errno == EBADF) return 0;  // stdin closed at start: empty input
       throw InputError(name_ + ": read error: " + std::strerror(errno));
     }
   }

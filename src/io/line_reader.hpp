@@ -20,7 +20,8 @@ class ByteSource {
 };
 
 /// Opens `path` ("-" is stdin) for reading. Throws InputError naming the path for a missing file
-/// or a directory. stdin closed at start reads as empty input.
+/// or a directory. A closed stdin is a read error (cli::main never lets it be closed: it fails
+/// first, see app.hpp).
 std::unique_ptr<ByteSource> open_input(const std::string& path);
 
 /// A source over a string, for tests and command-line values.
