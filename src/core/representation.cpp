@@ -65,6 +65,51 @@ std::string suggestion(std::string_view text) {
   return best.empty() ? std::string() : cat({" (did you mean ", best, "?)"});
 }
 
+std::string lowercase(std::string_view s) {
+  std::string out(s);
+  for (char& c : out)
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+  return out;
+}
+
+// The modifiers after the name (":deg:passive"), to carry into a suggestion.
+std::string modifiers_of(const std::vector<std::string_view>& parts, size_t from) {
+  std::string out;
+  for (size_t i = from; i < parts.size(); ++i)
+    out += cat({":", parts[i]});
+  return out;
+}
+
+// The suggestion for a name that other tools use: roll-pitch-yaw (ROS: R = Rz(yaw) Ry(pitch)
+// Rx(roll), fixed axes x, y, z = scipy's from_euler('xyz', [roll, pitch, yaw]) = 'ZYX' with
+// [yaw, pitch, roll]; checked with scipy), yaw-pitch-roll, a quaternion order without quat.
+// Empty for other names.
+std::string alias_suggestion(const std::vector<std::string_view>& parts) {
+  const std::string n = lowercase(parts[0]);
+  std::string compact;
+  for (char c : n)
+    if (c != '-' && c != '_') compact += c;
+  const std::string mods = modifiers_of(parts, 1);
+  if (compact == "rpy" || compact == "rollpitchyaw")
+    return cat({" (did you mean euler:xyz", mods,
+                "? ROS roll-pitch-yaw: angles roll, pitch, yaw about the fixed axes x, y, z, "
+                "R = Rz(yaw) Ry(pitch) Rx(roll); the same rotation is euler:ZYX",
+                mods, " with the angles in the order yaw, pitch, roll)"});
+  if (compact == "ypr" || compact == "yawpitchroll")
+    return cat({" (did you mean euler:ZYX", mods,
+                "? yaw, pitch, roll about the rotating axes Z, Y, X, R = Rz(yaw) Ry(pitch) "
+                "Rx(roll): ROS's roll-pitch-yaw with the angles reversed, which euler:xyz",
+                mods, " reads in the order roll, pitch, yaw)"});
+  const bool quat_name = compact.rfind("quat", 0) == 0 || compact.rfind("q", 0) == 0 ||
+                         compact == "xyzw" || compact == "wxyz";
+  if (quat_name && compact.find("xyzw") != std::string::npos)
+    return cat({" (did you mean quat:xyzw", mods, "?)"});
+  if (quat_name && compact.find("wxyz") != std::string::npos)
+    return cat({" (did you mean quat", mods, "?)"});
+  if (n == "quat" || n == "quaternion") return cat({" (did you mean quat", mods, "?)"});
+  return {};
+}
+
 std::optional<RepKind> kind_from_name(std::string_view n) {
   if (n == "quat" || n == "quaternion") return RepKind::quat;
   if (n == "matrix" || n == "rotmat" || n == "dcm") return RepKind::matrix;
@@ -173,7 +218,9 @@ RepresentationParse parse_representation(std::string_view text) {
   const auto parts = split_colon(text);
   const auto kind = kind_from_name(parts[0]);
   if (!kind) {
-    result.error = cat({"unknown representation '", text, "'", suggestion(text)});
+    const std::string alias = alias_suggestion(parts);
+    result.error =
+        cat({"unknown representation '", text, "'", alias.empty() ? suggestion(text) : alias});
     return result;
   }
   Representation rep;
@@ -182,8 +229,9 @@ RepresentationParse parse_representation(std::string_view text) {
   if (rep.kind == RepKind::euler) {
     if (parts.size() < 2 || parts[1].empty()) {
       result.error =
-          "euler needs an axis sequence, e.g. euler:ZYX (intrinsic) or euler:xyz "
-          "(extrinsic)";
+          "euler needs an axis sequence, e.g. euler:xyz (extrinsic, static axes: ROS "
+          "roll-pitch-yaw, angles roll, pitch, yaw) or euler:ZYX (intrinsic, rotating axes: "
+          "the same rotation with the angles yaw, pitch, roll)";
       return result;
     }
     const auto seq = parse_euler_sequence(parts[1]);

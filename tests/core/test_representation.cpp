@@ -319,3 +319,40 @@ TEST_CASE("encode reports a passive translation that overflows", "[representatio
   CHECK(encode(rep("transform:passive"), p, out).finite);
   CHECK(encode(rep("quat:passive"), p, out).finite);  // no translation written
 }
+
+TEST_CASE("roll-pitch-yaw and yaw-pitch-roll point at euler:xyz and euler:ZYX",
+          "[representation]") {
+  const auto error = [](const std::string& s) {
+    const auto p = parse_representation(s);
+    CHECK_FALSE(p.rep);
+    return p.error;
+  };
+  for (const char* s : {"rpy", "RPY", "roll-pitch-yaw", "roll_pitch_yaw"})
+    CHECK(error(s).find("(did you mean euler:xyz? ROS roll-pitch-yaw") != std::string::npos);
+  CHECK(error("rpy:deg").find("did you mean euler:xyz:deg?") != std::string::npos);
+  CHECK(error("rpy:deg").find("euler:ZYX:deg with the angles in the order yaw, pitch, roll") !=
+        std::string::npos);
+  for (const char* s : {"ypr", "YPR", "yaw-pitch-roll"})
+    CHECK(error(s).find("(did you mean euler:ZYX? yaw, pitch, roll") != std::string::npos);
+  CHECK(error("euler").find("euler:xyz (extrinsic, static axes: ROS roll-pitch-yaw") !=
+        std::string::npos);
+  for (const char* s : {"xyzw", "quaternion_xyzw", "QUAT:xyzw", "Quaternion_XYZW"})
+    CHECK(error(s).find("(did you mean quat:xyzw?)") != std::string::npos);
+  CHECK(error("Quaternion").find("(did you mean quat?)") != std::string::npos);
+  CHECK(error("wxyz").find("(did you mean quat?)") != std::string::npos);
+  CHECK(rep("quaternion:xyzw").scalar_last);  // an accepted spelling
+
+  // What the messages say: ROS's R = Rz(yaw) Ry(pitch) Rx(roll) (tf2 Matrix3x3::setRPY, fixed
+  // axes) is euler:xyz of (roll, pitch, yaw) and euler:ZYX of (yaw, pitch, roll); scipy agrees
+  // (from_euler('xyz', [r, p, y]) == from_euler('ZYX', [y, p, r]), tests/reference).
+  const double roll = 0.1, pitch = -0.7, yaw = 2.9;
+  const Quat ros = quat_from_axis_angle(Vec3::UnitZ(), yaw) *
+                   quat_from_axis_angle(Vec3::UnitY(), pitch) *
+                   quat_from_axis_angle(Vec3::UnitX(), roll);
+  Pose xyz, zyx;
+  const double a[3] = {roll, pitch, yaw}, b[3] = {yaw, pitch, roll};
+  REQUIRE(decode(rep("euler:xyz"), std::span<const double>(a, 3), xyz).status == DecodeStatus::ok);
+  REQUIRE(decode(rep("euler:ZYX"), std::span<const double>(b, 3), zyx).status == DecodeStatus::ok);
+  CHECK(angle_between(xyz.rotation, ros) < 1e-15);
+  CHECK(angle_between(zyx.rotation, ros) < 1e-15);
+}
