@@ -24,17 +24,28 @@ bool parse_index(std::string_view s, size_t& out) {
   return ec == std::errc() && p == s.data() + s.size() && out > 0;
 }
 
-// Index of the header field called `name`, exactly or before a " [unit]" / " (unit)" suffix.
-std::optional<size_t> find_name(std::string_view name, const std::vector<std::string>& names) {
+// Indices of the header fields called `name`, exactly, else before a " [unit]" / " (unit)"
+// suffix; more than one is ambiguous (resolve_field's error).
+std::vector<size_t> find_name(std::string_view name, const std::vector<std::string>& names) {
+  std::vector<size_t> found;
   for (size_t i = 0; i < names.size(); ++i)
-    if (names[i] == name) return i;
+    if (names[i] == name) found.push_back(i);
+  if (!found.empty()) return found;
   for (size_t i = 0; i < names.size(); ++i) {
     const std::string_view n = names[i];
     if (n.size() > name.size() && n.substr(0, name.size()) == name &&
         (n[name.size()] == ' ' || n[name.size()] == '[' || n[name.size()] == '('))
-      return i;
+      found.push_back(i);
   }
-  return std::nullopt;
+  return found;
+}
+
+// "5, 9 and 13": 1-based indices.
+std::string index_list(const std::vector<size_t>& cols) {
+  std::string s;
+  for (size_t k = 0; k < cols.size(); ++k)
+    s += fmt::format("{}{}", k == 0 ? "" : (k + 1 == cols.size() ? " and " : ", "), cols[k] + 1);
+  return s;
 }
 
 std::string known_names(const std::vector<std::string>& names) {
@@ -57,11 +68,15 @@ size_t resolve_field(std::string_view entry, const std::vector<std::string>& nam
           fmt::format("{}: field {} does not exist: rows have {} fields", what, idx, field_count));
     return idx - 1;
   }
-  if (const auto i = find_name(entry, names)) {
-    if (*i >= field_count)
+  if (const std::vector<size_t> found = find_name(entry, names); !found.empty()) {
+    if (found.size() > 1)
+      throw ColumnError(
+          fmt::format("{}: '{}' names {} fields of the header, {}: pick one by its 1-based index",
+                      what, entry, found.size(), index_list(found)));
+    if (found[0] >= field_count)
       throw ColumnError(
           fmt::format("{}: field '{}' is beyond the {} fields of a row", what, entry, field_count));
-    return *i;
+    return found[0];
   }
   throw ColumnError(fmt::format("{}: no field named '{}'{}", what, entry, known_names(names)));
 }
@@ -90,7 +105,7 @@ std::vector<size_t> resolve_columns(std::string_view spec, const std::vector<std
     if (item.empty()) throw ColumnError(fmt::format("{}: empty entry in '{}'", what, spec));
     // A range a-b of indices or names, unless the whole item is itself a name.
     const size_t dash = item.find('-', 1);
-    if (dash != std::string_view::npos && !find_name(item, names)) {
+    if (dash != std::string_view::npos && find_name(item, names).empty()) {
       const size_t a = resolve_field(item.substr(0, dash), names, field_count, what);
       const size_t b = resolve_field(item.substr(dash + 1), names, field_count, what);
       if (b < a) throw ColumnError(fmt::format("{}: range '{}' runs backwards", what, item));

@@ -38,7 +38,8 @@ void add_input_options(CLI::App& app, CommonOptions& o) {
       ->check(CLI::NonNegativeNumber);
   app.add_option("-c,--columns", o.columns,
                  "Fields holding the rotation: 1-based indices, ranges (2-8, 5,6,7,4) or header "
-                 "names; default: the last fields of each row. Other fields pass through")
+                 "names (each naming one field); default: the last fields of each row. Other "
+                 "fields pass through")
       ->type_name("LIST");
 }
 

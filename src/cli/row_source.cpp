@@ -168,6 +168,15 @@ RowSource::RowSource(RowInput input, const CommonOptions& o, const Representatio
 RowSource::~RowSource() = default;
 
 bool RowSource::next(Row& row) {
+  try {
+    return next_record(row);
+  } catch (const io::ParseError& e) {
+    if (!has_layout_ && !detection_error_.empty()) throw UsageError(detection_error_);
+    throw;
+  }
+}
+
+bool RowSource::next_record(Row& row) {
   io::Record& rec = *row.record_;
   while (reader_->next(rec)) {
     if (rec.kind != io::Record::Kind::data && !has_layout_) {
@@ -181,6 +190,7 @@ bool RowSource::next(Row& row) {
     row.fields = rec.fields;
     return true;
   }
+  if (!has_layout_ && !detection_error_.empty()) throw UsageError(detection_error_);
   return false;
 }
 
@@ -237,8 +247,14 @@ bool RowSource::is_data_row(const io::Record& rec) const {
   RowLayout layout;
   try {
     layout = layout_of(rec);
-  } catch (const std::exception&) {
-    return false;  // options or a field count that do not fit: not the first data row
+  } catch (const UsageError& e) {
+    // Options that do not fit this line: not the first data row. After a header line, kept:
+    // an input that then has no data row fails with it (a --columns name the header lacks,
+    // or names twice), not with "no data rows" or an echo.
+    if (!reader_->field_names().empty()) detection_error_ = e.what();
+    return false;
+  } catch (const io::ParseError&) {
+    return false;  // a field count that does not fit: not the first data row
   }
   const auto is_number = [&](size_t col) {
     double x;

@@ -258,6 +258,8 @@ class RowSource {
   /// Header detection's data-row test: the layout fits `rec` and finds numbers in its rotation's
   /// fields and extra numbers' fields (without either: a time in its time field).
   bool is_data_row(const io::Record& rec) const;
+  /// next() without the replacement of its errors by detection_error_.
+  bool next_record(Row& row);
   /// Values on the command line are exactly the layout's fields (one rotation, or one vector):
   /// else io::ParseError "expected 3 numbers for euler:ZYX:deg, got 4 (...)".
   void check_argument_count(const RowLayout& layout) const;
@@ -272,6 +274,8 @@ class RowSource {
       true;  ///< numbers may be quoted (text input, or json_strings_are_numbers)
   RowLayout layout_;
   std::vector<HeldLine> held_;
+  /// Header detection: the last usage error of the options on a line after a header line.
+  mutable std::string detection_error_;
 };
 
 }  // namespace rotkit::cli

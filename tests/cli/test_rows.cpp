@@ -278,3 +278,36 @@ TEST_CASE("header detection: no data rows after more than 3 header lines is an e
         }) == "no error");  // two counted lines: an input without rows
   CHECK(first_row("a\nb\nc\n", RowSpec{}).headers.size() == 3);
 }
+
+TEST_CASE("a header name selected by name must name one field", "[rows][columns]") {
+  const auto usage_error = [](const std::string& text, const std::string& columns) {
+    Run r;
+    RowSpec spec;
+    spec.rotation_columns = columns;
+    RowSource source(text_input(text, "in.csv"), CommonOptions{},
+                     resolve_representation("rotvec", false, "--from"), spec, r.ctx);
+    Row row;
+    try {
+      while (source.next(row))
+        if (row.kind == Row::Kind::data) source.resolve_layout(row);
+    } catch (const UsageError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  // ahrs' header: X, Y, Z under each sensor.
+  const std::string ahrs = "t;W;X;Y;Z;X;Y;Z;X;Y;Z\n0;1;0;0;0;0.1;0.2;0.3;1;2;3\n";
+  CHECK(usage_error(ahrs, "X,Y,Z") ==
+        "--columns: 'X' names 3 fields of the header, 3, 6 and 9: pick one by its 1-based index");
+  CHECK(usage_error(ahrs, "6-8") == "no error");
+  CHECK(usage_error("t,X,X\n0,1,2,3\n", "t,X,3") ==
+        "--columns: 'X' names 2 fields of the header, 2 and 3: pick one by its 1-based index");
+  // By a unit suffix too: "gx [rad/s]" twice.
+  CHECK(usage_error("gx [rad/s],gx [deg/s],y,z\n1,2,3,4\n", "gx,y,z") ==
+        "--columns: 'gx' names 2 fields of the header, 1 and 2: pick one by its 1-based index");
+  // Found by the header detection on a row id line: the same error, not an echo.
+  CHECK(usage_error("id,X,Y,Z,X\nkf,1,0,0,5\n", "X,Y,Z") ==
+        "--columns: 'X' names 2 fields of the header, 2 and 5: pick one by its 1-based index");
+  CHECK(usage_error("id,qw,qx,qy\nkf,1,0,0\n", "qww,qx,qy") ==
+        "--columns: no field named 'qww' (fields: id, qw, qx, qy)");
+}
