@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "cli/columns.hpp"
 #include "cli/fields.hpp"
@@ -159,11 +160,23 @@ RowSource::RowSource(RowInput input, const CommonOptions& o, const Representatio
   reader_ = std::make_unique<io::RecordReader>(std::move(input.bytes), std::move(input.name),
                                                format, from_arguments_ ? 0 : o.header_lines);
   layout_.from = from;
+  // Header detection: a line that does not start like a number is the first data row when the
+  // layout finds numbers in its rotation's fields (a name or an id before them passes through).
+  reader_->set_data_row_test([this](const io::Record& rec) { return is_data_row(rec); });
 }
 
 RowSource::~RowSource() = default;
 
 bool RowSource::next(Row& row) {
+  try {
+    return next_record(row);
+  } catch (const io::ParseError& e) {
+    if (!has_layout_ && !detection_error_.empty()) throw UsageError(detection_error_);
+    throw;
+  }
+}
+
+bool RowSource::next_record(Row& row) {
   io::Record& rec = *row.record_;
   while (reader_->next(rec)) {
     if (rec.kind != io::Record::Kind::data && !has_layout_) {
@@ -177,17 +190,18 @@ bool RowSource::next(Row& row) {
     row.fields = rec.fields;
     return true;
   }
+  if (!has_layout_ && !detection_error_.empty()) throw UsageError(detection_error_);
   return false;
 }
 
-void RowSource::resolve_layout(const Row& row) {
+RowLayout RowSource::layout_of(const io::Record& rec) const {
   RowLayout layout;
   layout.from = layout_.from;
-  layout.field_count = row.fields.size();
-  layout.effective_count = effective_field_count(*row.record_);
-  layout.first_line = row.line;
+  layout.field_count = rec.fields.size();
+  layout.effective_count = effective_field_count(rec);
+  layout.first_line = rec.line;
   const LayoutInput in{reader_->input_name(),
-                       row.line,
+                       rec.line,
                        reader_->field_names(),
                        reader_->json_objects(),
                        layout.field_count,
@@ -204,7 +218,59 @@ void RowSource::resolve_layout(const Row& row) {
   const auto& names = reader_->field_names();
   layout.names_fit = !names.empty() &&
                      (names.size() == layout.field_count || names.size() == layout.effective_count);
-  layout_ = std::move(layout);
+  if (from_arguments_) check_argument_count(layout);
+  return layout;
+}
+
+void RowSource::check_argument_count(const RowLayout& layout) const {
+  const size_t used = layout.rotation_cols.size() + layout.number_cols.size() +
+                      (layout.time_col != RowLayout::npos ? 1 : 0);
+  if (used == layout.effective_count) return;
+  const size_t rotation = layout.rotation_cols.size(), numbers = layout.number_cols.size();
+  // Named as given: a transform with automatic rows takes 16 or 12.
+  const std::string count = fmt::format("{}", fmt::join(rotation_counts(layout_.from), " or "));
+  std::string wanted;
+  if (rotation > 0 && numbers > 0)
+    wanted = fmt::format("{} numbers for {} and {} more", count, to_string(layout_.from), numbers);
+  else if (rotation > 0)
+    wanted = fmt::format("{} numbers for {}", count, to_string(layout_.from));
+  else
+    wanted = fmt::format("{} numbers", numbers);
+  throw io::ParseError(
+      reader_->input_name(), layout.first_line, "",
+      fmt::format("expected {}, got {} (values on the command line are exactly "
+                  "one {})",
+                  wanted, layout.effective_count, rotation > 0 ? "rotation" : "vector"));
+}
+
+bool RowSource::is_data_row(const io::Record& rec) const {
+  RowLayout layout;
+  try {
+    layout = layout_of(rec);
+  } catch (const UsageError& e) {
+    // Options that do not fit this line: not the first data row. After a header line, kept:
+    // an input that then has no data row fails with it (a --columns name the header lacks,
+    // or names twice), not with "no data rows" or an echo.
+    if (!reader_->field_names().empty()) detection_error_ = e.what();
+    return false;
+  } catch (const io::ParseError&) {
+    return false;  // a field count that does not fit: not the first data row
+  }
+  const auto is_number = [&](size_t col) {
+    double x;
+    return col < rec.fields.size() && io::parse_double(unquote(rec.fields[col]), x);
+  };
+  if (layout.rotation_cols.empty() && layout.number_cols.empty()) {
+    Timestamp t;
+    return layout.time_col < rec.fields.size() &&
+           parse_timestamp(unquote(rec.fields[layout.time_col]), t);
+  }
+  return std::all_of(layout.rotation_cols.begin(), layout.rotation_cols.end(), is_number) &&
+         std::all_of(layout.number_cols.begin(), layout.number_cols.end(), is_number);
+}
+
+void RowSource::resolve_layout(const Row& row) {
+  layout_ = layout_of(*row.record_);
   has_layout_ = true;
   unquote_numbers_ = spec_.json_strings_are_numbers || !reader_->is_json();
 }

@@ -252,6 +252,18 @@ class RowSource {
   void classify(std::string_view line, size_t line_no, Row& row) const;
 
  private:
+  /// The layout of the rows whose first data row is `rec` (RowSpec); throws as
+  /// resolve_default_layout.
+  RowLayout layout_of(const io::Record& rec) const;
+  /// Header detection's data-row test: the layout fits `rec` and finds numbers in its rotation's
+  /// fields and extra numbers' fields (without either: a time in its time field).
+  bool is_data_row(const io::Record& rec) const;
+  /// next() without the replacement of its errors by detection_error_.
+  bool next_record(Row& row);
+  /// Values on the command line are exactly the layout's fields (one rotation, or one vector):
+  /// else io::ParseError "expected 3 numbers for euler:ZYX:deg, got 4 (...)".
+  void check_argument_count(const RowLayout& layout) const;
+
   std::unique_ptr<io::RecordReader> reader_;
   CommonOptions o_;
   RowSpec spec_;
@@ -262,6 +274,8 @@ class RowSource {
       true;  ///< numbers may be quoted (text input, or json_strings_are_numbers)
   RowLayout layout_;
   std::vector<HeldLine> held_;
+  /// Header detection: the last usage error of the options on a line after a header line.
+  mutable std::string detection_error_;
 };
 
 }  // namespace rotkit::cli

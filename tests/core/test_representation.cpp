@@ -95,20 +95,49 @@ TEST_CASE("every representation round-trips every fixture below 1e-14 rad", "[re
   CHECK(worst < 1e-14);
 }
 
+TEST_CASE("JPL outputs with w = 0 are canonical in their own components", "[representation]") {
+  // Hamilton (0, 1, 0, 0) is JPL (0, -1, 0, 0): written with x > 0, as scipy's canonical rule.
+  for (const Quat& h : {Quat(0, 1, 0, 0), Quat(0, -1, 0, 0), Quat(0, 0, -1, 0), Quat(0, 0, 0, 1),
+                        Quat(0, 0.6, -0.8, 0), Quat(0, 0, 0.6, -0.8)}) {
+    Pose p;
+    p.rotation = h;
+    double b[16];
+    encode(rep("quat:jpl"), p, b);
+    const Quat jpl(b[3], b[0], b[1], b[2]);
+    // The same rotation (the conjugate of h, up to sign) with its first non-zero vector part > 0.
+    CHECK(std::abs(std::abs(jpl.coeffs().dot(h.conjugate().coeffs())) - 1.0) < 1e-15);
+    const double first = b[0] != 0 ? b[0] : (b[1] != 0 ? b[1] : b[2]);
+    CHECK(b[3] == 0);
+    CHECK(first > 0);
+    encode(rep("quat:jpl:wxyz"), p, b);
+    CHECK(Quat(b[0], b[1], b[2], b[3]).coeffs() == jpl.coeffs());
+  }
+}
+
 TEST_CASE("outputs are canonical", "[representation]") {
   for (const auto& [label, q] : fixtures()) {
     INFO(label);
     Pose p;
     p.rotation = Quat(-q.w(), -q.x(), -q.y(), -q.z());  // the sign must not matter
     double b[16];
+    // Every quaternion output, as written: w >= 0, at w = 0 the first non-zero of x, y, z > 0.
+    const auto canonical_as_written = [](double w, double x, double y, double z) {
+      if (w != 0) return w > 0;
+      const double first = x != 0 ? x : (y != 0 ? y : z);
+      return first > 0;
+    };
     encode(rep("quat"), p, b);
-    CHECK(b[0] >= 0);
-    if (b[0] == 0) {
-      const double first = b[1] != 0 ? b[1] : (b[2] != 0 ? b[2] : b[3]);
-      CHECK(first > 0);
-    }
+    CHECK(canonical_as_written(b[0], b[1], b[2], b[3]));
+    encode(rep("quat:xyzw"), p, b);
+    CHECK(canonical_as_written(b[3], b[0], b[1], b[2]));
+    encode(rep("quat:jpl"), p, b);
+    CHECK(canonical_as_written(b[3], b[0], b[1], b[2]));
     encode(rep("quat:jpl:wxyz"), p, b);
-    CHECK(b[0] >= 0);
+    CHECK(canonical_as_written(b[0], b[1], b[2], b[3]));
+    encode(rep("pose"), p, b);
+    CHECK(canonical_as_written(b[3], b[4], b[5], b[6]));
+    encode(rep("pose:xyzw"), p, b);
+    CHECK(canonical_as_written(b[6], b[3], b[4], b[5]));
     encode(rep("rotvec"), p, b);
     CHECK(Vec3(b[0], b[1], b[2]).norm() <= kPi * (1 + 4e-16));
     encode(rep("axis-angle"), p, b);
@@ -289,4 +318,41 @@ TEST_CASE("encode reports a passive translation that overflows", "[representatio
   p.translation = Vec3(1e307, -1e307, 5);  // large but representable: finite
   CHECK(encode(rep("transform:passive"), p, out).finite);
   CHECK(encode(rep("quat:passive"), p, out).finite);  // no translation written
+}
+
+TEST_CASE("roll-pitch-yaw and yaw-pitch-roll point at euler:xyz and euler:ZYX",
+          "[representation]") {
+  const auto error = [](const std::string& s) {
+    const auto p = parse_representation(s);
+    CHECK_FALSE(p.rep);
+    return p.error;
+  };
+  for (const char* s : {"rpy", "RPY", "roll-pitch-yaw", "roll_pitch_yaw"})
+    CHECK(error(s).find("(did you mean euler:xyz? ROS roll-pitch-yaw") != std::string::npos);
+  CHECK(error("rpy:deg").find("did you mean euler:xyz:deg?") != std::string::npos);
+  CHECK(error("rpy:deg").find("euler:ZYX:deg with the angles in the order yaw, pitch, roll") !=
+        std::string::npos);
+  for (const char* s : {"ypr", "YPR", "yaw-pitch-roll"})
+    CHECK(error(s).find("(did you mean euler:ZYX? yaw, pitch, roll") != std::string::npos);
+  CHECK(error("euler").find("euler:xyz (extrinsic, static axes: ROS roll-pitch-yaw") !=
+        std::string::npos);
+  for (const char* s : {"xyzw", "quaternion_xyzw", "QUAT:xyzw", "Quaternion_XYZW"})
+    CHECK(error(s).find("(did you mean quat:xyzw?)") != std::string::npos);
+  CHECK(error("Quaternion").find("(did you mean quat?)") != std::string::npos);
+  CHECK(error("wxyz").find("(did you mean quat?)") != std::string::npos);
+  CHECK(rep("quaternion:xyzw").scalar_last);  // an accepted spelling
+
+  // What the messages say: ROS's R = Rz(yaw) Ry(pitch) Rx(roll) (tf2 Matrix3x3::setRPY, fixed
+  // axes) is euler:xyz of (roll, pitch, yaw) and euler:ZYX of (yaw, pitch, roll); scipy agrees
+  // (from_euler('xyz', [r, p, y]) == from_euler('ZYX', [y, p, r]), tests/reference).
+  const double roll = 0.1, pitch = -0.7, yaw = 2.9;
+  const Quat ros = quat_from_axis_angle(Vec3::UnitZ(), yaw) *
+                   quat_from_axis_angle(Vec3::UnitY(), pitch) *
+                   quat_from_axis_angle(Vec3::UnitX(), roll);
+  Pose xyz, zyx;
+  const double a[3] = {roll, pitch, yaw}, b[3] = {yaw, pitch, roll};
+  REQUIRE(decode(rep("euler:xyz"), std::span<const double>(a, 3), xyz).status == DecodeStatus::ok);
+  REQUIRE(decode(rep("euler:ZYX"), std::span<const double>(b, 3), zyx).status == DecodeStatus::ok);
+  CHECK(angle_between(xyz.rotation, ros) < 1e-15);
+  CHECK(angle_between(zyx.rotation, ros) < 1e-15);
 }
