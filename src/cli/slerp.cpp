@@ -235,6 +235,9 @@ struct QueryTime {
   std::string_view text;  ///< as written to the output; valid until the next query
   bool json = false;      ///< `text` is JSON text (a field of a JSON --at file)
   size_t line = 0;        ///< the --at file's line; 0 for --times and --rate
+  /// The time as read (--at, --times), for the unit diagnosis of a time outside the keyframes';
+  /// nullopt for --rate's, which are inside by construction.
+  std::optional<Timestamp> stamp;
 };
 
 /// The query times of keyframe mode, one at a time: --at's field as written; --times and --rate
@@ -269,7 +272,7 @@ class QuerySource {
       if (index_ >= list_.size()) return std::nullopt;
       const Timestamp& stamp = list_[index_++];
       text_ = format(stamp);
-      return QueryTime{relative(stamp, text_, 0), text_, false, 0};
+      return QueryTime{relative(stamp, text_, 0), text_, false, 0, stamp};
     }
     if (clock_) return next_tick();
     // --rate from a time with an exponent: the k-th time is the first keyframe's plus k / HZ
@@ -279,7 +282,7 @@ class QuerySource {
     const double time_s = offset / units_per_second_;
     if (time_s > interp_.end_time_s()) return std::nullopt;
     text_ = format(add_units(keyframes_.origin(), offset));
-    return QueryTime{time_s, text_, false, 0};
+    return QueryTime{time_s, text_, false, 0, std::nullopt};
   }
 
   const std::string& name() const { return name_; }
@@ -296,7 +299,7 @@ class QuerySource {
     Timestamp t;
     if (o_.common.precision >= 0 && !whole_ns && parse_timestamp(text_, t))
       text_ = format_timestamp(t, o_.common.precision);
-    return QueryTime{time_s, text_, false, 0};
+    return QueryTime{time_s, text_, false, 0, std::nullopt};
   }
 
   static constexpr double kMaxRateRows = 1e9;
@@ -332,7 +335,8 @@ class QuerySource {
       Timestamp stamp;
       if (!parse_timestamp(field, stamp)) at_->fail(row_, 0, timestamp_error(field));
       const bool json = at_->is_json();
-      return QueryTime{relative(stamp, field, row_.line), json ? raw : field, json, row_.line};
+      return QueryTime{relative(stamp, field, row_.line), json ? raw : field, json, row_.line,
+                       stamp};
     }
     return std::nullopt;
   }
@@ -366,6 +370,24 @@ class QuerySource {
   std::string name_;
 };
 
+/// Why a query time is outside the keyframes' times when the two look like different units (the
+/// keyframes in ns, the queries in s: every query is then far before the first keyframe): what
+/// to change, as diff's unit diagnosis says it. Empty when the units look alike.
+std::string unit_hint(const KeyframeReader& keyframes, const std::optional<Timestamp>& query,
+                      double units_per_second) {
+  if (!query) return {};
+  const std::optional<UnitMismatch> m =
+      detect_unit_mismatch(keyframes.origin(), *query, units_per_second, units_per_second);
+  if (!m) return {};
+  return fmt::format(
+      "; it is about {:.0e} times {} than the first keyframe's time: the keyframes and the query "
+      "times look like different units (slerp reads both in --time-unit, here {}); write the "
+      "query times in the keyframes' unit, or the keyframes in the query times' (the keyframes "
+      "look like {} if the query times are {})",
+      m->factor, m->a_larger ? "smaller" : "larger", time_unit_name(units_per_second),
+      time_unit_name(m->units_per_second_a), time_unit_name(m->units_per_second_b));
+}
+
 /// Writes the pose at each query time: the query time's text, then the rotation with --to.
 /// Returns the exit status (1 after --skip-invalid errors).
 int write_queries(const SlerpOptions& o, const KeyframeInterpolator& interp,
@@ -382,9 +404,10 @@ int write_queries(const SlerpOptions& o, const KeyframeInterpolator& interp,
         throw io::ParseError(
             queries.name(), q->line, "",
             fmt::format("query time {} is outside the keyframes' times [{}, {}] "
-                        "(--extrapolate hold uses the end keyframes)",
+                        "(--extrapolate hold uses the end keyframes){}",
                         io::printable(q->text), format_timestamp(keyframes.origin()),
-                        format_timestamp(keyframes.last())));
+                        format_timestamp(keyframes.last()),
+                        unit_hint(keyframes, q->stamp, keyframes.axis().units_per_second())));
       sink.encode(*pose, queries.name(), q->line);  // before the row: no half row on an error
       sink.begin_row();
       sink.text_field(q->text, q->json);
