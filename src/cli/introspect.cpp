@@ -54,6 +54,7 @@ size_t edit_distance(std::string_view a, std::string_view b) {
 
 void list_options(const CLI::App& app, const std::string& cmd, std::string& out) {
   for (const CLI::Option* opt : app.get_options()) {
+    if (opt->get_group().empty()) continue;  // hidden from --help: from completions and man too
     const std::string kind = value_kind(*opt);
     if (opt->nonpositional()) {
       const auto& s = opt->get_snames();
@@ -137,9 +138,8 @@ std::string did_you_mean(std::string_view text, const std::vector<std::string>& 
   return best.empty() ? std::string() : fmt::format(" (did you mean {}?)", best);
 }
 
-std::string explain_usage_error(const CLI::App& app, const CLI::ParseError& error, int argc,
-                                const char* const* argv) {
-  if (dynamic_cast<const CLI::ExtrasError*>(&error) == nullptr) return {};
+/// An unknown option or subcommand in the arguments, said with a suggestion; empty if none.
+static std::string unknown_name(const CLI::App& app, int argc, const char* const* argv) {
   const std::vector<std::string> names = subcommand_names(app);
   const auto long_names = [](const CLI::App& a) {
     std::vector<std::string> v;
@@ -182,6 +182,20 @@ std::string explain_usage_error(const CLI::App& app, const CLI::ParseError& erro
     sub = app.get_subcommand(std::string(arg));
   }
   return {};
+}
+
+std::string explain_usage_error(const CLI::App& app, const CLI::ParseError& error, int argc,
+                                const char* const* argv) {
+  if (dynamic_cast<const CLI::ExtrasError*>(&error) == nullptr) return {};
+  if (std::string found = unknown_name(app, argc, argv); !found.empty()) return found;
+  // CLI11 2.3 joins the unexpected arguments last first; say them in the order given.
+  const std::vector<std::string> extras = app.remaining(true);
+  if (extras.empty()) return {};
+  std::string list;
+  for (const auto& e : extras)
+    list += (list.empty() ? "" : " ") + e;
+  return fmt::format("The following argument{} not expected: {}",
+                     extras.size() == 1 ? " was" : "s were", list);
 }
 
 Runner setup_commands_dump(CLI::App& app) {

@@ -11,7 +11,7 @@ namespace {
 
 struct InverseOptions {
   CommonOptions common;
-  std::string rotation;
+  std::vector<std::string> rotation;  ///< one rotation: its numbers as one argument or several
 };
 
 const char* const kInverseExamples = R"(
@@ -32,8 +32,11 @@ int run(const InverseOptions& o, Context& ctx) {
   configure_output(o.common, ctx);
   if (!o.rotation.empty()) {
     reject_input_with_arguments(o.common, "inverse", "a ROT argument");
-    const Pose pose = parse_rotation_literal(o.rotation, from, o.common.degrees, "rotation",
-                                             ctx.diag, o.common.strict)
+    std::string literal;  // "1 0 0 0" and "1,0,0,0" alike, as convert's VALUES
+    for (const auto& part : o.rotation)
+      literal += (literal.empty() ? "" : ",") + part;
+    const Pose pose = parse_rotation_literal(literal, from, o.common.degrees, "rotation", ctx.diag,
+                                             o.common.strict)
                           .pose;
     RowSink sink(o.common, to, ctx);
     return write_argument_rows(sink, o.common, ctx, 1,
@@ -57,7 +60,8 @@ Runner setup_inverse(CLI::App& app) {
   auto o = std::make_shared<InverseOptions>();
   add_stream_options(app, o->common);
   app.add_option("rotation", o->rotation,
-                 "One rotation, [REP=]NUMBERS or bare numbers read with --from; without it, "
+                 "One rotation, [REP=]NUMBERS or bare numbers (commas or spaces) read with --from; "
+                 "without it, "
                  "each row read from --input or stdin is inverted")
       ->type_name("ROT");
   app.footer(std::string(kRepresentationHelp) + "\n" + kInverseExamples);
