@@ -1,7 +1,9 @@
 #include "cli/row_source.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <utility>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -107,7 +109,65 @@ void resolve_rotation(const RowSpec& spec, const LayoutInput& in, RowLayout& lay
                     in.effective_count - layout.number_cols.size()));
 }
 
+// `name` without surrounding whitespace.
+std::string_view trimmed(std::string_view name) {
+  const auto space = [](char c) { return c == ' ' || c == '\t'; };
+  while (!name.empty() && space(name.front()))
+    name.remove_prefix(1);
+  while (!name.empty() && space(name.back()))
+    name.remove_suffix(1);
+  return name;
+}
+
+// A quaternion prefix (quaternion_component): one of its parts is q, quat, quaternion or
+// orientation.
+bool is_quaternion_prefix(std::string_view prefix) {
+  size_t start = 0;
+  for (size_t i = 0; i <= prefix.size(); ++i) {
+    if (i < prefix.size() && std::string_view("_.- ").find(prefix[i]) == std::string_view::npos)
+      continue;
+    const std::string_view part = prefix.substr(start, i - start);
+    if (part == "q" || part == "quat" || part == "quaternion" || part == "orientation") return true;
+    start = i + 1;
+  }
+  return false;
+}
+
+// The components of a quaternion order, as a message writes them ("x y z w").
+std::string spelled(std::string_view order) {
+  std::string s;
+  for (char c : order) {
+    if (!s.empty()) s += ' ';
+    s += c;
+  }
+  return s;
+}
+
 }  // namespace
+
+char quaternion_component(std::string_view name) {
+  name = trimmed(name);
+  while (!name.empty() && name.front() == '#')
+    name.remove_prefix(1);
+  name = trimmed(name);
+  // A trailing unit: "q_RS_w []", "qw(1)".
+  for (const auto& [open, close] : {std::pair{'[', ']'}, std::pair{'(', ')'}}) {
+    if (!name.empty() && name.back() == close) {
+      const size_t at = name.rfind(open);
+      if (at != std::string_view::npos) name = trimmed(name.substr(0, at));
+    }
+  }
+  if (name.empty()) return 0;
+  std::string lower(name);
+  std::transform(lower.begin(), lower.end(), lower.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const char c = lower.back();
+  if (std::string_view("wxyz").find(c) == std::string_view::npos) return 0;
+  std::string_view prefix(lower.data(), lower.size() - 1);
+  while (!prefix.empty() && std::string_view("_.- ").find(prefix.back()) != std::string_view::npos)
+    prefix.remove_suffix(1);
+  return prefix.empty() || is_quaternion_prefix(prefix) ? c : 0;
+}
 
 RowInput open_row_input(const std::string& path, Context& ctx) {
   RowInput in;
@@ -271,8 +331,69 @@ bool RowSource::is_data_row(const io::Record& rec) const {
 
 void RowSource::resolve_layout(const Row& row) {
   layout_ = layout_of(*row.record_);
-  has_layout_ = true;
   unquote_numbers_ = spec_.json_strings_are_numbers || !reader_->is_json();
+  check_quaternion_order(row);  // a --strict error leaves the source without layout
+  has_layout_ = true;
+}
+
+std::string RowSource::header_label(size_t col) const {
+  const auto& names = reader_->field_names();
+  if (col < names.size() && !trimmed(names[col]).empty()) return std::string(trimmed(names[col]));
+  return std::to_string(col + 1);
+}
+
+void RowSource::check_quaternion_order(const Row& row) const {
+  const Representation& from = layout_.from;
+  const std::vector<size_t>& cols = layout_.rotation_cols;
+  if ((from.kind != RepKind::quat && from.kind != RepKind::pose) || cols.size() < 4) return;
+  const auto& names = reader_->field_names();
+  const size_t first = cols.size() - 4;  // a pose: the quaternion after tx ty tz
+  std::string got;
+  for (size_t k = first; k < cols.size(); ++k) {
+    const char c = cols[k] < names.size() ? quaternion_component(names[cols[k]]) : 0;
+    if (c == 0 || got.find(c) != std::string::npos) return;  // not four named components
+    got += c;
+  }
+  const std::string_view expected = from.scalar_last ? "xyzw" : "wxyz";
+  if (got == expected) return;
+  // The fix: the other order of --from when the names are in it, and --columns in --from's order
+  // (names when each names one field, else 1-based indices).
+  // --columns by names when each is a word that names one field, else by 1-based indices.
+  bool by_name = true;
+  for (size_t col : cols) {
+    const std::string name = header_label(col);
+    by_name = by_name && col < names.size() &&
+              std::all_of(name.begin(), name.end(),
+                          [](unsigned char c) { return std::isalnum(c) || c == '_'; }) &&
+              std::count(names.begin(), names.end(), names[col]) == 1;
+  }
+  const auto spec_name = [&](size_t col) {
+    return by_name ? header_label(col) : std::to_string(col + 1);
+  };
+  std::vector<std::string> in_order;
+  for (size_t k = 0; k < first; ++k)
+    in_order.push_back(spec_name(cols[k]));
+  for (char c : expected)
+    in_order.push_back(spec_name(cols[first + got.find(c)]));
+  std::vector<std::string> read;
+  for (size_t k = first; k < cols.size(); ++k)
+    read.push_back(header_label(cols[k]));
+  Representation other = from;
+  other.scalar_last = !from.scalar_last;
+  const std::string_view other_order = other.scalar_last ? "xyzw" : "wxyz";
+  const std::string fix =
+      got == other_order
+          ? fmt::format("use {} {}, or {} {}", spec_.from_option, to_string(other),
+                        spec_.rotation_option, fmt::join(in_order, ","))
+          : fmt::format("use {} {}", spec_.rotation_option, fmt::join(in_order, ","));
+  const bool json = reader_->is_json();
+  const size_t line = json || names_line() == 0 ? row.line : names_line();
+  std::string what =
+      fmt::format("the {} the quaternion fields {} ({}) but {} {} reads them {}: {}",
+                  json ? "JSON keys name" : "header names", fmt::join(read, ","), spelled(got),
+                  spec_.from_option, to_string(from), spelled(expected), fix);
+  if (o_.strict) throw io::ParseError(reader_->input_name(), line, "", what + " (--strict)");
+  ctx_.diag.warn(fmt::format("{}:{}: {}", reader_->input_name(), line, what), what);
 }
 
 void RowSource::check_field_count(const Row& row) const {

@@ -61,6 +61,13 @@ RowInput argument_input(std::string line);
 /// The most numbers a row's rotation or its extra numbers can have (a 4x4 transform: 16).
 inline constexpr size_t kMaxRowNumbers = 16;
 
+/// The quaternion component ('w', 'x', 'y' or 'z') a header name (or JSON key) names, else 0.
+/// Case-insensitive; a leading '#' and a trailing unit ("[]", "(s)") are ignored. Names of a
+/// component: the bare letter (w, X), or the letter after a quaternion prefix, one of whose
+/// parts split at '_', '.', '-' or ' ' is q, quat, quaternion or orientation (qw, q_w, quat.x,
+/// q_RS_w, field.pose.orientation.z). Not tx, px, bwx, gyro_x.
+char quaternion_component(std::string_view name);
+
 /// What a layout rule sees of the first data row.
 struct LayoutInput {
   const std::string& input;               ///< the input's name, for messages
@@ -98,6 +105,7 @@ struct RowSpec {
   bool rotation = true;                       ///< false: no rotation; Row::pose is the identity
   std::string rotation_columns;               ///< a --columns spec; empty: the default above
   std::string rotation_option = "--columns";  ///< the option named in messages
+  std::string from_option = "--from";         ///< the rotation's representation option, in messages
 
   bool time = false;                          ///< a time field (Row::time_text, time())
   std::string time_column;                    ///< empty: the first field
@@ -263,6 +271,14 @@ class RowSource {
   /// Values on the command line are exactly the layout's fields (one rotation, or one vector):
   /// else io::ParseError "expected 3 numbers for euler:ZYX:deg, got 4 (...)".
   void check_argument_count(const RowLayout& layout) const;
+  /// The header's names (or JSON keys) of the quaternion fields of a quat or pose --from name
+  /// the components in another order than --from reads them (TUM's qx qy qz qw read as w
+  /// first): a warning naming the fix (--from ...:xyzw, or --columns in --from's order); with
+  /// --strict an io::ParseError at `row`'s line.
+  void check_quaternion_order(const Row& row) const;
+  /// Field `col` as messages about the fields read name it: its header name (or JSON key), or
+  /// its 1-based index.
+  std::string header_label(size_t col) const;
 
   std::unique_ptr<io::RecordReader> reader_;
   CommonOptions o_;
@@ -277,5 +293,6 @@ class RowSource {
   /// Header detection: the last usage error of the options on a line after a header line.
   mutable std::string detection_error_;
 };
+
 
 }  // namespace rotkit::cli

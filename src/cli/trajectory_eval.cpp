@@ -135,6 +135,7 @@ RowSpec trajectory_spec(const std::string& columns, const char* option, bool tim
   spec.time = timed;
   spec.rotation_columns = columns;
   spec.rotation_option = option;
+  if (std::string_view(option) == "--columns-b") spec.from_option = "--from-b";
   spec.json_strings_are_numbers = true;
   return spec;
 }

@@ -312,3 +312,87 @@ TEST_CASE("a header name selected by name must name one field", "[rows][columns]
   CHECK(usage_error("id,qw,qx,qy\nkf,1,0,0\n", "qww,qx,qy") ==
         "--columns: no field named 'qww' (fields: id, qw, qx, qy)");
 }
+
+TEST_CASE("quaternion_component: header names of a quaternion's components", "[rows][order]") {
+  for (const char* w : {"qw", "QW", "q_w", "w", "W", "q_RS_w []", "#qw", "# q.w", "quat_w",
+                        "quaternion.w", "field.pose.orientation.w", "qw (1)", " qw "})
+    CHECK(quaternion_component(w) == 'w');
+  CHECK(quaternion_component("qx") == 'x');
+  CHECK(quaternion_component("q_RS_y []") == 'y');
+  CHECK(quaternion_component("Z") == 'z');
+  for (const char* other : {"tx", "px", "p_RS_R_x [m]", "bwx", "gyro_x", "vx", "timestamp(s)", "",
+                            "qq", "ax", "rw", "#", "q"})
+    CHECK(quaternion_component(other) == 0);
+}
+
+namespace {
+
+// Reads `text` as --from `from` to its end; the warnings, or the error.
+std::string read_all(const std::string& text, const std::string& from, bool strict = false,
+                     RowSpec spec = RowSpec{}, const std::string& name = "in.csv") {
+  Run r;
+  CommonOptions o;
+  o.strict = strict;
+  RowSource source(text_input(text, name), o, resolve_representation(from, false, "--from"),
+                   std::move(spec), r.ctx);
+  Row row;
+  try {
+    while (source.next(row)) {
+      if (row.kind != Row::Kind::data) continue;
+      if (!source.has_layout()) source.resolve_layout(row);
+      source.decode(row);
+    }
+  } catch (const io::ParseError& e) {
+    return r.err + "error: " + e.located();
+  }
+  return r.err;
+}
+
+}  // namespace
+
+TEST_CASE("row source: a header naming the quaternion order against --from", "[rows][order]") {
+  const std::string tum = "# timestamp(s) tx ty tz qx qy qz qw\n0 1 2 3 0 0 0 1\n1 1 2 3 0 0 1 0\n";
+  RowSpec timed;
+  timed.time = true;
+  CHECK(read_all(tum, "pose", false, timed) ==
+        "rotkit: warning: in.csv:1: the header names the quaternion fields qx,qy,qz,qw "
+        "(x y z w) but --from pose reads them w x y z: use --from pose:xyzw, or --columns "
+        "tx,ty,tz,qw,qx,qy,qz\n");
+  CHECK(read_all(tum, "pose:xyzw", false, timed).empty());
+  CHECK(read_all(tum, "pose", true, timed) ==
+        "error: in.csv:1: the header names the quaternion fields qx,qy,qz,qw (x y z w) "
+        "but --from pose reads them w x y z: use --from pose:xyzw, or --columns "
+        "tx,ty,tz,qw,qx,qy,qz (--strict)");
+  // EuRoC / TUM-VI names with units, w first: fits quat, not quat:xyzw; the option named is the
+  // source's (a second input's --from-b, --columns-b).
+  const std::string euroc = "#t [ns],q_RS_w [],q_RS_x [],q_RS_y [],q_RS_z []\n0,1,0,0,0\n";
+  CHECK(read_all(euroc, "quat").empty());
+  RowSpec b;
+  b.from_option = "--from-b";
+  b.rotation_option = "--columns-b";
+  CHECK(read_all(euroc, "quat:xyzw", false, b) ==
+        "rotkit: warning: in.csv:1: the header names the quaternion fields q_RS_w [],"
+        "q_RS_x [],q_RS_y [],q_RS_z [] (w x y z) but --from-b quat:xyzw reads them x y z w: use "
+        "--from-b quat, or --columns-b 3,4,5,2\n");
+  // Another order than either: only --columns fixes it; duplicate names are picked by index.
+  CHECK(read_all("id,qx,qw,qy,qz\na,0,1,0,0\n", "quat") ==
+        "rotkit: warning: in.csv:1: the header names the quaternion fields qx,qw,qy,qz "
+        "(x w y z) but --from quat reads them w x y z: use --columns qw,qx,qy,qz\n");
+  // ahrs' W X Y Z (X, Y, Z repeated under each sensor) fits w first.
+  RowSpec ahrs;
+  ahrs.rotation_columns = "2-5";
+  CHECK(read_all("t;W;X;Y;Z;X;Y;Z\n0;1;0;0;0;4;5;6\n", "quat", false, ahrs).empty());
+  CHECK(read_all("t;X;Y;Z;W;X;Y;Z\n0;0;0;0;1;4;5;6\n", "quat", false, ahrs) ==
+        "rotkit: warning: in.csv:1: the header names the quaternion fields X,Y,Z,W "
+        "(x y z w) but --from quat reads them w x y z: use --from quat:xyzw, or --columns "
+        "5,2,3,4\n");
+  // Names that are not all four components: nothing to say.
+  CHECK(read_all("a,b,c,d\n1,0,0,0\n", "quat").empty());
+  CHECK(read_all("qx,qy,qz,s\n0,0,0,1\n", "quat").empty());
+  // JSON keys.
+  CHECK(read_all("{\"qx\":0,\"qy\":0,\"qz\":0,\"qw\":1}\n", "quat", false, RowSpec{}, "in.jsonl") ==
+        "rotkit: warning: in.jsonl:1: the JSON keys name the quaternion fields qx,qy,qz,qw "
+        "(x y z w) but --from quat reads them w x y z: use --from quat:xyzw, or --columns "
+        "qw,qx,qy,qz\n");
+}
+
