@@ -334,6 +334,24 @@ void RowSource::resolve_layout(const Row& row) {
   unquote_numbers_ = spec_.json_strings_are_numbers || !reader_->is_json();
   check_quaternion_order(row);  // a --strict error leaves the source without layout
   has_layout_ = true;
+  far_norm_hint_.clear();
+  const std::vector<size_t>& cols = layout_.rotation_cols;
+  if (from_arguments_ ||
+      (layout_.from.kind != RepKind::quat && layout_.from.kind != RepKind::pose) || cols.size() < 4)
+    return;
+  // Fields the header names as a quaternion's components are the quaternion: a norm far from 1
+  // is then the data's, not the choice of fields.
+  const auto& names = reader_->field_names();
+  std::vector<std::string> read;
+  bool named = true;
+  for (size_t k = cols.size() - 4; k < cols.size(); ++k) {
+    read.push_back(header_label(cols[k]));
+    named = named && cols[k] < names.size() && quaternion_component(names[cols[k]]) != 0;
+  }
+  if (named) return;
+  far_norm_hint_ = fmt::format(
+      "; far from 1, so fields {} are probably not a quaternion: pick its fields with {}",
+      fmt::join(read, ","), spec_.rotation_option);
 }
 
 std::string RowSource::header_label(size_t col) const {
@@ -422,10 +440,14 @@ void RowSource::decode(Row& row, BlockResult* block) const {
       rotkit::decode(layout_.from, std::span<const double>(in.data(), cols.size()), row.pose);
   if (d.status == DecodeStatus::ok) return;
   const std::string& input = reader_->input_name();
-  const std::string what = describe_check(d, layout_.from, o_.strict);
+  std::string what = describe_check(d, layout_.from, o_.strict);
+  const bool far = d.status == DecodeStatus::quat_normalized && !far_norm_hint_.empty() &&
+                   !(std::abs(d.detail - 1.0) <= kFarNorm);
+  if (far) what += far_norm_hint_;
   if (is_error(d.status) || o_.strict) fail(row, cols[0], what);
   std::string text = fmt::format("{}:{}: {}", input, row.line, what);
-  std::string group = fmt::format("{}: {}", input, repeated_warning(d.status));
+  std::string group = fmt::format("{}: {}{}", input, repeated_warning(d.status),
+                                  far ? std::string_view(far_norm_hint_) : std::string_view());
   if (block)
     block->events.push_back({false, std::move(text), std::move(group)});
   else

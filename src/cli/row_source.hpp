@@ -292,7 +292,13 @@ class RowSource {
   std::vector<HeldLine> held_;
   /// Header detection: the last usage error of the options on a line after a header line.
   mutable std::string detection_error_;
+  /// The quaternion norm warning's addition for a norm more than kFarNorm off 1 (set by
+  /// resolve_layout; empty for values on the command line, which choose no fields).
+  std::string far_norm_hint_;
 };
 
+/// A quaternion norm further than this from 1 says the fields read are probably not a
+/// quaternion (--columns picked other fields): the norm warning names them.
+inline constexpr double kFarNorm = 0.1;
 
 }  // namespace rotkit::cli

@@ -63,7 +63,8 @@ TEST_CASE("app: bad data is status 1 after the rows before it and the warnings",
   CHECK(r.status == 1);
   CHECK(r.out == "0,0,0\n");
   CHECK(r.err ==
-        "rotkit: warning: <stdin>:1: quaternion norm 2 is not 1 (normalized)\n"
+        "rotkit: warning: <stdin>:1: quaternion norm 2 is not 1 (normalized); far from 1, so "
+        "fields 1,2,3,4 are probably not a quaternion: pick its fields with --columns\n"
         "rotkit: error: <stdin>:2:3: 'x' is not a number\n");
   const Run missing = run_rotkit({"convert", "-i", "nope.csv"});
   CHECK(missing.status == 1);

@@ -308,8 +308,10 @@ TEST_CASE("convert: warnings and --strict", "[convert]") {
     CHECK(r.status == 0);
     CHECK(r.out == "1,0,0,0\n0,0,1,0\n");
     CHECK(r.err ==
-          "rotkit: warning: <stdin>:1: quaternion norm 2 is not 1 (normalized)\n"
-          "rotkit: warning: <stdin>:2: quaternion norm 3 is not 1 (normalized)\n");
+          "rotkit: warning: <stdin>:1: quaternion norm 2 is not 1 (normalized); far from 1, so "
+          "fields 1,2,3,4 are probably not a quaternion: pick its fields with --columns\n"
+          "rotkit: warning: <stdin>:2: quaternion norm 3 is not 1 (normalized); far from 1, so "
+          "fields 1,2,3,4 are probably not a quaternion: pick its fields with --columns\n");
   }
   CHECK(data_error({"--to", "quat", "--strict"}, "2,0,0,0\n")
             .find("<stdin>:1:1: quaternion norm 2") == 0);
@@ -331,8 +333,9 @@ TEST_CASE("convert: warnings and --strict", "[convert]") {
     const auto l = lines(r.err);
     REQUIRE(l.size() == Diagnostics::kShown + 1);
     CHECK(l.back() ==
-          "rotkit: warning: 7 more rows: <stdin>: quaternion norm is not 1 "
-          "(normalized) (10 in all)");
+          "rotkit: warning: 7 more rows: <stdin>: quaternion norm is not 1 (normalized); far "
+          "from 1, so fields 1,2,3,4 are probably not a quaternion: pick its fields with "
+          "--columns (10 in all)");
   }
 }
 

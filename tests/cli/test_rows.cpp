@@ -396,3 +396,23 @@ TEST_CASE("row source: a header naming the quaternion order against --from", "[r
         "qw,qx,qy,qz\n");
 }
 
+TEST_CASE("row source: a quaternion norm far from 1 names the fields read", "[rows][norm]") {
+  // Within 0.1 of 1: the warning as it was.
+  CHECK(read_all("qw,qx,qy,qz\n1.05,0,0,0\n", "quat") ==
+        "rotkit: warning: in.csv:2: quaternion norm 1.05 is not 1 (normalized)\n");
+  CHECK(read_all("vx,vy,vz,bwx\n0.1,0.04,0.02,0.01\n", "quat") ==
+        "rotkit: warning: in.csv:2: quaternion norm 0.11 is not 1 (normalized); far from 1, "
+        "so fields vx,vy,vz,bwx are probably not a quaternion: pick its fields with --columns\n");
+  // Fields the header names as the quaternion's: the data is wrong, not the fields.
+  CHECK(read_all("qw,qx,qy,qz\n0.1,0.04,0.02,0.01\n", "quat") ==
+        "rotkit: warning: in.csv:2: quaternion norm 0.11 is not 1 (normalized)\n");
+  // Without a header: 1-based indices; a pose: its quaternion's fields; a second input's option.
+  RowSpec b;
+  b.rotation_option = "--columns-b";
+  CHECK(read_all("5,6,7,2,0,0,0\n", "pose", false, b) ==
+        "rotkit: warning: in.csv:1: quaternion norm 2 is not 1 (normalized); far from 1, so "
+        "fields 4,5,6,7 are probably not a quaternion: pick its fields with --columns-b\n");
+  CHECK(read_all("2,0,0,0\n", "quat", true) ==
+        "error: in.csv:1:1: quaternion norm 2 is not 1 (--strict); far from 1, so fields 1,2,3,4 "
+        "are probably not a quaternion: pick its fields with --columns");
+}
