@@ -11,6 +11,7 @@
 #include "cli/commands.hpp"
 #include "cli/timestamp.hpp"
 #include "cli/trajectory_eval.hpp"
+#include "core/kitti_drift.hpp"
 #include "core/pose.hpp"
 #include "core/pose_error.hpp"
 #include "core/relative_pairs.hpp"
@@ -27,6 +28,9 @@ struct RpeOptions {
   std::string delta_unit = "frames";
   bool all_pairs = false;
   bool pairs_from_ref = false;
+  bool kitti = false;
+  /// Options that --kitti replaces, to refuse them beside it.
+  std::vector<const CLI::Option*> pair_options;
 };
 
 const char* const kRpeHelp = R"(
@@ -47,13 +51,24 @@ later. A --delta that yields no pair is an error naming the trajectory's length.
 Output: one row per pair, REF's time of pose i copied byte for byte and the error (rpe_trans,
 ...), or with --summary the header "count rmse mean median std min max sse" and one row.
 
+--kitti: the KITTI odometry benchmark's drift instead (its devkit's evaluate_odometry.cpp):
+segments starting every 10th matched pose, of 100, 200, ..., 800 m of REF's path (each ends at
+the first pose beyond the length), error E = (EST_i^-1 EST_j)^-1 (REF_i^-1 REF_j); the
+translation error |t(E)| / L in % and the rotation error acos((tr R(E) - 1) / 2) / L in degrees
+per 100 m. One row per segment length (length_m count trans_pct rot_deg_per_100m), or with
+--summary the average over all segments (count trans_pct rot_deg_per_100m). KITTI's poses files
+hold no time: --by-index --from transform:3x4 --from-b transform:3x4.
+
 Examples:
   rotkit rpe --relation angle --degrees --summary trajectory_tum.txt estimate_tum.txt
       count rmse mean median std min max sse
       400 0.4525492055136928 0.4196082193469085 0.4122487071809471 0.16949845328967267 0.03810559122028913 0.9512829177465454 81.92031336442984
   rotkit rpe --delta 1 --delta-unit m --all-pairs --summary trajectory_tum.txt estimate_tum.txt
   rotkit rpe --delta 0.5 --delta-unit s --align se3 trajectory_tum.txt estimate_tum.txt
-  rotkit rpe --time-unit ns --time-unit-b s --from pose --from-b pose:xyzw --delta 10 --delta-unit deg --pairs-from-ref trajectory.csv estimate_tum.txt)";
+  rotkit rpe --time-unit ns --time-unit-b s --from pose --from-b pose:xyzw --delta 10 --delta-unit deg --pairs-from-ref trajectory.csv estimate_tum.txt
+  rotkit rpe --kitti --summary --by-index --from transform:3x4 --from-b transform:3x4 00.txt 00_est.txt
+      count trans_pct rot_deg_per_100m
+      3 1.0100000000000005 0  (a straight 129 m drive seen 1 % too long))";
 
 /// --delta as a count of frames (a positive integer).
 std::size_t delta_frames(const std::string& text) {
@@ -123,6 +138,52 @@ std::vector<PosePair> choose_pairs(const RpeOptions& o, const std::vector<Pose>&
                         o.all_pairs);
 }
 
+/// --kitti: the devkit's drift on the matched poses, per segment length or, with --summary,
+/// averaged over all segments.
+int run_kitti(const RpeOptions& o, Context& ctx, const Trajectory& ref, const Trajectory& est,
+              const Association& a) {
+  std::vector<Pose> ref_poses(a.pairs.size()), est_poses(a.pairs.size());
+  for (std::size_t k = 0; k < a.pairs.size(); ++k) {
+    ref_poses[k] = ref.poses[a.pairs[k].ref];
+    est_poses[k] = est.poses[a.pairs[k].est];
+  }
+  const std::vector<DriftSegment> segments = kitti_segments(ref_poses, est_poses);
+  if (segments.empty()) {
+    std::vector<Timestamp> no_times;
+    throw io::ParseError(
+        ref.name(), 0, "",
+        fmt::format("--kitti: no segment of {} m or more: {} has {}", kKittiSegmentLengthsM[0],
+                    ref.name(), length_of(ref_poses, no_times, ref.units_per_second)));
+  }
+  constexpr double kDegPer100mPerRadPerM = 100.0 * 180.0 / std::numbers::pi;
+  RowSink sink(o.t.common, Representation{}, ctx);
+  sink.open(*ref.source);
+  const auto write = [&](const DriftAverage& d) {
+    sink.text_field(std::to_string(d.count), false);
+    sink.number_field(100.0 * d.translation_per_m);
+    sink.number_field(kDegPer100mPerRadPerM * d.rotation_rad_per_m);
+    sink.end_row();
+  };
+  if (o.t.summary) {
+    sink.write_names({"count", "trans_pct", "rot_deg_per_100m"});
+    sink.begin_row();
+    write(average_drift(segments));
+  } else {
+    sink.write_names({"length_m", "count", "trans_pct", "rot_deg_per_100m"});
+    for (const double length_m : kKittiSegmentLengthsM) {
+      std::vector<DriftSegment> of_length;
+      for (const DriftSegment& s : segments)
+        if (s.length_m == length_m) of_length.push_back(s);
+      if (of_length.empty()) continue;
+      sink.begin_row();
+      sink.number_field(length_m);
+      write(average_drift(of_length));
+    }
+  }
+  sink.finish();
+  return 0;
+}
+
 int run(const RpeOptions& o, Context& ctx) {
   ctx.diag.set_quiet(o.t.common.quiet);
   if (o.t.files.size() != 2) throw UsageError("rpe: expected two inputs, REF and EST");
@@ -130,9 +191,17 @@ int run(const RpeOptions& o, Context& ctx) {
     throw UsageError("rpe: only one of REF and EST can be - (stdin)");
   const RelationChoice relation = parse_relation(o.t);
   configure_output(o.t.common, ctx);
+  if (o.kitti)
+    for (const CLI::Option* opt : o.pair_options)
+      if (opt->count() > 0)
+        throw UsageError(
+            fmt::format("rpe: --kitti chooses its own pairs and errors; {} is for the "
+                        "other pairs",
+                        opt->get_name()));
   Trajectory ref, est;
   read_trajectories(o.t, ctx, ref, est);
   const Association a = associate_and_align(o.t, ctx, ref, est);
+  if (o.kitti) return run_kitti(o, ctx, ref, est, a);
   // The poses and times the pairs are chosen on: EST's (aligned) or REF's, of the matched rows.
   const Trajectory& on = o.pairs_from_ref ? ref : est;
   std::vector<Pose> poses(a.pairs.size());
@@ -167,19 +236,27 @@ int run(const RpeOptions& o, Context& ctx) {
 Runner setup_rpe(CLI::App& app) {
   auto o = std::make_shared<RpeOptions>();
   add_trajectory_options(app, o->t);
-  app.add_option("--delta", o->delta, "The distance of a pair's poses, in --delta-unit")
-      ->capture_default_str()
-      ->type_name("D");
-  app.add_option("--delta-unit", o->delta_unit,
-                 "Unit of --delta: frames, m (path length), deg, rad (rotation), s (time)")
-      ->capture_default_str()
-      ->type_name("UNIT")
-      ->check(CLI::IsMember({"frames", "m", "deg", "rad", "s"}));
-  app.add_flag("--all-pairs", o->all_pairs,
-               "Every pose starts a pair (default: consecutive pairs, each starting where the "
-               "last ended)");
-  app.add_flag("--pairs-from-ref", o->pairs_from_ref,
-               "Choose the pairs on REF's poses instead of EST's (evo's --pairs_from_reference)");
+  o->pair_options.push_back(
+      app.add_option("--delta", o->delta, "The distance of a pair's poses, in --delta-unit")
+          ->capture_default_str()
+          ->type_name("D"));
+  o->pair_options.push_back(
+      app.add_option("--delta-unit", o->delta_unit,
+                     "Unit of --delta: frames, m (path length), deg, rad (rotation), s (time)")
+          ->capture_default_str()
+          ->type_name("UNIT")
+          ->check(CLI::IsMember({"frames", "m", "deg", "rad", "s"})));
+  o->pair_options.push_back(
+      app.add_flag("--all-pairs", o->all_pairs,
+                   "Every pose starts a pair (default: consecutive pairs, each starting where the "
+                   "last ended)"));
+  o->pair_options.push_back(app.add_flag(
+      "--pairs-from-ref", o->pairs_from_ref,
+      "Choose the pairs on REF's poses instead of EST's (evo's --pairs_from_reference)"));
+  o->pair_options.push_back(app.get_option("--relation"));
+  app.add_flag("--kitti", o->kitti,
+               "The KITTI odometry benchmark's drift: segments of 100-800 m of REF's path, "
+               "translation in %, rotation in deg/100 m (replaces --delta, --relation)");
   app.footer(std::string(kRpeHelp) + "\n\n" + kRepresentationHelp);
   return [o](Context& ctx) { return run(*o, ctx); };
 }

@@ -307,3 +307,69 @@ TEST_CASE("align: the reference's se3, sim3 and posyaw alignments as one row", "
   CHECK(run_rotkit({"align", "--scale", "--yaw-only", "ref.txt", "est.txt"}, reference_inputs())
             .status == 2);
 }
+
+TEST_CASE("rpe --kitti: the devkit's drift of the reference drive, per length and overall",
+          "[rpe][kitti][reference]") {
+  const nlohmann::json& doc = rotkit::testing::reference("kitti_reference.json");
+  const Files files = {{"ref.txt", read_reference_file("kitti/ref.txt")},
+                       {"est.txt", read_reference_file("kitti/est.txt")}};
+  const std::vector<std::string> kitti = {"rpe",           "--kitti",       "--by-index",
+                                          "--from",        "transform:3x4", "--from-b",
+                                          "transform:3x4", "ref.txt",       "est.txt"};
+  // The two errors agree with the independent numpy figures to 1e-9 relative (the rotation's
+  // acos near 1 turns rounding of the trace into about 1e-10).
+  const auto agree = [](const std::string& got, double expected) {
+    return std::abs(number(got) - expected) <= 1e-9 * std::abs(expected);
+  };
+  const Run table = run_rotkit(kitti, files);
+  REQUIRE(table.status == 0);
+  CHECK(table.out.substr(0, table.out.find('\n')) == "length_m count trans_pct rot_deg_per_100m");
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(table.out.substr(table.out.find('\n') + 1));
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream fields(line);
+    rows.emplace_back();
+    for (std::string f; fields >> f;)
+      rows.back().push_back(f);
+  }
+  const nlohmann::json& per_length = doc["per_length"];
+  REQUIRE(rows.size() == per_length.size());
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    REQUIRE(rows[k].size() == 4);
+    CHECK(rows[k][0] == std::to_string(per_length[k]["length_m"].get<int>()));
+    CHECK(rows[k][1] == std::to_string(per_length[k]["count"].get<int>()));
+    CHECK(agree(rows[k][2], per_length[k]["trans_pct"].get<double>()));
+    CHECK(agree(rows[k][3], per_length[k]["rot_deg_per_100m"].get<double>()));
+  }
+  std::vector<std::string> summary_args = kitti;
+  summary_args.insert(summary_args.begin() + 1, "--summary");
+  const Run summary = run_rotkit(summary_args, files);
+  REQUIRE(summary.status == 0);
+  const std::vector<std::vector<std::string>> s = rows_of(summary.out);
+  CHECK(summary.out.substr(0, summary.out.find('\n')) == "count trans_pct rot_deg_per_100m");
+  REQUIRE(s.size() == 1);
+  REQUIRE(s[0].size() == 3);
+  CHECK(s[0][0] == std::to_string(doc["summary"]["count"].get<int>()));
+  CHECK(agree(s[0][1], doc["summary"]["trans_pct"].get<double>()));
+  CHECK(agree(s[0][2], doc["summary"]["rot_deg_per_100m"].get<double>()));
+  // The options of evo's pairs are refused beside it; a path shorter than 100 m is an error.
+  for (const std::vector<std::string>& extra : std::vector<std::vector<std::string>>{
+           {"--delta", "2"}, {"--delta-unit", "m"}, {"--all-pairs"}, {"--relation", "angle"}}) {
+    std::vector<std::string> args = kitti;
+    args.insert(args.begin() + 1, extra.begin(), extra.end());
+    INFO(extra[0]);
+    const Run refused = run_rotkit(args, files);
+    CHECK(refused.status == 2);
+    CHECK(refused.err.find("--kitti chooses its own pairs") != std::string::npos);
+  }
+  std::string short_ref;
+  for (int k = 0; k < 30; ++k)
+    short_ref += fmt::format("1 0 0 {} 0 1 0 0 0 0 1 0\n", 3 * k);
+  const Run too_short = run_rotkit(
+      {"rpe", "--kitti", "--by-index", "--from", "transform:3x4", "short.txt", "short.txt"},
+      {{"short.txt", short_ref}});
+  CHECK(too_short.status == 1);
+  CHECK(error_message(too_short) ==
+        "short.txt: --kitti: no segment of 100 m or more: short.txt has 30 matched poses, a path "
+        "of 87 m");
+}

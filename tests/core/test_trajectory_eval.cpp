@@ -5,10 +5,12 @@
 #include <cmath>
 #include <cstddef>
 #include <numbers>
+#include <span>
 #include <vector>
 
 #include "core/alignment.hpp"
 #include "core/association.hpp"
+#include "core/kitti_drift.hpp"
 #include "core/pose.hpp"
 #include "core/pose_error.hpp"
 #include "core/quaternion.hpp"
@@ -292,4 +294,42 @@ TEST_CASE("association: interpolation segments, repeated times and the span's en
   REQUIRE(shifted.size() == 5);  // EST spans [0.5, 3.5]
   CHECK((shifted[0].ref == 0 && shifted[0].fraction == 0.0));
   CHECK(associate_interpolated(ref, std::vector<double>{}).empty());
+}
+
+TEST_CASE("kitti drift: a straight drive seen 1 % too long, and with a yaw drift", "[kitti]") {
+  // REF: 250 poses 1 m apart along x. A segment of length L from frame i ends at frame
+  // i + L + 1, the first whose path from i exceeds L (the devkit's rule), and its error is
+  // divided by the nominal L.
+  std::vector<rotkit::Pose> ref(250), longer(250), yawing(250);
+  const double yaw_per_frame = 1e-3;
+  for (std::size_t k = 0; k < ref.size(); ++k) {
+    ref[k].translation = rotkit::Vec3(static_cast<double>(k), 0, 0);
+    longer[k].translation = 1.01 * ref[k].translation;
+    yawing[k].translation = ref[k].translation;
+    yawing[k].rotation = rotkit::Quat(
+        Eigen::AngleAxisd(yaw_per_frame * static_cast<double>(k), rotkit::Vec3::UnitZ()));
+  }
+  const std::vector<double> lengths = {100, 200};
+  const std::vector<rotkit::DriftSegment> scaled = rotkit::kitti_segments(ref, longer, lengths);
+  // First frames 0, 10, ..., 140 reach 100 m (i + 101 <= 249), 0, ..., 40 reach 200 m.
+  REQUIRE(scaled.size() == 15 + 5);
+  for (const rotkit::DriftSegment& s : scaled) {
+    CHECK(s.last == s.first + static_cast<std::size_t>(s.length_m) + 1);
+    CHECK(s.translation_per_m == Approx(0.01 * (s.length_m + 1) / s.length_m).epsilon(1e-12));
+    CHECK(s.rotation_rad_per_m == 0.0);
+  }
+  CHECK(scaled[0].first == 0);
+  CHECK(scaled[1].first == 0);
+  CHECK(scaled[1].length_m == 200);
+  const rotkit::DriftAverage avg = rotkit::average_drift(scaled);
+  CHECK(avg.count == 20);
+  const std::vector<rotkit::DriftSegment> turned = rotkit::kitti_segments(ref, yawing, lengths);
+  REQUIRE(turned.size() == 20);
+  for (const rotkit::DriftSegment& s : turned)
+    CHECK(s.rotation_rad_per_m ==
+          Approx(yaw_per_frame * (s.length_m + 1) / s.length_m).epsilon(1e-9));
+  // A path shorter than every length: no segment.
+  CHECK(rotkit::kitti_segments(std::span(ref).first(50), std::span(longer).first(50), lengths)
+            .empty());
+  CHECK(rotkit::average_drift({}).count == 0);
 }
