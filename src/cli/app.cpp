@@ -1,8 +1,11 @@
 #include "cli/app.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <csignal>
 #include <map>
 #include <sstream>
+#include <string_view>
 #include <vector>
 
 #include <cerrno>
@@ -86,6 +89,25 @@ ClosedStreams guard_standard_streams() {
   return closed;
 }
 
+/// CLI11 ends a vector positional at `--`, so `rotkit compose A -- -0.5,0.5,0.5,0.5` would find
+/// its second rotation unexpected. A `--` after the subcommand's name that only precedes words
+/// CLI11 reads as positionals anyway (a word without a leading dash, `-`, or a negative number)
+/// means nothing else and is dropped; before a word that starts like an option it is kept.
+void drop_redundant_separator(std::vector<const char*>& argv) {
+  const auto positional_anyway = [](std::string_view a) {
+    return a == "-" || !a.starts_with('-') ||
+           (a.size() > 1 && std::isdigit(static_cast<unsigned char>(a[1])));
+  };
+  // argv[0] is the program, argv[1] the subcommand.
+  for (std::size_t i = 2; i < argv.size(); ++i) {
+    if (std::string_view(argv[i]) != "--") continue;
+    if (std::all_of(argv.begin() + static_cast<std::ptrdiff_t>(i) + 1, argv.end(),
+                    positional_anyway))
+      argv.erase(argv.begin() + static_cast<std::ptrdiff_t>(i));
+    return;
+  }
+}
+
 }  // namespace
 
 std::span<const Command> commands() {
@@ -119,6 +141,7 @@ int run(std::span<const std::string> args, Environment& env) {
   std::vector<const char*> argv{"rotkit"};
   for (const std::string& a : args)
     argv.push_back(a.c_str());
+  drop_redundant_separator(argv);
   const int argc = static_cast<int>(argv.size());
   Diagnostics diag(env.err, colour_messages(env.stderr_is_terminal));
   try {

@@ -54,7 +54,6 @@ size_t edit_distance(std::string_view a, std::string_view b) {
 
 void list_options(const CLI::App& app, const std::string& cmd, std::string& out) {
   for (const CLI::Option* opt : app.get_options()) {
-    if (opt->get_group().empty()) continue;  // hidden from --help: from completions and man too
     const std::string kind = value_kind(*opt);
     if (opt->nonpositional()) {
       const auto& s = opt->get_snames();

@@ -25,9 +25,6 @@ namespace {
 struct SlerpOptions {
   CommonOptions common;
   std::vector<std::string> rotations;
-  /// The rotations after a `--` that follows the first one (`slerp A -- -0.5,0.5,0.5,0.5`):
-  /// CLI11 ends a vector positional at `--`, and these are its continuation.
-  std::vector<std::string> rotations_after_separator;
   std::vector<std::string> t;
   int steps = 0;
   bool long_path = false;
@@ -457,9 +454,8 @@ int run_keyframes(const SlerpOptions& o, const Representation& from, const Repre
   return status;
 }
 
-int run_pair(SlerpOptions o, const Representation& from, const Representation& to, Context& ctx) {
-  o.rotations.insert(o.rotations.end(), o.rotations_after_separator.begin(),
-                     o.rotations_after_separator.end());
+int run_pair(const SlerpOptions& o, const Representation& from, const Representation& to,
+             Context& ctx) {
   if (o.rotations.size() != 2)
     throw UsageError(
         fmt::format("slerp: give two rotations (got {}), or --keyframes FILE", o.rotations.size()));
@@ -498,7 +494,7 @@ int run(const SlerpOptions& o, Context& ctx) {
   if (o.common.input != "-")
     throw UsageError("slerp: -i/--input is not used; give --keyframes FILE");
   if (!o.keyframes.empty()) {
-    if (!o.rotations.empty() || !o.rotations_after_separator.empty())
+    if (!o.rotations.empty())
       throw UsageError("slerp: give either two rotations or --keyframes FILE, not both");
     return run_keyframes(o, from, to, ctx);
   }
@@ -562,9 +558,7 @@ Runner setup_slerp(CLI::App& app) {
           ->check(CLI::IsMember({"s", "ms", "us", "ns"}));
   app.add_option("rotations", o->rotations,
                  "Two rotations q0 q1, each [REP=]NUMBERS or bare numbers read with --from")
-      ->type_name("ROT")
-      ->expected(2);
-  app.add_option("more", o->rotations_after_separator)->group("");
+      ->type_name("ROT");
   app.footer(std::string(kRepresentationHelp) + "\n" + kSlerpExamples);
   return [o](Context& ctx) { return run(*o, ctx); };
 }
