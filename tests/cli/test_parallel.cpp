@@ -156,3 +156,100 @@ TEST_CASE("run_blocks: recycled blocks carry nothing over from earlier ones", "[
     CHECK(seen[i] == want);
   }
 }
+
+namespace {
+
+// ~60k IMU rows at 200 Hz (several 256 KiB blocks) with comments, a rate above 35 rad/s (fuse's
+// warning), and optionally a row of too few fields, a non-number, a time that goes back and a
+// binary line, in different blocks.
+std::string make_imu_input(bool with_errors) {
+  Random rng(11);
+  std::string s = "t_ns,gx,gy,gz,ax,ay,az\n";
+  long long t = 1700000000000000000LL;
+  for (int i = 0; i < 60000; ++i) {
+    if (i % 9001 == 7) s += "# a comment line\n";
+    t += 5000000;
+    if (with_errors) {
+      if (i == 12000) {
+        s += "1,2,3\n";
+        continue;
+      }
+      if (i == 27000) {
+        s += fmt::format("{},abc,0,0,0,0,9.8\n", t);
+        continue;
+      }
+      if (i == 41000) {
+        s += fmt::format("{},0,0,0,0,0,9.8\n", t - 20000000);
+        continue;
+      }
+      if (i == 50000) {
+        s += std::string("\x01\x02,0\n");
+        continue;
+      }
+    }
+    if (i == 33333) {  // fuse: a rate beyond 35 rad/s
+      s += fmt::format("{},30,-30,30,0,0,9.8\n", t);
+      continue;
+    }
+    s += fmt::format("{},{},{},{},{},{},{}\n", t, rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3),
+                     rng.uniform(-0.3, 0.3), rng.uniform(-1, 1), rng.uniform(-1, 1),
+                     9.8 + rng.uniform(-0.2, 0.2));
+  }
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("threads: integrate and fuse read ahead with the same bytes as one thread",
+          "[parallel]") {
+  for (const bool errors : {false, true}) {
+    const std::string input = make_imu_input(errors);
+    const std::vector<std::vector<std::string>> commands = {
+        {"integrate", "--time-unit", "ns", "--columns", "1-4"},
+        {"integrate", "--time-unit", "ns", "--columns", "t_ns,gx,gy,gz", "--bias", "mean:100",
+         "--every", "7", "--to", "euler:ZYX:deg"},
+        {"fuse", "--time-unit", "ns"},
+        {"fuse", "--time-unit", "ns", "--method", "madgwick", "--initial", "1,0,0,0",
+         "--format", "jsonl"},
+        {"fuse", "--time-unit", "ns", "--method", "mahony", "--bias", "mean:50", "--every",
+         "3"},
+    };
+    for (const auto& command : commands) {
+      for (const bool skip : {false, true}) {
+        std::vector<std::string> args = command;
+        args.insert(args.end(), {"-i", "imu.csv"});
+        if (skip) args.emplace_back("--skip-invalid");
+        auto one = args;
+        one.insert(one.end(), {"--threads", "1"});
+        const Run serial = run_rotkit(one, {{"imu.csv", input}});
+        INFO("errors " << errors << " skip " << skip << " "
+                       << fmt::format("{}", fmt::join(args, " ")));
+        INFO(serial.err.substr(0, 400));
+        // The run met what the input holds: the rate warning (unless the first bad row stopped
+        // it before), and the bad rows.
+        if (command[0] == "fuse" && (skip || !errors))
+          CHECK(serial.err.find("exceeds 35 rad/s") != std::string::npos);
+        if (errors) {
+          CHECK(serial.status == 1);
+          CHECK(serial.err.find("imu.csv:12004:4") != std::string::npos);
+          if (skip) {
+            CHECK(serial.err.find("imu.csv:50008") != std::string::npos);
+            CHECK(serial.out.size() > 40 * 60000 / 7);
+          }
+        } else {
+          CHECK(serial.status == 0);
+        }
+        for (const char* t : {"2", "3"}) {
+          auto many = args;
+          many.insert(many.end(), {"--threads", t});
+          const Run ahead = run_rotkit(many, {{"imu.csv", input}});
+          INFO("threads " << t);
+          CHECK(ahead.status == serial.status);
+          CHECK(ahead.err == serial.err);
+          CHECK(ahead.out.size() == serial.out.size());
+          CHECK(ahead.out == serial.out);
+        }
+      }
+    }
+  }
+}
