@@ -18,6 +18,10 @@ target_compile_options(rotkit_catch_main PRIVATE ${ROTKIT_TEST_OPTIONS})
 target_compile_definitions(rotkit_catch_main PUBLIC
   ROTKIT_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   ROTKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(ROTKIT_SANITIZE)
+  # support/test_size.hpp: the large inputs a fifth as long under the sanitizers.
+  target_compile_definitions(rotkit_catch_main PUBLIC ROTKIT_SANITIZED=1)
+endif()
 if(ROTKIT_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   # GCC 12 with -fsanitize=address warns "may be used uninitialized" inside libstdc++'s <regex>,
   # which Catch2's main instantiates: a known false positive of the instrumented code (GCC's
@@ -69,8 +73,14 @@ add_subdirectory(fuzz)
 
 # README "Beyond one machine": the GNU parallel recipes give one process's output byte for byte
 # (skipped when parallel is not installed).
+# The sanitizer build runs them on 40k rows (the issue's 200k in the Release build).
+if(ROTKIT_SANITIZE)
+  set(recipe_rows 40000)
+else()
+  set(recipe_rows 200000)
+endif()
 add_test(NAME "parallel: GNU parallel recipes give one process's output byte for byte"
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/parallel_recipes.sh $<TARGET_FILE:rotkit>)
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/parallel_recipes.sh $<TARGET_FILE:rotkit> ${recipe_rows})
 set_tests_properties("parallel: GNU parallel recipes give one process's output byte for byte"
   PROPERTIES SKIP_RETURN_CODE 77)
 

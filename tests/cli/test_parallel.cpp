@@ -13,6 +13,7 @@
 #include "io/errors.hpp"
 #include "support/random.hpp"
 #include "support/run_rotkit.hpp"
+#include "support/test_size.hpp"
 
 using namespace rotkit;
 using namespace rotkit::cli;
@@ -20,15 +21,30 @@ using namespace rotkit::testing;
 
 namespace {
 
-// ~80k rows (several 256 KiB blocks): quaternions, some not of unit norm (warnings), comments,
-// exact gimbal lock rows, and optionally bad rows.
+// ~80k rows (16k in the sanitizer build; several 256 KiB blocks either way): quaternions, some
+// not of unit norm (warnings), comments, exact gimbal lock rows, and optionally bad rows.
+constexpr int kRows = large_input_rows(80000);
+constexpr int kShortRow = kRows / 80 * 31;  // the first bad row
+constexpr int kBadNumber = kRows / 80 * 52;
+constexpr bool comment_before(int i) {
+  return i % 9973 == 5;
+}
+
+// The input line of row i of make_input.
+int line_of_row(int i) {
+  int line = 2 + i;  // the header is line 1
+  for (int k = 0; k <= i; ++k)
+    line += comment_before(k) ? 1 : 0;
+  return line;
+}
+
 std::string make_input(bool with_errors) {
   Random rng(7);
   std::string s = "#t,qw,qx,qy,qz\n";
-  for (int i = 0; i < 80000; ++i) {
-    if (i % 9973 == 5) s += "# a comment line\n";
-    if (with_errors && (i == 31000 || i == 52000 || i == 52001)) {
-      s += i == 31000 ? "1,2,3\n" : "7,abc,0,0,0\n";
+  for (int i = 0; i < kRows; ++i) {
+    if (comment_before(i)) s += "# a comment line\n";
+    if (with_errors && (i == kShortRow || i == kBadNumber || i == kBadNumber + 1)) {
+      s += i == kShortRow ? "1,2,3\n" : "7,abc,0,0,0\n";
       continue;
     }
     const Quat r = rng.quat();
@@ -73,11 +89,15 @@ TEST_CASE("threads: N workers give the same bytes as one (--threads)", "[paralle
         if (errors) {
           // The run really met the bad rows and the warnings.
           INFO(serial.err.substr(0, 300));
-          CHECK(serial.err.find("in.csv:31006") != std::string::npos);
+          const std::string first_bad = fmt::format("in.csv:{}:", line_of_row(kShortRow));
+          CHECK(serial.err.find(first_bad) != std::string::npos);
           if (extra.empty()) {  // the run stopped at the first bad row: one error line
             CHECK(serial.status == 1);
-            CHECK(serial.err.find("rotkit: error: in.csv:31006") ==
+            CHECK(serial.err.find("rotkit: error: " + first_bad) ==
                   serial.err.rfind("rotkit: error: "));
+          } else if (extra[0] == "--skip-invalid") {  // every bad row, to the last
+            CHECK(serial.err.find(fmt::format("in.csv:{}:", line_of_row(kBadNumber + 1))) !=
+                  std::string::npos);
           }
         } else {
           CHECK(serial.err.find("quaternion norm") != std::string::npos);
@@ -159,35 +179,49 @@ TEST_CASE("run_blocks: recycled blocks carry nothing over from earlier ones", "[
 
 namespace {
 
-// ~60k IMU rows at 200 Hz (several 256 KiB blocks) with comments, a rate above 35 rad/s (fuse's
-// warning), and optionally a row of too few fields, a non-number, a time that goes back and a
-// binary line, in different blocks.
+// ~60k IMU rows at 200 Hz (12k in the sanitizer build; several 256 KiB blocks either way) with
+// comments, a rate above 35 rad/s (fuse's warning), and optionally a row of too few fields, a
+// non-number, a time that goes back and a binary line, in different blocks.
+constexpr int kImuRows = large_input_rows(60000);
+constexpr int kImuShortRow = kImuRows / 5;
+constexpr int kImuBinaryRow = kImuRows / 6 * 5;
+constexpr bool imu_comment_before(int i) {
+  return i % 9001 == 7;
+}
+
+int imu_line_of_row(int i) {
+  int line = 2 + i;
+  for (int k = 0; k <= i; ++k)
+    line += imu_comment_before(k) ? 1 : 0;
+  return line;
+}
+
 std::string make_imu_input(bool with_errors) {
   Random rng(11);
   std::string s = "t_ns,gx,gy,gz,ax,ay,az\n";
   long long t = 1700000000000000000LL;
-  for (int i = 0; i < 60000; ++i) {
-    if (i % 9001 == 7) s += "# a comment line\n";
+  for (int i = 0; i < kImuRows; ++i) {
+    if (imu_comment_before(i)) s += "# a comment line\n";
     t += 5000000;
     if (with_errors) {
-      if (i == 12000) {
+      if (i == kImuShortRow) {
         s += "1,2,3\n";
         continue;
       }
-      if (i == 27000) {
+      if (i == kImuRows / 20 * 9) {
         s += fmt::format("{},abc,0,0,0,0,9.8\n", t);
         continue;
       }
-      if (i == 41000) {
+      if (i == kImuRows / 60 * 41) {
         s += fmt::format("{},0,0,0,0,0,9.8\n", t - 20000000);
         continue;
       }
-      if (i == 50000) {
+      if (i == kImuBinaryRow) {
         s += std::string("\x01\x02,0\n");
         continue;
       }
     }
-    if (i == 33333) {  // fuse: a rate beyond 35 rad/s
+    if (i == kImuRows / 9 * 5) {  // fuse: a rate beyond 35 rad/s
       s += fmt::format("{},30,-30,30,0,0,9.8\n", t);
       continue;
     }
@@ -209,10 +243,9 @@ TEST_CASE("threads: integrate and fuse read ahead with the same bytes as one thr
         {"integrate", "--time-unit", "ns", "--columns", "t_ns,gx,gy,gz", "--bias", "mean:100",
          "--every", "7", "--to", "euler:ZYX:deg"},
         {"fuse", "--time-unit", "ns"},
-        {"fuse", "--time-unit", "ns", "--method", "madgwick", "--initial", "1,0,0,0",
-         "--format", "jsonl"},
-        {"fuse", "--time-unit", "ns", "--method", "mahony", "--bias", "mean:50", "--every",
-         "3"},
+        {"fuse", "--time-unit", "ns", "--method", "madgwick", "--initial", "1,0,0,0", "--format",
+         "jsonl"},
+        {"fuse", "--time-unit", "ns", "--method", "mahony", "--bias", "mean:50", "--every", "3"},
     };
     for (const auto& command : commands) {
       for (const bool skip : {false, true}) {
@@ -231,10 +264,12 @@ TEST_CASE("threads: integrate and fuse read ahead with the same bytes as one thr
           CHECK(serial.err.find("exceeds 35 rad/s") != std::string::npos);
         if (errors) {
           CHECK(serial.status == 1);
-          CHECK(serial.err.find("imu.csv:12004:4") != std::string::npos);
+          CHECK(serial.err.find(fmt::format("imu.csv:{}:4:", imu_line_of_row(kImuShortRow))) !=
+                std::string::npos);
           if (skip) {
-            CHECK(serial.err.find("imu.csv:50008") != std::string::npos);
-            CHECK(serial.out.size() > 40 * 60000 / 7);
+            CHECK(serial.err.find(fmt::format("imu.csv:{}:", imu_line_of_row(kImuBinaryRow))) !=
+                  std::string::npos);
+            CHECK(serial.out.size() > 40u * kImuRows / 7);
           }
         } else {
           CHECK(serial.status == 0);

@@ -14,11 +14,13 @@
 
 #include "io/errors.hpp"
 #include "io/writer.hpp"
+#include "support/test_size.hpp"
 
 using rotkit::io::OutputFormat;
 using rotkit::io::OutputOptions;
 using rotkit::io::OutputSink;
 using rotkit::io::RecordWriter;
+using rotkit::testing::large_input_rows;
 
 namespace {
 
@@ -414,11 +416,13 @@ std::string through_file(bool async, const Write& write) {
 TEST_CASE("OutputSink async: the same bytes as synchronous, in every format", "[writer]") {
   for (const auto f : {OutputFormat::csv, OutputFormat::tsv, OutputFormat::ssv, OutputFormat::json,
                        OutputFormat::jsonl, OutputFormat::text}) {
-    for (const auto& run : {std::pair{-1, 200000}, {3, 200000}, {-1, 3}}) {
+    constexpr int kLarge = large_input_rows(200000);
+    for (const auto& run : {std::pair{-1, kLarge}, {3, kLarge}, {-1, 3}}) {
       const int precision = run.first;  // not a structured binding: clang 14 cannot capture one
       const int n = run.second;
-      // 200000 rows: many blocks handed to the writer thread, numbers at block edges; 3 rows:
-      // one block, formatted and written by the caller at the flush (no thread is started).
+      // 200000 rows (40000 in the sanitizer build): many blocks handed to the writer thread,
+      // numbers at block edges; 3 rows: one block, formatted and written by the caller at the
+      // flush (no thread is started).
       const auto rows = [&](OutputSink& sink) {
         RecordWriter w(sink, opts(f, precision));
         w.set_names({"t", "a", "b", "c"});
@@ -436,7 +440,7 @@ TEST_CASE("OutputSink async: the same bytes as synchronous, in every format", "[
       };
       const std::string sync = through_file(false, rows);
       const std::string async = through_file(true, rows);
-      CHECK(sync.size() > (n > 3 ? 1000000u : 20u));
+      CHECK(sync.size() > (n > 3 ? 5u * n : 20u));
       CHECK(async == sync);
     }
   }
