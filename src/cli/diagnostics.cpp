@@ -32,7 +32,40 @@ void Diagnostics::emit(std::string_view line) {
   }
 }
 
+void Diagnostics::replay_into(Diagnostics& to) {
+  if (!recording_) return;
+  recording_ = false;
+  forward_ = &to;
+  for (const Recorded& r : recorded_) {
+    switch (r.call) {
+      case Recorded::Call::warn:
+        to.warn(r.text, r.kind);
+        break;
+      case Recorded::Call::note:
+        to.note(r.text);
+        break;
+      case Recorded::Call::error:
+        to.error(r.text);
+        break;
+      case Recorded::Call::line:
+        to.line(r.text);
+        break;
+    }
+  }
+  recorded_.clear();
+}
+
+void Diagnostics::line(std::string_view text) {
+  if (forward_) return forward_->line(text);
+  if (recording_) return recorded_.push_back({Recorded::Call::line, std::string(text), {}});
+  emit(text);
+}
+
 void Diagnostics::warn(std::string_view located_what, std::string_view kind) {
+  if (forward_) return forward_->warn(located_what, kind);
+  if (recording_)
+    return recorded_.push_back(
+        {Recorded::Call::warn, std::string(located_what), std::string(kind)});
   ++warnings_;
   auto it = counts_.find(kind);
   if (it == counts_.end()) it = counts_.emplace(std::string(kind), 0).first;
@@ -41,11 +74,16 @@ void Diagnostics::warn(std::string_view located_what, std::string_view kind) {
 }
 
 void Diagnostics::note(std::string_view what) {
+  if (forward_) return forward_->note(what);
+  if (recording_) return recorded_.push_back({Recorded::Call::note, std::string(what), {}});
   ++warnings_;
   if (!quiet_) emit(message_prefix(false, colour_) + std::string(what));
 }
 
 void Diagnostics::error(std::string_view located_what) {
+  if (forward_) return forward_->error(located_what);
+  if (recording_)
+    return recorded_.push_back({Recorded::Call::error, std::string(located_what), {}});
   ++errors_;
   emit(message_prefix(true, colour_) + std::string(located_what));
 }

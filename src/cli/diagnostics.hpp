@@ -8,6 +8,7 @@
 #include <map>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace rotkit::cli {
 
@@ -23,6 +24,18 @@ class Diagnostics {
   explicit Diagnostics(std::string* capture = nullptr, bool colour = false)
       : capture_(capture), colour_(colour) {}
 
+  /// A recorder: it prints nothing and keeps every warning, note, error and line, in order,
+  /// until replay_into(). For a reader on a second thread whose messages must come after those
+  /// of the reader before it, as if it had run after it (ape's EST after REF).
+  static Diagnostics recorder() {
+    Diagnostics d;
+    d.recording_ = true;
+    return d;
+  }
+  /// Gives what a recorder kept to `to` (which applies its own quiet and repeat counting) and
+  /// forwards to `to` whatever comes later. Does nothing for a Diagnostics that is not one.
+  void replay_into(Diagnostics& to);
+
   void set_quiet(bool quiet) { quiet_ = quiet; }
   /// A warning about one row; `kind` groups repeats (e.g. "quaternion normalized").
   void warn(std::string_view located_what, std::string_view kind);
@@ -31,7 +44,7 @@ class Diagnostics {
   /// An error line ("rotkit: error: " + text); counts toward errors().
   void error(std::string_view located_what);
   /// A line as it is (no prefix), such as a hint after an error.
-  void line(std::string_view text) { emit(text); }
+  void line(std::string_view text);
   /// Prints the summaries of repeated warnings.
   void finish();
   size_t errors() const { return errors_; }
@@ -43,7 +56,17 @@ class Diagnostics {
  private:
   void emit(std::string_view line);
 
+  /// What a recorder keeps of one call.
+  struct Recorded {
+    enum class Call : unsigned char { warn, note, error, line } call;
+    std::string text;
+    std::string kind;  ///< warn's
+  };
+
   std::string* capture_;
+  bool recording_ = false;
+  Diagnostics* forward_ = nullptr;  ///< a recorder after replay_into
+  std::vector<Recorded> recorded_;
   bool colour_;
   bool quiet_ = false;
   size_t errors_ = 0, warnings_ = 0;

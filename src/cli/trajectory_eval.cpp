@@ -3,12 +3,18 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <exception>
+#include <future>
 #include <numbers>
 #include <optional>
+#include <thread>
+
+#include <sys/stat.h>
 
 #include <fmt/format.h>
 
 #include "cli/options.hpp"
+#include "cli/parallel.hpp"
 #include "cli/plot_output.hpp"
 #include "cli/timestamp.hpp"
 #include "core/slerp.hpp"
@@ -159,6 +165,12 @@ Timestamp in_ref_unit(const Trajectory& traj, const Row& row, const Timestamp& t
   return *converted;
 }
 
+/// `path` names a regular file (not "-", a pipe, a terminal or a path that does not exist).
+bool regular_file(const std::string& path) {
+  struct stat st;
+  return path != "-" && ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
+}
+
 /// Repeated times: how many, and the line of the first.
 struct Repeats {
   std::size_t count = 0;
@@ -200,16 +212,48 @@ void add_time(Trajectory& traj, const Row& row, TimeAxis& axis, double ref_ups, 
   traj.last_time = row.time_text;
 }
 
+/// REF's first time on the time line both inputs share, from the thread that reads REF to the
+/// one that reads EST: EST's times are relative to it.
+class SharedOrigin {
+ public:
+  /// REF: the axis has its origin (true), or REF ended without one (false: EST stops).
+  void publish(bool known) {
+    if (published_) return;
+    published_ = true;
+    promise_.set_value(known);
+  }
+  /// EST: waits for publish(); false when REF ended without an origin.
+  bool wait() {
+    if (!waited_) known_ = future_.get(), waited_ = true;
+    return known_;
+  }
+
+ private:
+  std::promise<bool> promise_;
+  std::future<bool> future_ = promise_.get_future();
+  bool published_ = false;               // REF's thread only
+  bool waited_ = false, known_ = false;  // EST's thread only
+};
+
+/// EST's thread stops: REF ended without a first time (REF's error is the one thrown).
+struct NoOrigin {};
+
 /// Reads every data row of `traj`'s source, with its time unless --by-index (`timed` false);
-/// times relative to REF's first (`axis`, in `ref_ups` units per second).
-void read_rows(Trajectory& traj, TimeAxis& axis, double ref_ups, bool timed, Context& ctx) {
+/// times relative to REF's first (`axis`, in `ref_ups` units per second). With `origin`, REF
+/// publishes the axis' origin once it is set (and EST waits for it before its first time).
+void read_rows(Trajectory& traj, TimeAxis& axis, double ref_ups, bool timed, Context& ctx,
+               SharedOrigin* origin = nullptr, bool publishes = false) {
   Row row;
   Repeats repeats;
   while (traj.source->next(row)) {
     if (row.kind != Row::Kind::data) continue;
     if (!traj.source->has_layout()) traj.source->resolve_layout(row);
     traj.source->decode(row);
-    if (timed) add_time(traj, row, axis, ref_ups, repeats);
+    if (timed) {
+      if (origin && !publishes && !origin->wait()) throw NoOrigin{};
+      add_time(traj, row, axis, ref_ups, repeats);
+      if (origin && publishes) origin->publish(true);
+    }
     traj.poses.push_back(row.pose);
     traj.last_line = row.line;
   }
@@ -232,17 +276,50 @@ void read_trajectories(const TrajectoryOptions& o, Context& ctx, Trajectory& ref
   const std::string& unit_b = o.time_unit_b.empty() ? o.time_unit : o.time_unit_b;
   if (!parse_time_unit(unit_b, est.units_per_second))
     throw UsageError(fmt::format("--time-unit-b: unknown unit '{}' (s, ms, us, ns)", unit_b));
+  // EST on a second thread: two files on disk (a pipe or a terminal is read only after REF, as
+  // one thread would: REF's error must not wait for input that may never end).
+  const bool two_threads =
+      resolve_threads(o.common.threads) > 1 && regular_file(o.files[0]) && regular_file(o.files[1]);
+  Context* est_ctx = &ctx;
+  if (two_threads) {
+    est.own_diag = std::make_unique<Diagnostics>(Diagnostics::recorder());
+    est.own_ctx = std::make_unique<Context>(Context{ctx.out, *est.own_diag, ctx.open});
+    est_ctx = est.own_ctx.get();
+  }
   ref.source =
       std::make_unique<RowSource>(open_row_input(o.files[0], ctx), o.common, from_ref,
                                   trajectory_spec(o.common.columns, "--columns", !o.by_index), ctx);
-  est.source =
-      std::make_unique<RowSource>(open_row_input(o.files[1], ctx), o.common, from_est,
-                                  trajectory_spec(o.columns_b, "--columns-b", !o.by_index), ctx);
+  est.source = std::make_unique<RowSource>(open_row_input(o.files[1], *est_ctx), o.common, from_est,
+                                           trajectory_spec(o.columns_b, "--columns-b", !o.by_index),
+                                           *est_ctx);
   // Both time lines in seconds since REF's first time, EST's converted to REF's unit first.
   ref.keep_time_texts = true;
   TimeAxis axis(ref.units_per_second);
-  read_rows(ref, axis, ref.units_per_second, !o.by_index, ctx);
-  read_rows(est, axis, ref.units_per_second, !o.by_index, ctx);
+  if (!two_threads) {
+    read_rows(ref, axis, ref.units_per_second, !o.by_index, ctx);
+    read_rows(est, axis, ref.units_per_second, !o.by_index, ctx);
+  } else {
+    SharedOrigin origin;
+    std::exception_ptr est_failure;
+    std::thread est_reader([&] {
+      try {
+        read_rows(est, axis, ref.units_per_second, !o.by_index, *est_ctx, &origin, false);
+      } catch (...) {
+        est_failure = std::current_exception();
+      }
+    });
+    try {
+      read_rows(ref, axis, ref.units_per_second, !o.by_index, ctx, &origin, true);
+    } catch (...) {
+      origin.publish(false);
+      est_reader.join();
+      throw;  // REF's error; EST's messages are dropped, as if it had not been read
+    }
+    origin.publish(false);  // REF without a timed row (--by-index): nothing to wait for
+    est_reader.join();
+    est.own_diag->replay_into(ctx.diag);
+    if (est_failure) std::rethrow_exception(est_failure);
+  }
   if (o.by_index && ref.size() != est.size())
     throw io::ParseError(
         ref.size() < est.size() ? ref.name() : est.name(), 0, "",
@@ -462,7 +539,7 @@ io::PlotSpec error_map(const Trajectory& ref, const Trajectory& est, const EstRo
   io::PlotSpec spec;
   spec.equal_aspect = true;
   io::PlotSeries r = trajectory_series(ref.poses, plane, "REF");  // the title names the files
-  r.colour = "#c51b7d";  // not on the colour map
+  r.colour = "#c51b7d";                                           // not on the colour map
   spec.series.push_back(std::move(r));
   io::PlotColoured c;
   c.name = aligned ? "EST, aligned" : "EST";

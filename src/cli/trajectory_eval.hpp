@@ -55,6 +55,10 @@ void add_trajectory_options(CLI::App& app, TrajectoryOptions& o, bool evaluation
 /// One input read whole: its poses and exact times in file order, in about 110 bytes a row
 /// (REF, with its time texts) or 80 (EST).
 struct Trajectory {
+  /// EST read on a second thread (read_trajectories): the diagnostics its source reports to, a
+  /// recorder replayed after REF's, and the context that holds it. Null otherwise.
+  std::unique_ptr<Diagnostics> own_diag;
+  std::unique_ptr<Context> own_ctx;
   std::unique_ptr<RowSource> source;
   std::vector<Pose> poses;        ///< EST's aligned in place by associate_and_align
   std::vector<Timestamp> stamps;  ///< as read, in the input's --time-unit
@@ -92,7 +96,9 @@ struct RelationChoice {
 RelationChoice parse_relation(const TrajectoryOptions& o);
 
 /// Reads REF and EST (o.files) whole. Throws io::ParseError for bad rows, decreasing times
-/// (file:line), times that do not fit; UsageError for bad options.
+/// (file:line), times that do not fit; UsageError for bad options. With --threads above 1 and two
+/// regular files, EST is read on a second thread while REF is read: the result, the messages and
+/// their order, and the error thrown (REF's first) are those of reading REF, then EST.
 void read_trajectories(const TrajectoryOptions& o, Context& ctx, Trajectory& ref, Trajectory& est);
 
 /// Associates REF and EST (--max-dt, --offset) and aligns EST's poses in place (--align,

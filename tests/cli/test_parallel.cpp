@@ -1,6 +1,11 @@
-// --threads: the block-parallel engine must give byte-identical stdout and stderr to one thread,
-// on inputs of many blocks with warnings, comments, gimbal lock and errors, with and without
-// --skip-invalid.
+// --threads: the block-parallel engine, the writer thread and the trajectory commands' second
+// reader must give byte-identical stdout and stderr to one thread, on inputs of many blocks
+// with warnings, comments, gimbal lock and errors, with and without --skip-invalid.
+#include <stdlib.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <string>
 #include <thread>
 #include <vector>
@@ -11,6 +16,7 @@
 
 #include "cli/parallel.hpp"
 #include "io/errors.hpp"
+#include "io/line_reader.hpp"
 #include "support/random.hpp"
 #include "support/run_rotkit.hpp"
 #include "support/test_size.hpp"
@@ -284,6 +290,108 @@ TEST_CASE("threads: integrate and fuse read ahead with the same bytes as one thr
           CHECK(ahead.out.size() == serial.out.size());
           CHECK(ahead.out == serial.out);
         }
+      }
+    }
+  }
+}
+
+namespace {
+
+// A TUM trajectory of `n` poses at 30 Hz (EST: times 2 ms later, shifted), with a comment, four
+// quaternions off unit norm (warnings past the repeat limit, so the summary line shows), a
+// repeated time (a note), and `bad_row` (when >= 0) replaced by a row with a non-number.
+std::string tum(int n, bool est, int bad_row) {
+  Random rng(est ? 3 : 5);
+  std::string s = "# timestamp tx ty tz qx qy qz qw\n";
+  for (int i = 0; i < n; ++i) {
+    if (i == n / 2) s += "# a comment\n";
+    const double t = 1700000000.0 + i / 30.0 + (est ? 0.002 : 0.0);
+    const int repeat = i == n / 3 ? 1 : 0;  // row n/3 repeats the time of the row before
+    const double ti = t - repeat / 30.0;
+    if (i == bad_row) {
+      s += fmt::format("{:.6f} 1 2 abc 0 0 0 1\n", ti);
+      continue;
+    }
+    const Quat q = rng.quat();
+    const double scale = i % 997 == 11 ? 1.01 : 1.0;  // off unit norm: a warning
+    s += fmt::format("{:.6f} {} {} {} {} {} {} {}\n", ti, i * 0.01 + (est ? 0.5 : 0.0),
+                     std::sin(i * 0.01), rng.uniform(-0.01, 0.01), q.x() * scale, q.y() * scale,
+                     q.z() * scale, q.w() * scale);
+  }
+  return s;
+}
+
+// Writes `text` to a file of the test's own temporary folder; returns its path.
+std::string write_temp(const std::string& name, const std::string& text) {
+  static const std::string dir = [] {
+    char tmpl[] = "/tmp/rotkit_test_XXXXXX";
+    const char* d = ::mkdtemp(tmpl);
+    REQUIRE(d != nullptr);
+    return std::string(d);
+  }();
+  const std::string path = dir + "/" + name;
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  REQUIRE(f != nullptr);
+  std::fwrite(text.data(), 1, text.size(), f);
+  std::fclose(f);
+  return path;
+}
+
+}  // namespace
+
+TEST_CASE("threads: ape, rpe and align read EST on a second thread with one thread's bytes",
+          "[parallel]") {
+  // Files on disk (the second thread reads only regular files), opened as rotkit opens them.
+  const Opener from_disk = [](const std::string& path, const std::string&) {
+    return rotkit::io::open_input(path);
+  };
+  const int n = 5000;
+  struct Case {
+    const char* name;
+    int ref_bad, est_bad;
+    bool ref_empty;
+  };
+  for (const Case c : {Case{"good", -1, -1, false}, Case{"REF bad", 1200, 700, false},
+                       Case{"EST bad", -1, 3100, false}, Case{"REF empty", -1, 700, true}}) {
+    const std::string ref =
+        write_temp("ref.txt", c.ref_empty ? "# nothing\n" : tum(n, false, c.ref_bad));
+    const std::string est = write_temp("est.txt", tum(n, true, c.est_bad));
+    for (const std::vector<std::string>& command :
+         {std::vector<std::string>{"ape", "--align", "se3", "--summary"},
+          {"ape", "-r", "angle", "-d"},
+          {"ape", "--assoc", "interpolate", "-q", "--summary"},
+          {"rpe", "--delta", "10", "--summary"},
+          {"align", "--scale"}}) {
+      std::vector<std::string> args = command;
+      args.insert(args.end(), {ref, est});
+      auto one = args;
+      one.insert(one.end(), {"--threads", "1"});
+      const Run serial = run_rotkit(one, from_disk);
+      INFO(c.name << ": " << fmt::format("{}", fmt::join(command, " ")));
+      INFO(serial.err.substr(0, 600));
+      if (c.name == std::string("good")) {
+        CHECK(serial.status == 0);
+        if (std::find(command.begin(), command.end(), "-q") == command.end()) {
+          // Warnings of both inputs, REF's first, and the summary of the repeats.
+          const size_t ref_warning = serial.err.find("ref.txt:");
+          const size_t est_warning = serial.err.find("est.txt:");
+          CHECK(ref_warning != std::string::npos);
+          CHECK(est_warning != std::string::npos);
+          CHECK(ref_warning < est_warning);
+          CHECK(serial.err.find("more rows") != std::string::npos);
+        }
+      } else {
+        CHECK(serial.status == 1);
+        const std::string failing = c.name == std::string("EST bad") ? "est.txt" : "ref.txt";
+        CHECK(error_message(serial).find(failing) != std::string::npos);
+      }
+      const Run two = run_rotkit(args, from_disk);  // the default: one thread per core
+      auto three = args;
+      three.insert(three.end(), {"--threads", "3"});
+      for (const Run& r : {two, run_rotkit(three, from_disk)}) {
+        CHECK(r.status == serial.status);
+        CHECK(r.err == serial.err);
+        CHECK(r.out == serial.out);
       }
     }
   }
