@@ -46,6 +46,7 @@ int run(const AlignOptions& o, Context& ctx) {
   const Representation to = resolve_representation(t.common.to, t.common.degrees, "--to");
   configure_output(t.common, ctx);
   Trajectory ref, est;
+  ref.keep_stamps = est.keep_stamps = false;  // no pairs by time: 16 bytes a row less
   read_trajectories(t, ctx, ref, est);
   const Association a = associate_and_align(t, ctx, ref, est);
   RowSink sink(t.common, to, ctx);

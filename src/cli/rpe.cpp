@@ -210,6 +210,7 @@ int run(const RpeOptions& o, Context& ctx) {
                         "other pairs",
                         opt->get_name()));
   Trajectory ref, est;
+  ref.keep_time_texts = !o.t.summary;  // REF's times are copied to the rows
   read_trajectories(o.t, ctx, ref, est);
   const Association a = associate_and_align(o.t, ctx, ref, est);
   if (o.kitti) return run_kitti(o, ctx, ref, est, a);

@@ -188,19 +188,21 @@ void add_time(Trajectory& traj, const Row& row, TimeAxis& axis, double ref_ups, 
     traj.source->fail(row, 0, fmt::format("time {} is too far from the first time", row.time_text));
   // The order is checked on the input's own times (against the previous row's, in its unit):
   // EST's times on REF's time line may all round to one double when the units are mixed up.
-  const std::optional<double> own =
-      traj.stamps.empty() ? 0.0 : seconds_since(stamp, traj.stamps.back(), 1.0);
+  const bool first = traj.t_s.empty();
+  const std::optional<double> own = first ? 0.0 : seconds_since(stamp, traj.last_stamp, 1.0);
   if (!own)
     traj.source->fail(row, 0,
                       fmt::format("time {} is too far from the previous row's", row.time_text));
-  if (!traj.stamps.empty() && *own <= 0.0) {
+  if (!first && *own <= 0.0) {
     if (*own < 0.0)
       traj.source->fail(row, 0,
                         fmt::format("time {} is before the previous row's (line {})", row.time_text,
                                     traj.last_line));
     if (repeats.count++ == 0) repeats.first_line = row.line;
   }
-  traj.stamps.push_back(stamp);
+  if (traj.keep_stamps) traj.stamps.push_back(stamp);
+  if (first) traj.first_stamp = stamp;
+  traj.last_stamp = stamp;
   traj.t_s.push_back(*t_s);
   if (traj.keep_time_texts) {
     traj.time_texts.append(row.fields[0]);
@@ -293,7 +295,6 @@ void read_trajectories(const TrajectoryOptions& o, Context& ctx, Trajectory& ref
                                            trajectory_spec(o.columns_b, "--columns-b", !o.by_index),
                                            *est_ctx);
   // Both time lines in seconds since REF's first time, EST's converted to REF's unit first.
-  ref.keep_time_texts = true;
   TimeAxis axis(ref.units_per_second);
   if (!two_threads) {
     read_rows(ref, axis, ref.units_per_second, !o.by_index, ctx);
@@ -346,10 +347,10 @@ namespace {
                   ref.first_time, ref.last_time, time_unit_name(ref.units_per_second), est.name(),
                   est.first_time, est.last_time, time_unit_name(est.units_per_second));
   const std::optional<Timestamp> est_first =
-      convert_time_unit(est.stamps[0], est.units_per_second, ref.units_per_second);
+      convert_time_unit(est.first_stamp, est.units_per_second, ref.units_per_second);
   if (est_first) {
-    const std::optional<UnitMismatch> m =
-        detect_unit_mismatch(ref.stamps[0], *est_first, ref.units_per_second, est.units_per_second);
+    const std::optional<UnitMismatch> m = detect_unit_mismatch(
+        ref.first_stamp, *est_first, ref.units_per_second, est.units_per_second);
     if (m)
       what += fmt::format(
           "; the times look like different units: give each its unit, e.g. --time-unit {} "
@@ -365,18 +366,14 @@ Similarity compute_alignment(const TrajectoryOptions& o, const Trajectory& ref,
   if (o.align == "origin")
     return origin_alignment(ref.poses[pairs.front().ref], est.poses[pairs.front().est]);
   const std::size_t n = o.n_to_align == 0 ? pairs.size() : std::min(o.n_to_align, pairs.size());
-  std::vector<Vec3> ref_m(n), est_m(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    ref_m[k] = ref.poses[pairs[k].ref].translation;
-    est_m[k] = est.poses[pairs[k].est].translation;
-  }
+  const MatchedPositions matched{ref.poses, est.poses, pairs, n};
   const bool rigid3 = o.align == "se3" || o.align == "sim3";
   if (rigid3 && n < 3)
     throw io::ParseError(
         est.name(), 0, "",
         fmt::format("{} alignment needs at least 3 matched pairs, got {}", o.align, n));
   const std::optional<Similarity> s =
-      rigid3 ? umeyama_alignment(ref_m, est_m, o.align == "sim3") : posyaw_alignment(ref_m, est_m);
+      rigid3 ? umeyama_alignment(matched, o.align == "sim3") : posyaw_alignment(matched);
   if (!s)
     throw io::ParseError(
         est.name(), 0, "",
@@ -412,12 +409,13 @@ std::vector<AssociatedPair> interpolate_est(const TrajectoryOptions& o, Context&
   if (at.empty()) return {};
   std::vector<AssociatedPair> pairs(at.size());
   std::vector<Pose> poses(at.size());
-  std::vector<Timestamp> stamps(at.size());
+  const bool keep_stamps = est.keep_stamps && ref.keep_stamps;  // rpe's pairs by time
+  std::vector<Timestamp> stamps(keep_stamps ? at.size() : 0);
   std::vector<double> t_s(at.size());
   for (std::size_t k = 0; k < at.size(); ++k) {
     const InterpolatedPair& p = at[k];
     poses[k] = interpolate(est.poses[p.est0], est.poses[p.est1], p.fraction);
-    stamps[k] = ref.stamps[p.ref];
+    if (keep_stamps) stamps[k] = ref.stamps[p.ref];
     t_s[k] = ref.t_s[p.ref];
     pairs[k] = {p.ref, k};
   }

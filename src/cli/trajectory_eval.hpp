@@ -61,9 +61,14 @@ struct Trajectory {
   std::unique_ptr<Context> own_ctx;
   std::unique_ptr<RowSource> source;
   std::vector<Pose> poses;        ///< EST's aligned in place by associate_and_align
-  std::vector<Timestamp> stamps;  ///< as read, in the input's --time-unit
-  std::vector<double> t_s;        ///< seconds since REF's first time (EST: in REF's time line)
-  /// Keep every row's time text (REF: its times are copied to the output).
+  std::vector<Timestamp> stamps;  ///< as read, in the input's --time-unit (if keep_stamps)
+  /// Keep every row's exact time in `stamps` (rpe's pairs by time); ape and align need only
+  /// first_stamp and last_stamp, 16 bytes a row less.
+  bool keep_stamps = true;
+  Timestamp first_stamp, last_stamp;  ///< the first and last rows' times as read
+  std::vector<double> t_s;            ///< seconds since REF's first time (EST: in REF's time line)
+  /// Keep every row's time text (REF of ape and rpe without --summary: its times are copied to
+  /// the output).
   bool keep_time_texts = false;
   std::string time_texts;  ///< the raw time fields, concatenated (time_text(k))
   std::vector<std::uint32_t> time_ends;

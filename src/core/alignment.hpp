@@ -6,6 +6,7 @@
 #include <optional>
 #include <span>
 
+#include "association.hpp"
 #include "types.hpp"
 
 namespace rotkit {
@@ -16,6 +17,16 @@ struct Similarity {
   Quat rotation = Quat::Identity();
   Vec3 translation = Vec3::Zero();
   double scale = 1.0;
+};
+
+/// The matched positions an alignment is computed from, without a copy of them: point k of REF
+/// is ref[pairs[k].ref].translation and of EST est[pairs[k].est].translation, for the first
+/// `count` pairs. Precondition: the indices are in range, count <= pairs.size().
+struct MatchedPositions {
+  std::span<const Pose> ref;
+  std::span<const Pose> est;
+  std::span<const AssociatedPair> pairs;
+  std::size_t count = 0;
 };
 
 /// `world_T_est` moved by `ref_S_est`: rotation S.R * R, translation S.s * S.R t + S.t (evo's
@@ -31,6 +42,8 @@ Pose apply_similarity(const Similarity& ref_S_est, const Pose& world_T_est);
 /// Precondition: ref_m.size() == est_m.size(), finite points.
 std::optional<Similarity> umeyama_alignment(std::span<const Vec3> ref_m,
                                             std::span<const Vec3> est_m, bool with_scale);
+/// The same on the matched positions of two trajectories.
+std::optional<Similarity> umeyama_alignment(const MatchedPositions& matched, bool with_scale);
 
 /// The rigid motion that maps EST's first pose onto REF's, ref0 est0^-1 (evo's align_origin).
 Similarity origin_alignment(const Pose& world_T_ref0, const Pose& world_T_est0);
@@ -44,5 +57,7 @@ Similarity origin_alignment(const Pose& world_T_ref0, const Pose& world_T_est0);
 /// Precondition: ref_m.size() == est_m.size().
 std::optional<Similarity> posyaw_alignment(std::span<const Vec3> ref_m,
                                            std::span<const Vec3> est_m);
+/// The same on the matched positions of two trajectories.
+std::optional<Similarity> posyaw_alignment(const MatchedPositions& matched);
 
 }  // namespace rotkit
