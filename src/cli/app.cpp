@@ -39,7 +39,7 @@ const Command kCommands[] = {
      setup_ape},
     {"rpe", "Relative pose error of an estimated trajectory against a reference (evo's RPE)",
      setup_rpe},
-    {"align", "The similarity aligning an estimated trajectory onto a reference (Umeyama)",
+    {"align", "Align a trajectory onto a reference (Umeyama), or vectors b onto a (--vectors)",
      setup_align},
     {"fuse", "Orientation from gyroscope + accelerometer (+ magnetometer) rows: attitude filters",
      setup_fuse},
