@@ -13,6 +13,7 @@
 #include "cli/columns.hpp"
 #include "cli/commands.hpp"
 #include "cli/literal.hpp"
+#include "cli/orientation_rows.hpp"
 #include "cli/plot_output.hpp"
 #include "cli/row_sink.hpp"
 #include "cli/row_source.hpp"
@@ -301,6 +302,8 @@ class FuseRun {
         source_(open_row_input(o.common.input, ctx), o.common, Representation{}, row_spec(o, s),
                 ctx),
         sink_(o.common, s.to, ctx),
+        rows_(source_, sink_, ctx, s.to, s.rate_hz <= 0.0, s.time_out.active, o.plot_path,
+              o.plot_euler),
         axis_(s.units_per_second),
         bias_estimator_(s.bias_mean_count),
         correction_(s.correction),
@@ -339,7 +342,7 @@ class FuseRun {
                            "--method vqf needs a second sample (its nominal step is the first "
                            "time step) or --rate");
     sink_.finish();
-    if (!o_.plot_path.empty()) write_orientation_plot();
+    rows_.write_orientation_plot(first_time_text_);
     return status;
   }
 
@@ -353,14 +356,7 @@ class FuseRun {
   /// The first data row: decides the fields, writes the held headers (the names line rewritten).
   void start(const Row& row) {
     source_.resolve_layout(row);
-    std::vector<std::string> names;
-    if (source_.layout().names_fit) {
-      names.push_back(has_time() ? sink_.time_name(source_.field_names()[source_.layout().time_col])
-                                 : std::string("t"));
-      for (auto& n : field_names(s_.to))
-        names.push_back(std::move(n));
-    }
-    sink_.write_headers(source_, names, HeaderLines::names_and_comments);
+    rows_.write_headers();
   }
 
   void comment(std::string_view text) {
@@ -513,42 +509,7 @@ class FuseRun {
       filter_->update(omega_rad_s, p.accel, p.mag, p.t_s - last_t_s_);
     }
     last_t_s_ = p.t_s;
-    if (index_++ % s_.every == 0) write_row(p, filter_->q_frame_body());
-  }
-
-  void write_row(const PendingLine& p, const Quat& q) {
-    if (!q.coeffs().allFinite())
-      throw io::ParseError(source_.input_name(), p.line, "",
-                           "the orientation is not finite: the rates or the time step are too "
-                           "large (it overflows the range of a double)");
-    Pose pose;
-    pose.rotation = q;
-    sink_.encode(pose, source_.input_name(), p.line);
-    sink_.begin_row();
-    if (has_time())
-      sink_.time_field(p.text, source_.is_json());
-    else if (s_.time_out.active)  // k / rate in seconds, its shortest digits converted exactly
-      sink_.time_field(fmt::format("{}", p.t_s), false);
-    else
-      sink_.number_field(p.t_s);
-    sink_.rotation_fields();
-    sink_.end_row();
-    if (!o_.plot_path.empty()) {
-      plot_t_.push_back(p.t_s);
-      plot_q_.push_back(q.normalized());
-    }
-  }
-
-  /// --plot: the rows written, as Euler angles over time.
-  void write_orientation_plot() {
-    if (plot_q_.size() < 2)
-      throw io::ParseError(source_.input_name(), 0, "",
-                           fmt::format("--plot: {} row{} written: a plot needs at least two",
-                                       plot_q_.size(), plot_q_.size() == 1 ? "" : "s"));
-    io::PlotSpec spec = euler_plot(std::move(plot_t_), plot_q_, parse_plot_euler(o_.plot_euler),
-                                   "orientation of " + short_name(source_.input_name()));
-    if (has_time()) spec.xlabel = fmt::format("t [s] since {}", first_time_text_);
-    write_plot(o_.plot_path, spec, ctx_);
+    if (index_++ % s_.every == 0) rows_.write(p.line, p.text, p.t_s, filter_->q_frame_body());
   }
 
   const FuseOptions& o_;
@@ -556,8 +517,7 @@ class FuseRun {
   Context& ctx_;
   RowSource source_;
   RowSink sink_;
-  std::vector<double> plot_t_;  ///< --plot: the times (s) and orientations of the rows written
-  std::vector<Quat> plot_q_;
+  OrientationRows rows_;
   std::optional<AttitudeFilter> filter_;
   std::vector<PendingLine> pending_;  ///< the first pending_count_ are waiting
   size_t pending_count_ = 0;
@@ -598,23 +558,8 @@ Runner setup_fuse(CLI::App& app) {
           "Fields T,GX,GY,GZ,AX,AY,AZ[,MX,MY,MZ] (no T with --rate): 1-based indices, ranges or "
           "header names; 7 fields: gyroscope + accelerometer, 10: + magnetometer; default the "
           "first 7 (6)");
-  app.add_option("-t,--to", o->common.to, "Representation of the output orientation (see below)")
-      ->capture_default_str()
-      ->type_name("REP");
-  app.add_flag("-d,--degrees", o->common.degrees,
-               "Angles of --to and --initial in degrees (unless they say :rad)");
-  auto* rate =
-      app.add_option("--rate", o->rate_hz, "Sampling rate in Hz when the rows have no time field")
-          ->type_name("HZ")
-          ->check(positive_number());
-  o->time_unit_option = app.add_option("--time-unit", o->time_unit,
-                                       "Unit of the time field: s, ms, us, ns (EuRoC: ns)")
-                            ->capture_default_str()
-                            ->type_name("UNIT")
-                            ->check(CLI::IsMember({"s", "ms", "us", "ns"}));
-  rate->excludes(app.get_option("--time-unit"));
-  add_time_unit_out_option(app, o->time_unit_out,
-                           "The time of each row (with --rate: k/HZ, from seconds).");
+  o->time_unit_option =
+      add_sample_time_options(app, o->common, o->rate_hz, o->time_unit, o->time_unit_out);
   app.add_option("--gyro-unit", o->gyro_unit, "Unit of the gyroscope rates: rad/s or deg/s")
       ->capture_default_str()
       ->type_name("UNIT")

@@ -10,6 +10,7 @@
 #include "cli/columns.hpp"
 #include "cli/commands.hpp"
 #include "cli/literal.hpp"
+#include "cli/orientation_rows.hpp"
 #include "cli/plot_output.hpp"
 #include "cli/row_sink.hpp"
 #include "cli/row_source.hpp"
@@ -259,6 +260,8 @@ class Integration {
         source_(open_row_input(o.common.input, ctx), o.common, Representation{}, row_spec(o, s),
                 ctx),
         sink_(o.common, s.to, ctx),
+        rows_(source_, sink_, ctx, s.to, s.rate_hz <= 0.0, s.time_out.active, o.plot_path,
+              o.plot_euler),
         integrator_(s.integrator),
         axis_(s.units_per_second),
         bias_estimator_(s.bias_mean_count),
@@ -294,7 +297,7 @@ class Integration {
     if (!sink_.is_open()) sink_.write_headers(source_, {}, HeaderLines::all);
     end_of_input(true);
     sink_.finish();
-    if (!o_.plot_path.empty()) write_orientation_plot();
+    rows_.write_orientation_plot(first_time_text_);
     return status;
   }
 
@@ -304,14 +307,7 @@ class Integration {
   /// The first data row: decides the fields, writes the held headers (the names line rewritten).
   void start(const Row& row) {
     source_.resolve_layout(row);
-    std::vector<std::string> names;
-    if (source_.layout().names_fit) {
-      names.push_back(has_time() ? sink_.time_name(source_.field_names()[source_.layout().time_col])
-                                 : std::string("t"));
-      for (auto& n : field_names(s_.to))
-        names.push_back(std::move(n));
-    }
-    sink_.write_headers(source_, names, HeaderLines::names_and_comments);
+    rows_.write_headers();
   }
 
   void comment(std::string_view text) {
@@ -412,7 +408,7 @@ class Integration {
         pending_.pop();
       }
       const PendingLine& p = pending_.front();
-      if (p.index % s_.every == 0) write_row(p, out.q_world_body);
+      if (p.index % s_.every == 0) rows_.write(p.line, p.text, p.t_s, out.q_world_body);
       pending_.pop();
     }
     ready_.clear();
@@ -421,41 +417,6 @@ class Integration {
       pending_.pop();
     }
     writing_ = false;
-  }
-
-  void write_row(const PendingLine& p, const Quat& q) {
-    if (!q.coeffs().allFinite())  // rates times the step beyond the range of a double
-      throw io::ParseError(source_.input_name(), p.line, "",
-                           "the orientation is not finite: the rates or the time step are too "
-                           "large (it overflows the range of a double)");
-    Pose pose;
-    pose.rotation = q;
-    sink_.encode(pose, source_.input_name(), p.line);  // before the row: no half row on an error
-    sink_.begin_row();
-    if (has_time())
-      sink_.time_field(p.text, source_.is_json());
-    else if (s_.time_out.active)  // k / rate in seconds, its shortest digits converted exactly
-      sink_.time_field(fmt::format("{}", p.t_s), false);
-    else
-      sink_.number_field(p.t_s);
-    sink_.rotation_fields();
-    sink_.end_row();
-    if (!o_.plot_path.empty()) {
-      plot_t_.push_back(p.t_s);
-      plot_q_.push_back(q.normalized());
-    }
-  }
-
-  /// --plot: the rows written, as Euler angles over time.
-  void write_orientation_plot() {
-    if (plot_q_.size() < 2)
-      throw io::ParseError(source_.input_name(), 0, "",
-                           fmt::format("--plot: {} row{} written: a plot needs at least two",
-                                       plot_q_.size(), plot_q_.size() == 1 ? "" : "s"));
-    io::PlotSpec spec = euler_plot(std::move(plot_t_), plot_q_, parse_plot_euler(o_.plot_euler),
-                                   "orientation of " + short_name(source_.input_name()));
-    if (has_time()) spec.xlabel = fmt::format("t [s] since {}", first_time_text_);
-    write_plot(o_.plot_path, spec, ctx_);
   }
 
   /// The end of the stream (or of its valid part, before an error): the rows still waiting.
@@ -476,6 +437,7 @@ class Integration {
   Context& ctx_;
   RowSource source_;
   RowSink sink_;
+  OrientationRows rows_;
   StreamingIntegrator integrator_;
   PendingQueue pending_;
   std::vector<StreamingIntegrator::Output> ready_;
@@ -489,8 +451,6 @@ class Integration {
   StaticBiasEstimator bias_estimator_;  ///< --bias mean:N
   GyroCorrection correction_;           ///< the bias estimate replaces --bias once known
   bool writing_ = false;
-  std::vector<double> plot_t_;  ///< --plot: the times (s) and orientations of the rows written
-  std::vector<Quat> plot_q_;
 };
 
 int run(const IntegrateOptions& o, Context& ctx) {
@@ -513,23 +473,8 @@ Runner setup_integrate(CLI::App& app) {
       ->description(
           "Fields T,X,Y,Z (time and three rates; X,Y,Z with --rate): 1-based indices, a range "
           "or header names; default: the first four (three) fields");
-  app.add_option("-t,--to", o->common.to, "Representation of the output orientation (see below)")
-      ->capture_default_str()
-      ->type_name("REP");
-  app.add_flag("-d,--degrees", o->common.degrees,
-               "Angles of --to and --initial in degrees (unless they say :rad)");
-  auto* rate =
-      app.add_option("--rate", o->rate_hz, "Sampling rate in Hz when the rows have no time field")
-          ->type_name("HZ")
-          ->check(positive_number());
-  o->time_unit_option = app.add_option("--time-unit", o->time_unit,
-                                       "Unit of the time field: s, ms, us, ns (EuRoC: ns)")
-                            ->capture_default_str()
-                            ->type_name("UNIT")
-                            ->check(CLI::IsMember({"s", "ms", "us", "ns"}));
-  rate->excludes(app.get_option("--time-unit"));
-  add_time_unit_out_option(app, o->time_unit_out,
-                           "The time of each row (with --rate: k/HZ, from seconds).");
+  o->time_unit_option =
+      add_sample_time_options(app, o->common, o->rate_hz, o->time_unit, o->time_unit_out);
   app.add_option("--gyro-unit", o->gyro_unit, "Unit of the rates: rad/s or deg/s")
       ->capture_default_str()
       ->type_name("UNIT")

@@ -97,6 +97,28 @@ CLI::Option* add_time_unit_out_option(CLI::App& app, std::string& unit, const st
       ->check(CLI::IsMember({"s", "ms", "us", "ns"}));
 }
 
+CLI::Option* add_sample_time_options(CLI::App& app, CommonOptions& o, double& rate_hz,
+                                     std::string& time_unit, std::string& time_unit_out) {
+  app.add_option("-t,--to", o.to, "Representation of the output orientation (see below)")
+      ->capture_default_str()
+      ->type_name("REP");
+  app.add_flag("-d,--degrees", o.degrees,
+               "Angles of --to and --initial in degrees (unless they say :rad)");
+  auto* rate =
+      app.add_option("--rate", rate_hz, "Sampling rate in Hz when the rows have no time field")
+          ->type_name("HZ")
+          ->check(positive_number());
+  CLI::Option* unit =
+      app.add_option("--time-unit", time_unit, "Unit of the time field: s, ms, us, ns (EuRoC: ns)")
+          ->capture_default_str()
+          ->type_name("UNIT")
+          ->check(CLI::IsMember({"s", "ms", "us", "ns"}));
+  rate->excludes(unit);
+  add_time_unit_out_option(app, time_unit_out,
+                           "The time of each row (with --rate: k/HZ, from seconds).");
+  return unit;
+}
+
 TimeOutput resolve_time_output(const std::string& out_unit, double in_units_per_second) {
   TimeOutput t;
   if (out_unit.empty()) return t;

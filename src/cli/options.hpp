@@ -30,6 +30,12 @@ void add_stream_options(CLI::App& app, CommonOptions& o);
 /// `what` ends the help text (the subcommand's times, e.g. "the time of each row").
 CLI::Option* add_time_unit_out_option(CLI::App& app, std::string& unit, const std::string& what);
 
+/// integrate's and fuse's options after --columns, in --help's order: -t/--to (an orientation),
+/// -d/--degrees, --rate HZ (rows without a time), --time-unit (which excludes --rate) and
+/// --time-unit-out. Returns the --time-unit option (to tell whether it was given).
+CLI::Option* add_sample_time_options(CLI::App& app, CommonOptions& o, double& rate_hz,
+                                     std::string& time_unit, std::string& time_unit_out);
+
 /// The TimeOutput of --time-unit-out `out_unit` (empty: inactive) for times read in units of
 /// `in_units_per_second`.
 TimeOutput resolve_time_output(const std::string& out_unit, double in_units_per_second);

@@ -36,12 +36,17 @@ constexpr bool comment_before(int i) {
   return i % 9973 == 5;
 }
 
-// The input line of row i of make_input.
-int line_of_row(int i) {
+// The input line of row i of an input with a header line and a comment line before each row k
+// with comment_before(k).
+int line_of_row(int i, bool (*comment_before)(int)) {
   int line = 2 + i;  // the header is line 1
   for (int k = 0; k <= i; ++k)
     line += comment_before(k) ? 1 : 0;
   return line;
+}
+
+int line_of_row(int i) {
+  return line_of_row(i, comment_before);
 }
 
 std::string make_input(bool with_errors) {
@@ -196,10 +201,7 @@ constexpr bool imu_comment_before(int i) {
 }
 
 int imu_line_of_row(int i) {
-  int line = 2 + i;
-  for (int k = 0; k <= i; ++k)
-    line += imu_comment_before(k) ? 1 : 0;
-  return line;
+  return line_of_row(i, imu_comment_before);
 }
 
 std::string make_imu_input(bool with_errors) {
