@@ -1,6 +1,7 @@
 #include "cli/trajectory_eval.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <exception>
@@ -215,7 +216,7 @@ void add_time(Trajectory& traj, const Row& row, TimeAxis& axis, double ref_ups, 
 }
 
 /// REF's first time on the time line both inputs share, from the thread that reads REF to the
-/// one that reads EST: EST's times are relative to it.
+/// one that reads EST: EST's times are relative to it. And REF's failure, which stops EST.
 class SharedOrigin {
  public:
   /// REF: the axis has its origin (true), or REF ended without one (false: EST stops).
@@ -224,21 +225,28 @@ class SharedOrigin {
     published_ = true;
     promise_.set_value(known);
   }
+  /// REF failed: EST stops at its next row (its result is not used).
+  void cancel() {
+    cancelled_.store(true, std::memory_order_relaxed);
+    publish(false);
+  }
   /// EST: waits for publish(); false when REF ended without an origin.
   bool wait() {
     if (!waited_) known_ = future_.get(), waited_ = true;
     return known_;
   }
+  bool cancelled() const { return cancelled_.load(std::memory_order_relaxed); }
 
  private:
   std::promise<bool> promise_;
   std::future<bool> future_ = promise_.get_future();
+  std::atomic<bool> cancelled_{false};
   bool published_ = false;               // REF's thread only
   bool waited_ = false, known_ = false;  // EST's thread only
 };
 
-/// EST's thread stops: REF ended without a first time (REF's error is the one thrown).
-struct NoOrigin {};
+/// EST's thread stops: REF failed, or ended without a first time (REF's error is the one thrown).
+struct EstStopped {};
 
 /// Reads every data row of `traj`'s source, with its time unless --by-index (`timed` false);
 /// times relative to REF's first (`axis`, in `ref_ups` units per second). With `origin`, REF
@@ -251,8 +259,9 @@ void read_rows(Trajectory& traj, TimeAxis& axis, double ref_ups, bool timed, Con
     if (row.kind != Row::Kind::data) continue;
     if (!traj.source->has_layout()) traj.source->resolve_layout(row);
     traj.source->decode(row);
+    if (origin && !publishes && origin->cancelled()) throw EstStopped{};
     if (timed) {
-      if (origin && !publishes && !origin->wait()) throw NoOrigin{};
+      if (origin && !publishes && !origin->wait()) throw EstStopped{};
       add_time(traj, row, axis, ref_ups, repeats);
       if (origin && publishes) origin->publish(true);
     }
@@ -312,7 +321,7 @@ void read_trajectories(const TrajectoryOptions& o, Context& ctx, Trajectory& ref
     try {
       read_rows(ref, axis, ref.units_per_second, !o.by_index, ctx, &origin, true);
     } catch (...) {
-      origin.publish(false);
+      origin.cancel();
       est_reader.join();
       throw;  // REF's error; EST's messages are dropped, as if it had not been read
     }
