@@ -63,7 +63,7 @@ int run(const TrajectoryOptions& o, Context& ctx) {
   configure_output(o.common, ctx);
   Trajectory ref, est;
   ref.keep_stamps = est.keep_stamps = false;  // no pairs by time: 16 bytes a row less
-  ref.keep_time_texts = !o.summary;  // REF's times are copied to the rows
+  ref.keep_time_texts = !o.summary;           // REF's times are copied to the rows
   read_trajectories(o, ctx, ref, est);
   const Association a = associate_and_align(o, ctx, ref, est);
   std::vector<double> errors(a.pairs.size());

@@ -23,17 +23,9 @@ using rotkit::testing::run_rotkit;
 
 namespace {
 
-std::string read_reference_file(const std::string& name) {
-  std::ifstream in(std::string(ROTKIT_TEST_DIR) + "/reference/" + name);
-  REQUIRE(in.good());
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 const Files& reference_inputs() {
-  static const Files files = {{"ref.txt", read_reference_file("trajectories/ref.txt")},
-                              {"est.txt", read_reference_file("trajectories/est.txt")}};
+  static const Files files = {{"ref.txt", rotkit::testing::reference_text("trajectories/ref.txt")},
+                              {"est.txt", rotkit::testing::reference_text("trajectories/est.txt")}};
   return files;
 }
 
@@ -311,8 +303,8 @@ TEST_CASE("align: the reference's se3, sim3 and posyaw alignments as one row", "
 TEST_CASE("rpe --kitti: the devkit's drift of the reference drive, per length and overall",
           "[rpe][kitti][reference]") {
   const nlohmann::json& doc = rotkit::testing::reference("kitti_reference.json");
-  const Files files = {{"ref.txt", read_reference_file("kitti/ref.txt")},
-                       {"est.txt", read_reference_file("kitti/est.txt")}};
+  const Files files = {{"ref.txt", rotkit::testing::reference_text("kitti/ref.txt")},
+                       {"est.txt", rotkit::testing::reference_text("kitti/est.txt")}};
   const std::vector<std::string> kitti = {"rpe",           "--kitti",       "--by-index",
                                           "--from",        "transform:3x4", "--from-b",
                                           "transform:3x4", "ref.txt",       "est.txt"};

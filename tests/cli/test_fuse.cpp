@@ -12,56 +12,22 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include "core/quaternion.hpp"
 #include "core/types.hpp"
 #include "io/number.hpp"
+#include "support/output_rows.hpp"
 #include "support/reference.hpp"
 #include "support/run_rotkit.hpp"
 
-using rotkit::Quat;
-using rotkit::Vec3;
+using namespace rotkit;
+using namespace rotkit::testing;
 using rotkit::testing::Files;
 using rotkit::testing::Run;
 using rotkit::testing::run_rotkit;
+using rotkit::testing::time_quat_rows;
+using rotkit::testing::TimedQuat;
 
 namespace {
-
-std::string read_reference_file(const std::string& name) {
-  std::ifstream in(std::string(ROTKIT_TEST_DIR) + "/reference/" + name);
-  REQUIRE(in.good());
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-struct OutRow {
-  std::string time;
-  Quat q;
-};
-
-/// The rows of a CSV output after its header line.
-std::vector<OutRow> rows_of(const std::string& out) {
-  std::vector<OutRow> rows;
-  std::istringstream in(out);
-  std::string line;
-  std::getline(in, line);  // header
-  while (std::getline(in, line)) {
-    std::vector<std::string> f;
-    std::stringstream s(line);
-    for (std::string x; std::getline(s, x, ',');)
-      f.push_back(x);
-    REQUIRE(f.size() == 5);
-    double v[4];
-    for (int i = 0; i < 4; ++i)
-      REQUIRE(rotkit::io::parse_double(f[i + 1], v[i]));
-    rows.push_back({f[0], Quat(v[0], v[1], v[2], v[3])});
-  }
-  return rows;
-}
-
-double angle_between(const Quat& a, const Quat& b) {
-  const Quat d = a.conjugate() * b;
-  return 2.0 * std::atan2(d.vec().norm(), std::abs(d.w()));
-}
 
 const char* const kLevelLog =
     "t,gx,gy,gz,ax,ay,az\n"
@@ -74,7 +40,7 @@ const char* const kLevelLog =
 
 TEST_CASE("fuse: the reference cases through the command line", "[fuse][reference]") {
   const nlohmann::json& doc = rotkit::testing::reference("fuse_reference.json");
-  const Files files = {{"imu.csv", read_reference_file("fuse/imu.csv")}};
+  const Files files = {{"imu.csv", reference_text("fuse/imu.csv")}};
   const std::string initial = doc["initial_text"];
   std::vector<std::string> times;
   {
@@ -98,7 +64,7 @@ TEST_CASE("fuse: the reference cases through the command line", "[fuse][referenc
     const Run r = run_rotkit(args, files);
     INFO(c["name"].get<std::string>() << ": " << r.err);
     REQUIRE(r.status == 0);
-    const std::vector<OutRow> rows = rows_of(r.out);
+    const std::vector<TimedQuat> rows = time_quat_rows(r.out);
     REQUIRE(rows.size() == c["q_wxyz"].size());
     double worst = 0.0;
     for (size_t k = 0; k < rows.size(); ++k) {
@@ -121,7 +87,7 @@ TEST_CASE("fuse: header names, the header rewritten, deg/s and g", "[fuse]") {
       {{"log.csv", kLevelLog}});
   REQUIRE(r.status == 0);
   CHECK(r.out.substr(0, r.out.find('\n')) == "t,qw,qx,qy,qz");
-  const std::vector<OutRow> rows = rows_of(r.out);
+  const std::vector<TimedQuat> rows = time_quat_rows(r.out);
   REQUIRE(rows.size() == 4);
   CHECK(rows[0].time == "0.00");
   CHECK(angle_between(rows[0].q, Quat::Identity()) == 0.0);  // level: from gravity
@@ -134,7 +100,7 @@ TEST_CASE("fuse: header names, the header rewritten, deg/s and g", "[fuse]") {
       {"fuse", "--method", "fusion", "--gyro-unit", "deg/s", "--accel-unit", "g", "-i", "d.csv"},
       {{"d.csv", deg}});
   REQUIRE(d.status == 0);
-  const std::vector<OutRow> drows = rows_of(d.out);
+  const std::vector<TimedQuat> drows = time_quat_rows(d.out);
   REQUIRE(drows.size() == 4);
   for (size_t k = 0; k < 4; ++k)
     CHECK(angle_between(drows[k].q, rows[k].q) <= 1e-15);
@@ -145,7 +111,7 @@ TEST_CASE("fuse: initial orientation, frames, --every, --bias, --rate", "[fuse]"
   // --bias equal to the rates and the sensor level: nothing moves.
   const Run b = run_rotkit({"fuse", "--bias", "0.01,0.02,0.03", "-i", "log.csv"}, files);
   REQUIRE(b.status == 0);
-  for (const OutRow& row : rows_of(b.out))
+  for (const TimedQuat& row : time_quat_rows(b.out))
     CHECK(angle_between(row.q, Quat::Identity()) <= 1e-15);
   const Run m = run_rotkit({"fuse", "--bias", "mean:4", "-i", "log.csv"}, files);
   REQUIRE(m.status == 0);
@@ -156,24 +122,24 @@ TEST_CASE("fuse: initial orientation, frames, --every, --bias, --rate", "[fuse]"
   // --every 2: rows 0 and 2.
   const Run e = run_rotkit({"fuse", "--every", "2", "-i", "log.csv"}, files);
   REQUIRE(e.status == 0);
-  const std::vector<OutRow> erows = rows_of(e.out);
+  const std::vector<TimedQuat> erows = time_quat_rows(e.out);
   REQUIRE(erows.size() == 2);
   CHECK(erows[1].time == "0.02");
   // NED: level and at rest is a roll of pi; ENU: a heading of +90 deg from NWU's.
   const Run ned =
       run_rotkit({"fuse", "--frame", "ned", "--bias", "mean:4", "-i", "log.csv"}, files);
   REQUIRE(ned.status == 0);
-  CHECK(angle_between(rows_of(ned.out)[3].q, Quat(0, 1, 0, 0)) <= 1e-15);
+  CHECK(angle_between(time_quat_rows(ned.out)[3].q, Quat(0, 1, 0, 0)) <= 1e-15);
   const Run enu = run_rotkit({"fuse", "--frame", "enu", "--initial", "euler:ZYX:deg=90,0,0",
                               "--bias", "mean:4", "-i", "log.csv"},
                              files);
   REQUIRE(enu.status == 0);
-  CHECK(angle_between(rows_of(enu.out)[3].q, Quat(Eigen::AngleAxisd(M_PI / 2, Vec3::UnitZ()))) <=
-        1e-15);
+  CHECK(angle_between(time_quat_rows(enu.out)[3].q,
+                      Quat(Eigen::AngleAxisd(M_PI / 2, Vec3::UnitZ()))) <= 1e-15);
   // --rate: no time field, the time written is k / rate.
   const Run r = run_rotkit({"fuse", "--rate", "50", "--columns", "2-7", "-i", "log.csv"}, files);
   REQUIRE(r.status == 0);
-  CHECK(rows_of(r.out)[1].time == "0.02");
+  CHECK(time_quat_rows(r.out)[1].time == "0.02");
 }
 
 TEST_CASE("fuse: bad input", "[fuse]") {
@@ -191,7 +157,7 @@ TEST_CASE("fuse: bad input", "[fuse]") {
   const Run skip =
       run1("0,0,0,0,0,0,1\n0.01,0,nan,0,0,0,1\n0.02,0,0,0,0,0,1\n", {"--skip-invalid"});
   CHECK(skip.status == 1);
-  CHECK(rows_of("h\n" + skip.out).size() == 2);
+  CHECK(time_quat_rows("h\n" + skip.out).size() == 2);
   const Run back = run1("0,0,0,0,0,0,1\n0.01,0,0,0,0,0,1\n0.01,0,0,0,0,0,1\n");
   CHECK(back.status == 1);
   CHECK(back.err.find("bad.csv:3:1: time 0.01 is not after the previous sample's time 0.01") !=

@@ -12,63 +12,29 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include "core/quaternion.hpp"
 #include "core/types.hpp"
 #include "io/number.hpp"
+#include "support/output_rows.hpp"
 #include "support/reference.hpp"
 #include "support/run_rotkit.hpp"
 
-using rotkit::Quat;
-using rotkit::testing::Files;
-using rotkit::testing::Run;
-using rotkit::testing::run_rotkit;
+using namespace rotkit;
+using namespace rotkit::testing;
 
 namespace {
 
 std::string read_vqf_log(const std::string& name = "vqf/imu.csv") {
-  std::ifstream in(std::string(ROTKIT_TEST_DIR) + "/reference/" + name);
-  REQUIRE(in.good());
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-struct OutRow {
-  std::string time;
-  Quat q;
-};
-
-std::vector<OutRow> rows_of(const std::string& out) {
-  std::vector<OutRow> rows;
-  std::istringstream in(out);
-  std::string line;
-  std::getline(in, line);  // header
-  while (std::getline(in, line)) {
-    std::vector<std::string> f;
-    std::stringstream s(line);
-    for (std::string x; std::getline(s, x, ',');)
-      f.push_back(x);
-    REQUIRE(f.size() == 5);
-    double v[4];
-    for (int i = 0; i < 4; ++i)
-      REQUIRE(rotkit::io::parse_double(f[i + 1], v[i]));
-    rows.push_back({f[0], Quat(v[0], v[1], v[2], v[3])});
-  }
-  return rows;
-}
-
-double angle_between(const Quat& a, const Quat& b) {
-  const Quat d = a.conjugate() * b;
-  return 2.0 * std::atan2(d.vec().norm(), std::abs(d.w()));
+  return reference_text(name);
 }
 
 /// The largest angle between the rows and the reference's quaternions under `key`.
-double worst_against(const std::vector<OutRow>& rows, const nlohmann::json& expected,
+double worst_against(const std::vector<TimedQuat>& rows, const nlohmann::json& expected,
                      const Quat& q_frame_ref = Quat::Identity()) {
   REQUIRE(rows.size() == expected.size());
   double worst = 0.0;
   for (size_t k = 0; k < rows.size(); ++k)
-    worst = std::max(
-        worst, angle_between(rows[k].q, q_frame_ref * rotkit::testing::quat_wxyz(expected[k])));
+    worst = std::max(worst, angle_between(rows[k].q, q_frame_ref * quat_wxyz(expected[k])));
   return worst;
 }
 
@@ -90,7 +56,7 @@ TEST_CASE("fuse --method vqf: pyvqf's quaternions through the command line",
       run_rotkit({"fuse", "--method", "vqf", "--columns", "1-7", "-i", "imu.csv"}, files);
   INFO(imu.err);
   REQUIRE(imu.status == 0);
-  const std::vector<OutRow> rows = rows_of(imu.out);
+  const std::vector<TimedQuat> rows = time_quat_rows(imu.out);
   CHECK(worst_against(rows, doc["quat6d"]) <= 1e-9);
   for (size_t k = 0; k < rows.size(); ++k)
     REQUIRE(rows[k].time == times[k]);  // byte for byte
@@ -98,12 +64,12 @@ TEST_CASE("fuse --method vqf: pyvqf's quaternions through the command line",
   const Run enu = run_rotkit(
       {"fuse", "--method", "vqf", "--columns", "1-10", "--frame", "enu", "-i", "imu.csv"}, files);
   REQUIRE(enu.status == 0);
-  CHECK(worst_against(rows_of(enu.out), doc["quat9d"]) <= 1e-9);
+  CHECK(worst_against(time_quat_rows(enu.out), doc["quat9d"]) <= 1e-9);
   // --rate 100 with the sensor fields only: the same steps.
   const Run rate = run_rotkit(
       {"fuse", "--method", "vqf", "--rate", "100", "--columns", "2-7", "-i", "imu.csv"}, files);
   REQUIRE(rate.status == 0);
-  CHECK(worst_against(rows_of(rate.out), doc["quat6d"]) <= 1e-9);
+  CHECK(worst_against(time_quat_rows(rate.out), doc["quat6d"]) <= 1e-9);
   // --initial: row 0 is it, and every row the reference in the world frame so rotated.
   const Quat q_initial(0.9, 0.1, -0.3, 0.2);
   const Run init = run_rotkit(
@@ -112,20 +78,20 @@ TEST_CASE("fuse --method vqf: pyvqf's quaternions through the command line",
        "-i", "imu.csv"},
       files);
   REQUIRE(init.status == 0);
-  const std::vector<OutRow> irows = rows_of(init.out);
+  const std::vector<TimedQuat> irows = time_quat_rows(init.out);
   CHECK(angle_between(irows[0].q, q_initial.normalized()) <= 1e-15);
-  const Quat a = q_initial.normalized() * rotkit::testing::quat_wxyz(doc["quat6d"][0]).conjugate();
+  const Quat a = q_initial.normalized() * quat_wxyz(doc["quat6d"][0]).conjugate();
   CHECK(worst_against(irows, doc["quat6d"], a) <= 1e-9);
   // Irregular steps: the nominal step is the first; each row's own dt is integrated.
   const nlohmann::json& irregular = doc["irregular"];
   const Files ifiles = {{"imu.csv", read_vqf_log(irregular["log"])}};
   const Run i6 = run_rotkit({"fuse", "--method", "vqf", "-i", "imu.csv"}, ifiles);
   REQUIRE(i6.status == 0);
-  CHECK(worst_against(rows_of(i6.out), irregular["quat6d"]) <= 1e-9);
+  CHECK(worst_against(time_quat_rows(i6.out), irregular["quat6d"]) <= 1e-9);
   const Run i9 = run_rotkit(
       {"fuse", "--method", "vqf", "--columns", "1-10", "--frame", "enu", "-i", "imu.csv"}, ifiles);
   REQUIRE(i9.status == 0);
-  CHECK(worst_against(rows_of(i9.out), irregular["quat9d"]) <= 1e-9);
+  CHECK(worst_against(time_quat_rows(i9.out), irregular["quat9d"]) <= 1e-9);
 }
 
 TEST_CASE("fuse --method vqf: units, the held first row, errors", "[fuse][vqf]") {
@@ -142,7 +108,7 @@ TEST_CASE("fuse --method vqf: units, the held first row, errors", "[fuse][vqf]")
       run_rotkit({"fuse", "--method", "vqf", "--accel-unit", "g", "-i", "b.csv"}, {{"b.csv", g}});
   REQUIRE(a.status == 0);
   REQUIRE(b.status == 0);
-  const std::vector<OutRow> arows = rows_of(a.out), brows = rows_of(b.out);
+  const std::vector<TimedQuat> arows = time_quat_rows(a.out), brows = time_quat_rows(b.out);
   REQUIRE(arows.size() == 300);
   REQUIRE(brows.size() == 300);
   double worst = 0.0;
@@ -158,7 +124,7 @@ TEST_CASE("fuse --method vqf: units, the held first row, errors", "[fuse][vqf]")
       run_rotkit({"fuse", "--method", "vqf", "--rate", "100", "--columns", "2-7", "-i", "o.csv"},
                  {{"o.csv", one}});
   CHECK(single_rate.status == 0);
-  CHECK(rows_of(single_rate.out).size() == 1);
+  CHECK(time_quat_rows(single_rate.out).size() == 1);
   // Its tuning is its authors': no gain options.
   for (const char* opt : {"--gain", "--kp", "--ki"}) {
     const Run u =

@@ -19,6 +19,7 @@
 #include "core/gyro_offset.hpp"
 #include "core/madgwick.hpp"
 #include "core/mahony.hpp"
+#include "core/quaternion.hpp"
 #include "support/reference.hpp"
 
 using namespace rotkit;
@@ -26,12 +27,6 @@ using namespace rotkit;
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
-
-/// The angle of q_a^-1 q_b (rad), accurate near zero (atan2 of the vector part).
-double angle_between(const Quat& a, const Quat& b) {
-  const Quat d = a.conjugate() * b;
-  return 2.0 * std::atan2(d.vec().norm(), std::abs(d.w()));
-}
 
 struct Sample {
   double t = 0.0;

@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/attitude_filter.hpp"
+#include "core/quaternion.hpp"
 #include "core/vqf.hpp"
 #include "support/reference.hpp"
 
@@ -24,11 +25,6 @@ using namespace rotkit;
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
-
-double angle_between(const Quat& a, const Quat& b) {
-  const Quat d = a.conjugate() * b;
-  return 2.0 * std::atan2(d.vec().norm(), std::abs(d.w()));
-}
 
 struct Sample {
   double t = 0.0;

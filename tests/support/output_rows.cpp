@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "cli/literal.hpp"
+#include "io/number.hpp"
 
 namespace rotkit::testing {
 
@@ -18,6 +19,26 @@ std::vector<std::vector<double>> rows_of(const std::string& text) {
     std::string bad;
     if (!cli::parse_number_list(line, v, bad)) throw std::runtime_error("not numbers: " + line);
     rows.push_back(v);
+  }
+  return rows;
+}
+
+std::vector<TimedQuat> time_quat_rows(const std::string& csv) {
+  std::vector<TimedQuat> rows;
+  std::istringstream in(csv);
+  std::string line;
+  std::getline(in, line);  // the header
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::stringstream s(line);
+    for (std::string x; std::getline(s, x, ',');)
+      f.push_back(x);
+    double v[4];
+    if (f.size() != 5) throw std::runtime_error("not a time and a quaternion: " + line);
+    for (int i = 0; i < 4; ++i)
+      if (!io::parse_double(f[i + 1], v[i]))
+        throw std::runtime_error("not a time and a quaternion: " + line);
+    rows.push_back({f[0], Quat(v[0], v[1], v[2], v[3])});
   }
   return rows;
 }

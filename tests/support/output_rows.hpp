@@ -12,6 +12,15 @@ namespace rotkit::testing {
 /// Throws std::runtime_error for a line that is not numbers.
 std::vector<std::vector<double>> rows_of(const std::string& text);
 
+/// A CSV output row of a time and a quaternion (integrate's and fuse's default output).
+struct TimedQuat {
+  std::string time;  ///< as written
+  Quat q;
+};
+/// The rows of such an output after its header line. Throws std::runtime_error for a row that
+/// is not a time and four numbers.
+std::vector<TimedQuat> time_quat_rows(const std::string& csv);
+
 /// The Hamilton quaternion of the w x y z numbers of `row` starting at `at`.
 Quat quat_at(const std::vector<double>& row, size_t at = 0);
 

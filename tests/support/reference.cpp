@@ -2,6 +2,7 @@
 
 #include <fstream>
 #include <map>
+#include <sstream>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
@@ -16,6 +17,15 @@ const nlohmann::json& reference(const std::string& file) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error("cannot open " + path);
   return cache.emplace(file, nlohmann::json::parse(in)).first->second;
+}
+
+std::string reference_text(const std::string& file) {
+  const std::string path = std::string(ROTKIT_TEST_DIR) + "/reference/" + file;
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot open " + path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 const nlohmann::json& operation_cases(const std::string& op, size_t at_least) {

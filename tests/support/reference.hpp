@@ -13,6 +13,8 @@ namespace rotkit::testing {
 /// The document tests/reference/<file>, parsed on first use and kept. Throws
 /// std::runtime_error naming the path when the file cannot be read.
 const nlohmann::json& reference(const std::string& file);
+/// The text of tests/reference/`file` (a log or trajectory the reference vectors were made from).
+std::string reference_text(const std::string& file);
 
 /// The cases of operation `op` in operations.json (scipy's compose, inverse, apply, slerp, mean,
 /// se3). Throws std::runtime_error when there are fewer than `at_least`.
