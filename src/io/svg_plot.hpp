@@ -3,11 +3,11 @@
 /// files). One plot: axes with 1-2-5 ticks and a grid (grey: axes and grid only), axis labels and
 /// a title, series polylines (2 px, a fixed palette of saturated colours), horizontal levels
 /// (dashed: mean, median, RMSE), start and end markers, one polyline coloured by a value with its
-/// colour bar, an equal-aspect mode for trajectories, and a legend placed in the corner (or side) of the
-/// plot area that covers the fewest points (outside, to the right, when every corner covers some).
-/// Long series are reduced to what the pixels show: min/max per pixel column for a series whose x
-/// never decreases, else points closer than a quarter pixel to the last one kept are dropped.
-/// Deterministic: the same spec gives the same bytes (coordinates with one decimal, fmt).
+/// colour bar, an equal-aspect mode for trajectories, and a legend placed in the corner (or side)
+/// of the plot area that covers the fewest points (outside, to the right, when every corner covers
+/// some). Long series are reduced to what the pixels show: min/max per pixel column for a series
+/// whose x never decreases, else points closer than a quarter pixel to the last one kept are
+/// dropped. Deterministic: the same spec gives the same bytes (coordinates with one decimal, fmt).
 ///
 /// Machine-readable parts, for checks: the plot area is the <rect class="plot-area">, and each
 /// series, level and colour-mapped piece is an element of class "series" with its stroke colour.
