@@ -106,6 +106,25 @@ std::string undetermined(const WahbaSolution& s, size_t pairs) {
   return fmt::format("the {} vector pairs do not determine the rotation ({})", pairs, what);
 }
 
+/// align's one output row: a names line of --to's fields and `last_name`, then `pose` in --to
+/// and `last_value`, in the format of `source`'s input (or --format). Messages about the pose
+/// name `about` (default: the source's input).
+void write_result(const CommonOptions& common, const Representation& to, Context& ctx,
+                  const RowSource& source, const Pose& pose, const std::string& last_name,
+                  double last_value, const std::string& about = {}) {
+  RowSink sink(common, to, ctx);
+  sink.open(source);
+  std::vector<std::string> names = field_names(to);
+  names.push_back(last_name);
+  sink.write_names(names);
+  sink.encode(pose, about.empty() ? source.input_name() : about, 0);
+  sink.begin_row();
+  sink.rotation_fields();
+  sink.number_field(last_value);
+  sink.end_row();
+  sink.finish();
+}
+
 int run_vectors(const AlignOptions& o, Context& ctx) {
   for (const CLI::Option* opt : o.trajectory_options)
     if (opt->count() > 0)
@@ -141,8 +160,20 @@ int run_vectors(const AlignOptions& o, Context& ctx) {
     b.push_back(bi);
     if (o.weights) w.push_back(row.number(6));
   }
-  if (a.empty())
-    throw io::ParseError(source.input_name(), 0, "", "no vector pairs: the input has no data row");
+  if (a.empty()) {
+    // Lines whose fields read are not numbers (a label column first) are taken as a header: more
+    // than one such line is a data row misread, not a header over no rows.
+    size_t headers = 0;
+    for (const RowSource::HeldLine& h : source.held_lines())
+      headers += h.header ? 1 : 0;
+    throw io::ParseError(
+        source.input_name(), 0, "",
+        headers < 2 ? std::string("no vector pairs: the input has no data row")
+                    : fmt::format("no vector pairs: the input has no data row ({} line{} read "
+                                  "as a header: the fields read are not all numbers; --columns "
+                                  "picks the {} fields)",
+                                  headers, headers == 1 ? "" : "s", o.weights ? 7 : 6));
+  }
   const std::optional<WahbaSolution> s = solve_wahba(a, b, w);
   if (!s) throw io::ParseError(source.input_name(), 0, "", "the vector pairs are not valid");
   if (a.size() > 1 && !s->determined) {
@@ -152,17 +183,7 @@ int run_vectors(const AlignOptions& o, Context& ctx) {
   }
   if (!std::isfinite(s->rssd))
     throw io::ParseError(source.input_name(), 0, "", fmt::format("{}: its rssd is inf", kOverflow));
-  RowSink sink(common, to, ctx);
-  sink.open(source);
-  std::vector<std::string> names = field_names(to);
-  names.push_back("rssd");
-  sink.write_names(names);
-  sink.encode(Pose{s->rotation, Vec3::Zero()}, source.input_name(), 0);
-  sink.begin_row();
-  sink.rotation_fields();
-  sink.number_field(s->rssd);
-  sink.end_row();
-  sink.finish();
+  write_result(common, to, ctx, source, Pose{s->rotation, Vec3::Zero()}, "rssd", s->rssd);
   return 0;
 }
 
@@ -185,18 +206,8 @@ int run(const AlignOptions& o, Context& ctx) {
   ref.keep_stamps = est.keep_stamps = false;  // no pairs by time: 16 bytes a row less
   read_trajectories(t, ctx, ref, est);
   const Association a = associate_and_align(t, ctx, ref, est);
-  RowSink sink(t.common, to, ctx);
-  sink.open(*ref.source);
-  std::vector<std::string> names = field_names(to);
-  names.push_back("scale");
-  sink.write_names(names);
   const Pose ref_T_est{a.alignment.rotation, a.alignment.translation};
-  sink.encode(ref_T_est, est.name(), 0);
-  sink.begin_row();
-  sink.rotation_fields();
-  sink.number_field(a.alignment.scale);
-  sink.end_row();
-  sink.finish();
+  write_result(t.common, to, ctx, *ref.source, ref_T_est, "scale", a.alignment.scale, est.name());
   return 0;
 }
 
