@@ -8,6 +8,7 @@
 #include <future>
 #include <numbers>
 #include <optional>
+#include <span>
 #include <thread>
 
 #include <sys/stat.h>
@@ -375,7 +376,7 @@ Similarity compute_alignment(const TrajectoryOptions& o, const Trajectory& ref,
   if (o.align == "origin")
     return origin_alignment(ref.poses[pairs.front().ref], est.poses[pairs.front().est]);
   const std::size_t n = o.n_to_align == 0 ? pairs.size() : std::min(o.n_to_align, pairs.size());
-  const MatchedPositions matched{ref.poses, est.poses, pairs, n};
+  const MatchedPositions matched{ref.poses, est.poses, std::span(pairs).first(n)};
   const bool rigid3 = o.align == "se3" || o.align == "sim3";
   if (rigid3 && n < 3)
     throw io::ParseError(

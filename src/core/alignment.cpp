@@ -19,7 +19,7 @@ struct SpanPoints {
 /// Point pairs given as the matched positions of two trajectories.
 struct MatchedPoints {
   const MatchedPositions& m;
-  std::size_t size() const { return m.count; }
+  std::size_t size() const { return m.pairs.size(); }
   const Vec3& ref_at(std::size_t i) const { return m.ref[m.pairs[i].ref].translation; }
   const Vec3& est_at(std::size_t i) const { return m.est[m.pairs[i].est].translation; }
 };

@@ -20,13 +20,12 @@ struct Similarity {
 };
 
 /// The matched positions an alignment is computed from, without a copy of them: point k of REF
-/// is ref[pairs[k].ref].translation and of EST est[pairs[k].est].translation, for the first
-/// `count` pairs. Precondition: the indices are in range, count <= pairs.size().
+/// is ref[pairs[k].ref].translation and of EST est[pairs[k].est].translation, for every pair
+/// (the first N: pass pairs.first(N)). Precondition: the indices are in range.
 struct MatchedPositions {
   std::span<const Pose> ref;
   std::span<const Pose> est;
   std::span<const AssociatedPair> pairs;
-  std::size_t count = 0;
 };
 
 /// `world_T_est` moved by `ref_S_est`: rotation S.R * R, translation S.s * S.R t + S.t (evo's
