@@ -1,6 +1,5 @@
 // rotkit fuse: orientation from gyroscope + accelerometer (+ magnetometer) logs, by an attitude
 // filter (VQF, the default; Madgwick's revised AHRS as in x-io Fusion; Mahony; Madgwick).
-#include <charconv>
 #include <cmath>
 #include <initializer_list>
 #include <memory>
@@ -10,42 +9,26 @@
 
 #include <fmt/format.h>
 
-#include "cli/columns.hpp"
 #include "cli/commands.hpp"
-#include "cli/literal.hpp"
 #include "cli/orientation_rows.hpp"
-#include "cli/plot_output.hpp"
 #include "cli/row_sink.hpp"
 #include "cli/row_source.hpp"
-#include "cli/timestamp.hpp"
 #include "core/attitude_filter.hpp"
 #include "core/gyro_bias.hpp"
-#include "core/timestamp.hpp"
 #include "io/errors.hpp"
 
 namespace rotkit::cli {
 
 namespace {
 
-struct FuseOptions {
-  CommonOptions common;  ///< input, --columns, --to, --degrees, output and check options
-  double rate_hz = 0.0;  ///< > 0: no time field, sample k is at k / rate_hz
-  std::string time_unit = "s";
-  std::string gyro_unit = "rad/s";
+struct FuseOptions : SampleOptions {
   std::string accel_unit = "m/s2";
   std::string mag_unit;
-  std::string bias;
   std::string frame = "nwu";
-  std::string initial;
   std::string method = "vqf";
   std::optional<double> gain;
   std::optional<double> kp;
   std::optional<double> ki;
-  int every = 1;
-  const CLI::Option* time_unit_option = nullptr;
-  std::string time_unit_out;       ///< --time-unit-out; empty: times copied
-  std::string plot_path;           ///< --plot: the orientation over time (empty: none)
-  std::string plot_euler = "ZYX";  ///< --plot-euler: its Euler sequence (degrees unless :rad)
 };
 
 /// Standard gravity (CGPM 1901), m/s^2 per g: vqf's accelerometer is in m/s^2.
@@ -129,18 +112,9 @@ Examples:
   rotkit fuse --columns 1,9-11,6-8 --initial 1,0,0,0 --bias mean:100 --every 10 -i repoIMU.csv)";
 
 /// What the options mean, checked before any input is read.
-struct Settings {
-  Representation to;
-  double units_per_second = 1.0;
-  bool time_unit_given = false;
-  GyroCorrection correction;   ///< --bias X,Y,Z (zero with mean:N) and --gyro-unit
-  size_t bias_mean_count = 0;  ///< --bias mean:N: N
+struct Settings : SampleSettings {  ///< q_initial: in --frame
   AttitudeFilterOptions filter;
-  std::optional<Quat> q_initial;  ///< --initial, in --frame
-  size_t every = 1;
-  double rate_hz = 0.0;
   bool accel_in_g = false;
-  TimeOutput time_out;  ///< --time-unit-out (--rate: from the times in seconds)
 };
 
 AttitudeMethod parse_method(const std::string& name) {
@@ -157,27 +131,6 @@ WorldFrame parse_frame(const std::string& name) {
   if (name == "enu") return WorldFrame::enu;
   if (name == "ned") return WorldFrame::ned;
   throw UsageError(fmt::format("--frame: unknown frame '{}' (nwu, enu, ned)", name));
-}
-
-/// --bias X,Y,Z or mean:N into `s`.
-void parse_bias(const std::string& bias, Settings& s) {
-  if (bias.starts_with("mean:")) {
-    const std::string n = bias.substr(5);
-    size_t count = 0;
-    const auto [p, ec] = std::from_chars(n.data(), n.data() + n.size(), count);
-    if (ec != std::errc() || p != n.data() + n.size() || count == 0)
-      throw UsageError(fmt::format("--bias: '{}' is not mean:N with a count N >= 1", bias));
-    s.bias_mean_count = count;
-  } else if (!bias.empty()) {
-    std::vector<double> v;
-    std::string bad;
-    if (!parse_number_list(bias, v, bad))
-      throw UsageError(fmt::format("--bias: '{}' is not a number", bad));
-    if (v.size() != 3)
-      throw UsageError(
-          fmt::format("--bias: expected X,Y,Z (3 numbers) or mean:N, got {} numbers", v.size()));
-    s.correction.bias = Vec3(v[0], v[1], v[2]);
-  }
 }
 
 /// The method's tuning options: --gain for madgwick and fusion, --kp and --ki for mahony, none
@@ -208,72 +161,26 @@ void parse_gains(const FuseOptions& o, Settings& s) {
 
 Settings make_settings(const FuseOptions& o, Context& ctx) {
   Settings s;
-  s.to = resolve_representation(o.common.to, o.common.degrees, "--to");
-  if (!parse_time_unit(o.time_unit, s.units_per_second))
-    throw UsageError(fmt::format("--time-unit: unknown unit '{}' (s, ms, us, ns)", o.time_unit));
-  s.time_unit_given = o.time_unit_option && o.time_unit_option->count() > 0;
-  if (o.gyro_unit == "deg/s")
-    s.correction.rad_s_per_unit = kRadPerDegree;
-  else if (o.gyro_unit != "rad/s")
-    throw UsageError(fmt::format("--gyro-unit: unknown unit '{}' (rad/s, deg/s)", o.gyro_unit));
+  resolve_sample_settings(o, ctx, s);
   if (o.accel_unit != "m/s2" && o.accel_unit != "g")
     throw UsageError(fmt::format("--accel-unit: unknown unit '{}' (m/s2, g)", o.accel_unit));
   s.accel_in_g = o.accel_unit == "g";
-  parse_bias(o.bias, s);
   s.filter.method = parse_method(o.method);
   s.filter.frame = parse_frame(o.frame);
   parse_gains(o, s);
-  if (!o.initial.empty()) {
-    const Representation quat = resolve_representation("quat", o.common.degrees, "--initial");
-    s.q_initial = parse_rotation_literal(o.initial, quat, o.common.degrees, "--initial", ctx.diag,
-                                         o.common.strict)
-                      .pose.rotation;
-  }
-  if (o.every < 1) throw UsageError("--every: N must be at least 1");
-  s.every = static_cast<size_t>(o.every);
-  s.rate_hz = o.rate_hz;
-  s.time_out = resolve_time_output(o.time_unit_out, s.rate_hz > 0.0 ? 1.0 : s.units_per_second);
   return s;
 }
 
-/// The fields of fuse's rows, decided on the first data row: the time (unless --rate), the
-/// gyroscope, the accelerometer and optionally the magnetometer, by --columns or the first 7
-/// (6 with --rate) fields.
+/// The fields of fuse's rows: the time (unless --rate), the gyroscope, the accelerometer and
+/// optionally the magnetometer, by --columns or the first 7 (6 with --rate) fields.
 RowSpec row_spec(const FuseOptions& o, const Settings& s) {
-  RowSpec spec;
-  spec.rotation = false;
-  spec.time = s.rate_hz <= 0.0;
-  spec.number_count = 6;
-  spec.same_field_count = false;
-  spec.json_strings_are_numbers = true;
-  const bool has_time = spec.time;
-  spec.layout_rule = [columns = o.common.columns, has_time](const LayoutInput& in,
-                                                            RowLayout& layout) {
-    const int t = has_time ? 1 : 0;
-    std::vector<size_t> cols;
-    if (columns.empty()) {
-      const size_t wanted = static_cast<size_t>(6 + t);
-      if (in.effective_count < wanted)
-        throw io::ParseError(
-            in.input, in.line, "",
-            fmt::format("expected {} fields ({}three gyroscope rates, three accelerometer "
-                        "values), got {}",
-                        wanted, has_time ? "a time, " : "", in.effective_count));
-      for (size_t i = 0; i < wanted; ++i)
-        cols.push_back(i);
-    } else {
-      try {
-        cols = resolve_columns(without_hash(columns), in.names, in.field_count, {6 + t, 9 + t},
-                               "--columns");
-      } catch (const ColumnError& e) {
-        throw UsageError(fmt::format("{} ({}GX,GY,GZ,AX,AY,AZ[,MX,MY,MZ]: {} or {} fields)",
-                                     e.what(), has_time ? "T," : "", 6 + t, 9 + t));
-      }
-    }
-    if (has_time) layout.time_col = cols[0];
-    layout.number_cols.assign(cols.begin() + t, cols.end());
-  };
-  return spec;
+  const bool timed = s.rate_hz <= 0.0;
+  const int t = timed ? 1 : 0;
+  return sample_row_spec(
+      o.common.columns, timed, {6 + t, 9 + t},
+      fmt::format("{}three gyroscope rates, three accelerometer values", timed ? "a time, " : ""),
+      fmt::format(" ({}GX,GY,GZ,AX,AY,AZ[,MX,MY,MZ]: {} or {} fields)", timed ? "T," : "", 6 + t,
+                  9 + t));
 }
 
 /// A data row waiting for --bias mean:N, or a comment between such rows.
@@ -293,73 +200,38 @@ namespace {
 
 /// One run over one input: reads rows, steps the filter, writes each row as it is read (after
 /// the first N with --bias mean:N).
-class FuseRun {
+class FuseRun : public SampleRun {
  public:
   FuseRun(const FuseOptions& o, const Settings& s, Context& ctx)
-      : o_(o),
+      : SampleRun(o, s, row_spec(o, s), ctx),
+        o_(o),
         s_(s),
-        ctx_(ctx),
-        source_(open_row_input(o.common.input, ctx), o.common, Representation{}, row_spec(o, s),
-                ctx),
-        sink_(o.common, s.to, ctx),
-        rows_(source_, sink_, ctx, s.to, s.rate_hz <= 0.0, s.time_out.active, o.plot_path,
-              o.plot_euler),
-        axis_(s.units_per_second),
         bias_estimator_(s.bias_mean_count),
         correction_(s.correction),
-        nominal_dt_s_(s.rate_hz > 0.0 ? 1.0 / s.rate_hz : 0.0) {
-    sink_.set_time_output(s.time_out);
-  }
+        nominal_dt_s_(s.rate_hz > 0.0 ? 1.0 / s.rate_hz : 0.0) {}
 
   int run() {
-    int status = 0;
-    Row row;
-    while (true) {
-      try {
-        if (!source_.next(row)) break;
-        if (row.kind != Row::Kind::data) {
-          comment(row.text);
-          continue;
-        }
-        if (!source_.has_layout()) start(row);
-        data_row(row);
-      } catch (const io::ParseError& e) {
-        if (!o_.common.skip_invalid || writing_) {
-          if (sink_.is_open()) sink_.writer().finish();
-          throw;
-        }
-        ctx_.diag.error(e.located());
-        status = 1;
-      }
-    }
-    if (!sink_.is_open()) sink_.write_headers(source_, {}, HeaderLines::all);
-    if (s_.bias_mean_count > 0 && !bias_estimator_.done() && samples_ > 0)
+    const int status = read_rows();
+    if (s_.bias_mean_count > 0 && !bias_estimator_.done() && clock_.samples() > 0)
       throw io::ParseError(source_.input_name(), 0, "",
                            fmt::format("--bias mean:{} needs {} samples, the input has {}",
-                                       s_.bias_mean_count, s_.bias_mean_count, samples_));
+                                       s_.bias_mean_count, s_.bias_mean_count, clock_.samples()));
     if (pending_count_ > 0 && waits_for_nominal_step())
       throw io::ParseError(source_.input_name(), 0, "",
                            "--method vqf needs a second sample (its nominal step is the first "
                            "time step) or --rate");
     sink_.finish();
-    rows_.write_orientation_plot(first_time_text_);
+    rows_.write_orientation_plot(clock_.first_time_text());
     return status;
   }
 
  private:
-  bool has_time() const { return s_.rate_hz <= 0.0; }
   bool marg() const { return source_.layout().number_cols.size() == 9; }
   bool vqf() const { return s_.filter.method == AttitudeMethod::vqf; }
   /// vqf's first sample waits for the second's time: its nominal step is the first time step.
   bool waits_for_nominal_step() const { return vqf() && !(nominal_dt_s_ > 0.0); }
 
-  /// The first data row: decides the fields, writes the held headers (the names line rewritten).
-  void start(const Row& row) {
-    source_.resolve_layout(row);
-    rows_.write_headers();
-  }
-
-  void comment(std::string_view text) {
+  void comment(std::string_view text) override {
     if (pending_count_ == 0) {
       sink_.write_comment(text);
       return;
@@ -369,48 +241,11 @@ class FuseRun {
     p.text.assign(text);
   }
 
-  /// The row's time in seconds since the first sample, checked to increase.
-  double row_time(const Row& row, std::string_view& time_text) {
-    const size_t index = samples_;
-    if (!has_time()) return static_cast<double>(data_rows_) / s_.rate_hz;
-    const size_t time_col = source_.layout().time_col;
-    if (time_col >= row.fields.size())
-      source_.fail(row, time_col,
-                   fmt::format("missing time field: the row has {} field{}", row.fields.size(),
-                               row.fields.size() == 1 ? "" : "s"));
-    time_text = source_.field_text(row, time_col);
-    const Timestamp stamp = source_.time(row);
-    if (index == 0) {
-      axis_.set_origin(stamp);
-      first_time_text_.assign(time_text);
-      if (!s_.time_unit_given && looks_like_finer_unit(stamp))
-        ctx_.diag.note(finer_unit_note(source_.input_name(), row.line, time_text));
-      return 0.0;
-    }
-    const std::optional<double> relative = axis_.relative(stamp);
-    if (!relative)
-      source_.fail(row, time_col,
-                   fmt::format("time {} is too far from the first sample's {}", time_text,
-                               first_time_text_));
-    return *relative;
-  }
-
-  void data_row(Row& row) {
-    std::string_view time_text;
-    const double t_s = row_time(row, time_text);
-    ++data_rows_;         // with --rate, a rejected row keeps its time slot
+  void data_row(Row& row) override {
+    const double t_s = clock_.time(row);
     source_.decode(row);  // the sensors' numbers, finite
-    if (samples_ > 0 && !(t_s > prev_t_s_)) {
-      const size_t col = has_time() ? source_.layout().time_col : source_.layout().number_cols[0];
-      source_.fail(row, col,
-                   fmt::format("time {} is not after the previous sample's time {} (line {})",
-                               time_text, prev_time_text_, prev_line_));
-    }
-    if (samples_ == 1 && vqf()) nominal_dt_s_ = t_s - prev_t_s_;
-    prev_t_s_ = t_s;
-    prev_line_ = row.line;
-    prev_time_text_.assign(time_text);
-    ++samples_;
+    const double dt_s = clock_.accept(row);
+    if (clock_.samples() == 2 && vqf()) nominal_dt_s_ = dt_s;
     PendingLine& p = push_pending();
     p.data = true;
     p.line = row.line;
@@ -514,56 +349,26 @@ class FuseRun {
 
   const FuseOptions& o_;
   const Settings& s_;
-  Context& ctx_;
-  RowSource source_;
-  RowSink sink_;
-  OrientationRows rows_;
   std::optional<AttitudeFilter> filter_;
   std::vector<PendingLine> pending_;  ///< the first pending_count_ are waiting
   size_t pending_count_ = 0;
-  size_t data_rows_ = 0;
-  size_t samples_ = 0;
   size_t index_ = 0;  ///< samples given to the filter
-  TimeAxis axis_;
-  std::string first_time_text_;
-  double prev_t_s_ = 0.0;
   double last_t_s_ = 0.0;
-  size_t prev_line_ = 0;
-  std::string prev_time_text_;
   StaticBiasEstimator bias_estimator_;
   GyroCorrection correction_;
-  bool writing_ = false;
   bool warned_rate_ = false;
   double nominal_dt_s_;  ///< vqf: 1 / --rate, else the first time step (0 until known)
 };
-
-int run(const FuseOptions& o, Context& ctx) {
-  ctx.diag.set_quiet(o.common.quiet);
-  const Settings s = make_settings(o, ctx);
-  check_plot_path(o.plot_path, "--plot");
-  parse_plot_euler(o.plot_euler);  // a bad sequence fails before the input is read
-  configure_output(o.common, ctx);
-  FuseRun fuse(o, s, ctx);
-  return fuse.run();
-}
 
 }  // namespace
 
 Runner setup_fuse(CLI::App& app) {
   auto o = std::make_shared<FuseOptions>();
-  o->common.to = "quat";
-  add_input_options(app, o->common);
-  app.get_option("--columns")
-      ->description(
-          "Fields T,GX,GY,GZ,AX,AY,AZ[,MX,MY,MZ] (no T with --rate): 1-based indices, ranges or "
-          "header names; 7 fields: gyroscope + accelerometer, 10: + magnetometer; default the "
-          "first 7 (6)");
-  o->time_unit_option =
-      add_sample_time_options(app, o->common, o->rate_hz, o->time_unit, o->time_unit_out);
-  app.add_option("--gyro-unit", o->gyro_unit, "Unit of the gyroscope rates: rad/s or deg/s")
-      ->capture_default_str()
-      ->type_name("UNIT")
-      ->check(CLI::IsMember({"rad/s", "deg/s"}));
+  add_sample_input_options(
+      app, *o,
+      "Fields T,GX,GY,GZ,AX,AY,AZ[,MX,MY,MZ] (no T with --rate): 1-based indices, ranges or "
+      "header names; 7 fields: gyroscope + accelerometer, 10: + magnetometer; default the "
+      "first 7 (6)");
   app.add_option("--accel-unit", o->accel_unit,
                  "Unit of the accelerometer: m/s2 or g (only its direction is used)")
       ->capture_default_str()
@@ -572,10 +377,6 @@ Runner setup_fuse(CLI::App& app) {
   app.add_option("--mag-unit", o->mag_unit,
                  "Unit of the magnetometer, any (uT, nT, gauss: only its direction is used)")
       ->type_name("UNIT");
-  app.add_option("--bias", o->bias,
-                 "Gyro bias to subtract, X,Y,Z in --gyro-unit, or mean:N for the mean of the "
-                 "first N samples (a log that starts at rest), subtracted from every sample")
-      ->type_name("X,Y,Z|mean:N");
   app.add_option("--frame", o->frame, "World frame: nwu (z up, x magnetic north), enu or ned")
       ->capture_default_str()
       ->type_name("FRAME")
@@ -595,23 +396,15 @@ Runner setup_fuse(CLI::App& app) {
   app.add_option("--kp", o->kp, "mahony's proportional gain (default 1)")->type_name("KP");
   app.add_option("--ki", o->ki, "mahony's integral gain, the bias estimate's (default 0.3)")
       ->type_name("KI");
-  add_plot_option(app, o->plot_path, "the orientation over time as Euler angles");
-  app.add_option("--plot-euler", o->plot_euler,
-                 "--plot: the Euler sequence drawn, in degrees (ZYX:rad: radians)")
-      ->capture_default_str()
-      ->type_name("SEQ");
-  app.add_option("--every", o->every, "Write every N-th row only (the first is always written)")
-      ->type_name("N")
-      ->check(positive_number());
-  add_output_options(app, o->common);
-  app.add_flag("-q,--quiet", o->common.quiet, "No warnings on stderr");
-  app.add_flag("--strict", o->common.strict,
-               "Warnings are errors (a rate above 35 rad/s, a normalized --initial, gimbal lock "
-               "in --to, vqf: an accelerometer in g read as m/s2 or the reverse)");
-  app.add_flag("--skip-invalid", o->common.skip_invalid,
-               "Report each bad row, leave it out and go on (the exit status is still 1)");
+  add_sample_output_options(app, *o,
+                            "Warnings are errors (a rate above 35 rad/s, a normalized --initial, "
+                            "gimbal lock in --to, vqf: an accelerometer in g read as m/s2 or the "
+                            "reverse)");
   app.footer(std::string(kFuseHelp) + "\n\n" + kRepresentationHelp);
-  return [o](Context& ctx) { return run(*o, ctx); };
+  return [o](Context& ctx) {
+    const Settings s = make_settings(*o, ctx);
+    return FuseRun(*o, s, ctx).run();
+  };
 }
 
 }  // namespace rotkit::cli

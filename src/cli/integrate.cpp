@@ -1,5 +1,4 @@
 // rotkit integrate: gyroscope logs (a time and three angular rates per row) to orientations.
-#include <charconv>
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -7,39 +6,23 @@
 
 #include <fmt/format.h>
 
-#include "cli/columns.hpp"
 #include "cli/commands.hpp"
-#include "cli/literal.hpp"
 #include "cli/orientation_rows.hpp"
-#include "cli/plot_output.hpp"
 #include "cli/row_sink.hpp"
 #include "cli/row_source.hpp"
-#include "cli/timestamp.hpp"
 #include "core/gyro_bias.hpp"
 #include "core/kinematics.hpp"
-#include "core/timestamp.hpp"
 #include "io/errors.hpp"
 
 namespace rotkit::cli {
 
 namespace {
 
-struct IntegrateOptions {
-  CommonOptions common;  ///< input, --columns, --to, --degrees, output and check options
-  double rate_hz = 0.0;  ///< > 0: no time field, sample k is at k / rate_hz
-  std::string time_unit = "s";
-  std::string gyro_unit = "rad/s";
-  std::string bias;
+struct IntegrateOptions : SampleOptions {
   std::string frame = "body";
-  std::string initial;
-  int every = 1;
   std::string method = "rk4";
   std::string interp = "cubic";
   double max_gap_s = 0.0;  ///< 0: no check
-  const CLI::Option* time_unit_option = nullptr;
-  std::string time_unit_out;       ///< --time-unit-out; empty: times copied
-  std::string plot_path;           ///< --plot: the orientation over time (empty: none)
-  std::string plot_euler = "ZYX";  ///< --plot-euler: its Euler sequence (degrees unless :rad)
 };
 
 const char* const kIntegrateHelp = R"(
@@ -96,17 +79,8 @@ Examples:
   tail -f imu.csv | rotkit integrate --line-buffered)";
 
 /// What the options mean, checked before any input is read.
-struct Settings {
-  Representation to;
-  double units_per_second = 1.0;
-  bool time_unit_given = false;
-  GyroCorrection correction;   ///< --bias X,Y,Z (zero with mean:N) and --gyro-unit
-  size_t bias_mean_count = 0;  ///< --bias mean:N: N
+struct Settings : SampleSettings {
   IntegratorOptions integrator;
-  size_t every = 1;
-  double max_gap_s = 0.0;
-  double rate_hz = 0.0;
-  TimeOutput time_out;  ///< --time-unit-out (--rate: from the times in seconds)
 };
 
 IntegrationMethod parse_method(const std::string& name) {
@@ -121,31 +95,7 @@ IntegrationMethod parse_method(const std::string& name) {
 
 Settings make_settings(const IntegrateOptions& o, Context& ctx) {
   Settings s;
-  s.to = resolve_representation(o.common.to, o.common.degrees, "--to");
-  if (!parse_time_unit(o.time_unit, s.units_per_second))
-    throw UsageError(fmt::format("--time-unit: unknown unit '{}' (s, ms, us, ns)", o.time_unit));
-  s.time_unit_given = o.time_unit_option && o.time_unit_option->count() > 0;
-  if (o.gyro_unit == "deg/s")
-    s.correction.rad_s_per_unit = kRadPerDegree;
-  else if (o.gyro_unit != "rad/s")
-    throw UsageError(fmt::format("--gyro-unit: unknown unit '{}' (rad/s, deg/s)", o.gyro_unit));
-  if (o.bias.starts_with("mean:")) {
-    const std::string n = o.bias.substr(5);
-    size_t count = 0;
-    const auto [p, ec] = std::from_chars(n.data(), n.data() + n.size(), count);
-    if (ec != std::errc() || p != n.data() + n.size() || count == 0)
-      throw UsageError(fmt::format("--bias: '{}' is not mean:N with a count N >= 1", o.bias));
-    s.bias_mean_count = count;
-  } else if (!o.bias.empty()) {
-    std::vector<double> v;
-    std::string bad;
-    if (!parse_number_list(o.bias, v, bad))
-      throw UsageError(fmt::format("--bias: '{}' is not a number", bad));
-    if (v.size() != 3)
-      throw UsageError(
-          fmt::format("--bias: expected X,Y,Z (3 numbers) or mean:N, got {} numbers", v.size()));
-    s.correction.bias = Vec3(v[0], v[1], v[2]);
-  }
+  resolve_sample_settings(o, ctx, s);
   s.integrator.method = parse_method(o.method);
   if (o.interp == "linear")
     s.integrator.interp = RateInterpolation::linear;
@@ -155,17 +105,7 @@ Settings make_settings(const IntegrateOptions& o, Context& ctx) {
     s.integrator.world_frame = true;
   else if (o.frame != "body")
     throw UsageError(fmt::format("--frame: unknown frame '{}' (body, world)", o.frame));
-  if (!o.initial.empty()) {
-    const Representation quat = resolve_representation("quat", o.common.degrees, "--initial");
-    s.integrator.q_initial = parse_rotation_literal(o.initial, quat, o.common.degrees, "--initial",
-                                                    ctx.diag, o.common.strict)
-                                 .pose.rotation;
-  }
-  if (o.every < 1) throw UsageError("--every: N must be at least 1");
-  s.every = static_cast<size_t>(o.every);
-  s.max_gap_s = o.max_gap_s;
-  s.rate_hz = o.rate_hz;
-  s.time_out = resolve_time_output(o.time_unit_out, s.rate_hz > 0.0 ? 1.0 : s.units_per_second);
+  if (s.q_initial) s.integrator.q_initial = *s.q_initial;
   return s;
 }
 
@@ -212,105 +152,38 @@ class PendingQueue {
   size_t size_ = 0;
 };
 
-/// The fields of integrate's rows, decided on the first data row: the time (unless --rate) and
-/// the three rates, by --columns T,X,Y,Z (X,Y,Z with --rate) or the first four (three) fields.
+/// The fields of integrate's rows: the time (unless --rate) and the three rates, by --columns
+/// T,X,Y,Z (X,Y,Z with --rate) or the first four (three) fields.
 RowSpec row_spec(const IntegrateOptions& o, const Settings& s) {
-  RowSpec spec;
-  spec.rotation = false;
-  spec.time = s.rate_hz <= 0.0;
-  spec.number_count = 3;
-  spec.same_field_count = false;
-  spec.json_strings_are_numbers = true;
-  const bool has_time = spec.time;
-  spec.layout_rule = [columns = o.common.columns, has_time](const LayoutInput& in,
-                                                            RowLayout& layout) {
-    const size_t wanted = has_time ? 4 : 3;
-    std::vector<size_t> cols;
-    if (columns.empty()) {
-      if (in.effective_count < wanted)
-        throw io::ParseError(in.input, in.line, "",
-                             fmt::format("expected {} fields ({}three rates), got {}", wanted,
-                                         has_time ? "a time and " : "", in.effective_count));
-      for (size_t i = 0; i < wanted; ++i)
-        cols.push_back(i);
-    } else {
-      try {
-        cols = resolve_columns(without_hash(columns), in.names, in.field_count,
-                               {static_cast<int>(wanted)}, "--columns");
-      } catch (const ColumnError& e) {
-        throw UsageError(fmt::format(
-            "{}{}", e.what(),
-            has_time ? " (a time and three rates: T,X,Y,Z)" : " (three rates with --rate: X,Y,Z)"));
-      }
-    }
-    if (has_time) layout.time_col = cols[0];
-    layout.number_cols.assign(cols.end() - 3, cols.end());
-  };
-  return spec;
+  const bool timed = s.rate_hz <= 0.0;
+  return sample_row_spec(
+      o.common.columns, timed, {timed ? 4 : 3}, timed ? "a time and three rates" : "three rates",
+      timed ? " (a time and three rates: T,X,Y,Z)" : " (three rates with --rate: X,Y,Z)");
 }
 
 /// One run over one input: reads rows, feeds the integrator, writes each row when its
 /// orientation is final.
-class Integration {
+class Integration : public SampleRun {
  public:
   Integration(const IntegrateOptions& o, const Settings& s, Context& ctx)
-      : o_(o),
+      : SampleRun(o, s, row_spec(o, s), ctx, o.max_gap_s),
         s_(s),
-        ctx_(ctx),
-        source_(open_row_input(o.common.input, ctx), o.common, Representation{}, row_spec(o, s),
-                ctx),
-        sink_(o.common, s.to, ctx),
-        rows_(source_, sink_, ctx, s.to, s.rate_hz <= 0.0, s.time_out.active, o.plot_path,
-              o.plot_euler),
         integrator_(s.integrator),
-        axis_(s.units_per_second),
         bias_estimator_(s.bias_mean_count),
-        correction_(s.correction) {
-    sink_.set_time_output(s.time_out);
-  }
+        correction_(s.correction) {}
 
   int run() {
-    int status = 0;
-    Row row;
-    while (true) {
-      try {
-        if (!source_.next(row)) break;
-        if (row.kind != Row::Kind::data) {
-          comment(row.text);
-          continue;
-        }
-        if (!source_.has_layout()) start(row);
-        data_row(row);
-      } catch (const io::ParseError& e) {
-        if (!o_.common.skip_invalid || writing_) {
-          // Every row before the bad one gets its orientation (the stream ends there), and the
-          // output ends without the closing note.
-          if (sink_.is_open() && !writing_) end_of_input(false);
-          if (sink_.is_open()) sink_.writer().finish();
-          throw;
-        }
-        ctx_.diag.error(e.located());
-        status = 1;
-      }
-    }
-    // No data row: the held lines as read.
-    if (!sink_.is_open()) sink_.write_headers(source_, {}, HeaderLines::all);
+    const int status = read_rows();
     end_of_input(true);
     sink_.finish();
-    rows_.write_orientation_plot(first_time_text_);
+    rows_.write_orientation_plot(clock_.first_time_text());
     return status;
   }
 
  private:
-  bool has_time() const { return s_.rate_hz <= 0.0; }
+  void before_error() override { end_of_input(false); }
 
-  /// The first data row: decides the fields, writes the held headers (the names line rewritten).
-  void start(const Row& row) {
-    source_.resolve_layout(row);
-    rows_.write_headers();
-  }
-
-  void comment(std::string_view text) {
+  void comment(std::string_view text) override {
     if (pending_.empty()) {
       sink_.write_comment(text);
       return;
@@ -321,67 +194,22 @@ class Integration {
     p.text.assign(text);
   }
 
-  void data_row(Row& row) {
-    const size_t index_of_row = data_rows_++;
-    const size_t index = samples_;
-    double t_s = 0.0;
-    Timestamp stamp;
-    std::string_view time_text;
-    const size_t time_col = source_.layout().time_col;
-    if (has_time()) {
-      if (time_col >= row.fields.size())
-        source_.fail(row, time_col,
-                     fmt::format("missing time field: the row has {} field{}", row.fields.size(),
-                                 row.fields.size() == 1 ? "" : "s"));
-      time_text = source_.field_text(row, time_col);
-      stamp = source_.time(row);
-      const std::optional<double> relative = index == 0 ? 0.0 : axis_.relative(stamp);
-      if (!relative)
-        source_.fail(row, time_col,
-                     fmt::format("time {} is too far from the first sample's {}", time_text,
-                                 first_time_text_));
-      t_s = *relative;
-    } else {
-      t_s = static_cast<double>(index_of_row) / s_.rate_hz;
-    }
+  void data_row(Row& row) override {
+    const size_t index = clock_.samples();
+    const double t_s = clock_.time(row);
     source_.decode(row);  // the three rates
     const Vec3 rate(row.number(0), row.number(1), row.number(2));
-    if (index > 0) {
-      // Errors about the step name the time field (with --rate: the first rate's).
-      const size_t step_col = has_time() ? time_col : source_.layout().number_cols[0];
-      if (!(t_s > prev_t_s_))
-        source_.fail(row, step_col,
-                     fmt::format("time {} is not after the previous sample's time {} (line {})",
-                                 time_text, prev_time_text_, prev_line_));
-      const double dt_s = t_s - prev_t_s_;
-      if (s_.max_gap_s > 0.0 && dt_s > s_.max_gap_s) {
-        const std::string what =
-            fmt::format("step of {:.7g} s since line {} exceeds --max-gap {:.7g} s", dt_s,
-                        prev_line_, s_.max_gap_s);
-        if (o_.common.strict) source_.fail(row, step_col, what);
-        ctx_.diag.warn(fmt::format("{}:{}: {}", source_.input_name(), row.line, what),
-                       fmt::format("{}: step exceeds --max-gap", source_.input_name()));
-      }
-    } else if (has_time()) {
-      axis_.set_origin(stamp);
-      first_time_text_.assign(time_text);
-      if (!s_.time_unit_given && looks_like_finer_unit(stamp))
-        ctx_.diag.note(finer_unit_note(source_.input_name(), row.line, time_text));
-    }
-    prev_t_s_ = t_s;
-    prev_line_ = row.line;
-    prev_time_text_.assign(time_text);
+    clock_.accept(row);
     PendingLine& p = pending_.push();
     p.data = true;
     p.line = row.line;
     p.index = index;
     if (has_time())
-      p.text.assign(row.fields[time_col]);
+      p.text.assign(row.fields[source_.layout().time_col]);
     else
       p.text.clear();
     p.t_s = t_s;
     p.rate = rate;
-    ++samples_;
     if (s_.bias_mean_count > 0 && !bias_estimator_.done()) {
       if (!bias_estimator_.add(rate)) return;
       correction_.bias = bias_estimator_.bias();
@@ -422,67 +250,32 @@ class Integration {
   /// The end of the stream (or of its valid part, before an error): the rows still waiting.
   void end_of_input(bool at_end) {
     if (s_.bias_mean_count > 0 && !bias_estimator_.done()) {
-      if (at_end && samples_ > 0)
+      if (at_end && clock_.samples() > 0)
         throw io::ParseError(source_.input_name(), 0, "",
                              fmt::format("--bias mean:{} needs {} samples, the input has {}",
-                                         s_.bias_mean_count, s_.bias_mean_count, samples_));
+                                         s_.bias_mean_count, s_.bias_mean_count, clock_.samples()));
       return;
     }
     integrator_.finish(ready_);
     drain();
   }
 
-  const IntegrateOptions& o_;
   const Settings& s_;
-  Context& ctx_;
-  RowSource source_;
-  RowSink sink_;
-  OrientationRows rows_;
   StreamingIntegrator integrator_;
   PendingQueue pending_;
   std::vector<StreamingIntegrator::Output> ready_;
-  size_t data_rows_ = 0;
-  size_t samples_ = 0;
-  TimeAxis axis_;  ///< the first sample's time is the origin
-  std::string first_time_text_;
-  double prev_t_s_ = 0.0;
-  size_t prev_line_ = 0;
-  std::string prev_time_text_;
   StaticBiasEstimator bias_estimator_;  ///< --bias mean:N
   GyroCorrection correction_;           ///< the bias estimate replaces --bias once known
-  bool writing_ = false;
 };
-
-int run(const IntegrateOptions& o, Context& ctx) {
-  ctx.diag.set_quiet(o.common.quiet);
-  const Settings s = make_settings(o, ctx);
-  check_plot_path(o.plot_path, "--plot");
-  parse_plot_euler(o.plot_euler);  // a bad sequence fails before the input is read
-  configure_output(o.common, ctx);
-  Integration integration(o, s, ctx);
-  return integration.run();
-}
 
 }  // namespace
 
 Runner setup_integrate(CLI::App& app) {
   auto o = std::make_shared<IntegrateOptions>();
-  o->common.to = "quat";
-  add_input_options(app, o->common);
-  app.get_option("--columns")
-      ->description(
-          "Fields T,X,Y,Z (time and three rates; X,Y,Z with --rate): 1-based indices, a range "
-          "or header names; default: the first four (three) fields");
-  o->time_unit_option =
-      add_sample_time_options(app, o->common, o->rate_hz, o->time_unit, o->time_unit_out);
-  app.add_option("--gyro-unit", o->gyro_unit, "Unit of the rates: rad/s or deg/s")
-      ->capture_default_str()
-      ->type_name("UNIT")
-      ->check(CLI::IsMember({"rad/s", "deg/s"}));
-  app.add_option("--bias", o->bias,
-                 "Gyro bias to subtract, X,Y,Z in --gyro-unit, or mean:N for the mean of the "
-                 "first N samples (a log that starts at rest), subtracted from every sample")
-      ->type_name("X,Y,Z|mean:N");
+  add_sample_input_options(
+      app, *o,
+      "Fields T,X,Y,Z (time and three rates; X,Y,Z with --rate): 1-based indices, a range "
+      "or header names; default: the first four (three) fields");
   app.add_option("--frame", o->frame,
                  "Frame of the rates: body (gyroscope, q' = q w/2) or world (q' = w q/2)")
       ->capture_default_str()
@@ -502,25 +295,16 @@ Runner setup_integrate(CLI::App& app) {
       ->capture_default_str()
       ->type_name("INTERP")
       ->check(CLI::IsMember({"cubic", "linear"}));
-  app.add_option("--every", o->every, "Write every N-th row only (the first is always written)")
-      ->type_name("N")
-      ->check(positive_number());
   app.add_option("--max-gap", o->max_gap_s, "Warn about a step longer than S seconds")
       ->type_name("S")
       ->check(positive_number());
-  add_plot_option(app, o->plot_path, "the orientation over time as Euler angles");
-  app.add_option("--plot-euler", o->plot_euler,
-                 "--plot: the Euler sequence drawn, in degrees (ZYX:rad: radians)")
-      ->capture_default_str()
-      ->type_name("SEQ");
-  add_output_options(app, o->common);
-  app.add_flag("-q,--quiet", o->common.quiet, "No warnings on stderr");
-  app.add_flag("--strict", o->common.strict,
-               "Warnings are errors (--max-gap, a normalized --initial, gimbal lock in --to)");
-  app.add_flag("--skip-invalid", o->common.skip_invalid,
-               "Report each bad row, leave it out and go on (the exit status is still 1)");
+  add_sample_output_options(
+      app, *o, "Warnings are errors (--max-gap, a normalized --initial, gimbal lock in --to)");
   app.footer(std::string(kIntegrateHelp) + "\n\n" + kRepresentationHelp);
-  return [o](Context& ctx) { return run(*o, ctx); };
+  return [o](Context& ctx) {
+    const Settings s = make_settings(*o, ctx);
+    return Integration(*o, s, ctx).run();
+  };
 }
 
 }  // namespace rotkit::cli

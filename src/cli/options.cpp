@@ -1,9 +1,13 @@
 #include "cli/options.hpp"
 
+#include <charconv>
 #include <cmath>
+#include <vector>
 
 #include <fmt/format.h>
 
+#include "cli/literal.hpp"
+#include "cli/plot_output.hpp"
 #include "io/errors.hpp"
 #include "io/number.hpp"
 
@@ -97,26 +101,103 @@ CLI::Option* add_time_unit_out_option(CLI::App& app, std::string& unit, const st
       ->check(CLI::IsMember({"s", "ms", "us", "ns"}));
 }
 
-CLI::Option* add_sample_time_options(CLI::App& app, CommonOptions& o, double& rate_hz,
-                                     std::string& time_unit, std::string& time_unit_out) {
-  app.add_option("-t,--to", o.to, "Representation of the output orientation (see below)")
+void add_sample_input_options(CLI::App& app, SampleOptions& o, const std::string& columns_help) {
+  add_input_options(app, o.common);
+  app.get_option("--columns")->description(columns_help);
+  o.common.to = "quat";
+  app.add_option("-t,--to", o.common.to, "Representation of the output orientation (see below)")
       ->capture_default_str()
       ->type_name("REP");
-  app.add_flag("-d,--degrees", o.degrees,
+  app.add_flag("-d,--degrees", o.common.degrees,
                "Angles of --to and --initial in degrees (unless they say :rad)");
   auto* rate =
-      app.add_option("--rate", rate_hz, "Sampling rate in Hz when the rows have no time field")
+      app.add_option("--rate", o.rate_hz, "Sampling rate in Hz when the rows have no time field")
           ->type_name("HZ")
           ->check(positive_number());
-  CLI::Option* unit =
-      app.add_option("--time-unit", time_unit, "Unit of the time field: s, ms, us, ns (EuRoC: ns)")
-          ->capture_default_str()
-          ->type_name("UNIT")
-          ->check(CLI::IsMember({"s", "ms", "us", "ns"}));
+  CLI::Option* unit = app.add_option("--time-unit", o.time_unit,
+                                     "Unit of the time field: s, ms, us, ns (EuRoC: ns)")
+                          ->capture_default_str()
+                          ->type_name("UNIT")
+                          ->check(CLI::IsMember({"s", "ms", "us", "ns"}));
   rate->excludes(unit);
-  add_time_unit_out_option(app, time_unit_out,
+  add_time_unit_out_option(app, o.time_unit_out,
                            "The time of each row (with --rate: k/HZ, from seconds).");
-  return unit;
+  o.time_unit_option = unit;
+  app.add_option("--gyro-unit", o.gyro_unit, "Unit of the gyroscope rates: rad/s or deg/s")
+      ->capture_default_str()
+      ->type_name("UNIT")
+      ->check(CLI::IsMember({"rad/s", "deg/s"}));
+  app.add_option("--bias", o.bias,
+                 "Gyro bias to subtract, X,Y,Z in --gyro-unit, or mean:N for the mean of the "
+                 "first N samples (a log that starts at rest), subtracted from every sample")
+      ->type_name("X,Y,Z|mean:N");
+}
+
+void add_sample_output_options(CLI::App& app, SampleOptions& o, const std::string& strict_help) {
+  add_plot_option(app, o.plot_path, "the orientation over time as Euler angles");
+  app.add_option("--plot-euler", o.plot_euler,
+                 "--plot: the Euler sequence drawn, in degrees (ZYX:rad: radians)")
+      ->capture_default_str()
+      ->type_name("SEQ");
+  app.add_option("--every", o.every, "Write every N-th row only (the first is always written)")
+      ->type_name("N")
+      ->check(positive_number());
+  add_output_options(app, o.common);
+  app.add_flag("-q,--quiet", o.common.quiet, "No warnings on stderr");
+  app.add_flag("--strict", o.common.strict, strict_help);
+  app.add_flag("--skip-invalid", o.common.skip_invalid,
+               "Report each bad row, leave it out and go on (the exit status is still 1)");
+}
+
+namespace {
+
+/// --bias X,Y,Z or mean:N into `s`.
+void resolve_bias(const std::string& bias, SampleSettings& s) {
+  if (bias.starts_with("mean:")) {
+    const std::string n = bias.substr(5);
+    std::size_t count = 0;
+    const auto [p, ec] = std::from_chars(n.data(), n.data() + n.size(), count);
+    if (ec != std::errc() || p != n.data() + n.size() || count == 0)
+      throw UsageError(fmt::format("--bias: '{}' is not mean:N with a count N >= 1", bias));
+    s.bias_mean_count = count;
+  } else if (!bias.empty()) {
+    std::vector<double> v;
+    std::string bad;
+    if (!parse_number_list(bias, v, bad))
+      throw UsageError(fmt::format("--bias: '{}' is not a number", bad));
+    if (v.size() != 3)
+      throw UsageError(
+          fmt::format("--bias: expected X,Y,Z (3 numbers) or mean:N, got {} numbers", v.size()));
+    s.correction.bias = Vec3(v[0], v[1], v[2]);
+  }
+}
+
+}  // namespace
+
+void resolve_sample_settings(const SampleOptions& o, Context& ctx, SampleSettings& s) {
+  ctx.diag.set_quiet(o.common.quiet);
+  s.to = resolve_representation(o.common.to, o.common.degrees, "--to");
+  if (!parse_time_unit(o.time_unit, s.units_per_second))
+    throw UsageError(fmt::format("--time-unit: unknown unit '{}' (s, ms, us, ns)", o.time_unit));
+  s.time_unit_given = o.time_unit_option && o.time_unit_option->count() > 0;
+  if (o.gyro_unit == "deg/s")
+    s.correction.rad_s_per_unit = kRadPerDegree;
+  else if (o.gyro_unit != "rad/s")
+    throw UsageError(fmt::format("--gyro-unit: unknown unit '{}' (rad/s, deg/s)", o.gyro_unit));
+  resolve_bias(o.bias, s);
+  if (!o.initial.empty()) {
+    const Representation quat = resolve_representation("quat", o.common.degrees, "--initial");
+    s.q_initial = parse_rotation_literal(o.initial, quat, o.common.degrees, "--initial", ctx.diag,
+                                         o.common.strict)
+                      .pose.rotation;
+  }
+  if (o.every < 1) throw UsageError("--every: N must be at least 1");
+  s.every = static_cast<std::size_t>(o.every);
+  s.rate_hz = o.rate_hz;
+  s.time_out = resolve_time_output(o.time_unit_out, s.rate_hz > 0.0 ? 1.0 : s.units_per_second);
+  check_plot_path(o.plot_path, "--plot");
+  parse_plot_euler(o.plot_euler);  // a bad sequence fails before the input is read
+  configure_output(o.common, ctx);
 }
 
 TimeOutput resolve_time_output(const std::string& out_unit, double in_units_per_second) {

@@ -1,10 +1,13 @@
 #include "cli/orientation_rows.hpp"
 
+#include <optional>
 #include <utility>
 
 #include <fmt/format.h>
 
+#include "cli/columns.hpp"
 #include "cli/plot_output.hpp"
+#include "cli/timestamp.hpp"
 #include "io/errors.hpp"
 
 namespace rotkit::cli {
@@ -66,6 +69,149 @@ void OrientationRows::write_orientation_plot(const std::string& first_time_text)
                                  "orientation of " + short_name(source_.input_name()));
   if (timed_) spec.xlabel = fmt::format("t [s] since {}", first_time_text);
   write_plot(plot_path_, spec, ctx_);
+}
+
+SampleClock::SampleClock(const RowSource& source, Context& ctx, const SampleSettings& s,
+                         double max_gap_s)
+    : source_(source),
+      ctx_(ctx),
+      rate_hz_(s.rate_hz),
+      time_unit_given_(s.time_unit_given),
+      max_gap_s_(max_gap_s),
+      strict_(source.options().strict),
+      axis_(s.units_per_second) {}
+
+double SampleClock::time(const Row& row) {
+  const std::size_t index_of_row = data_rows_++;  // with --rate, a rejected row keeps its slot
+  if (rate_hz_ > 0.0) {
+    time_text_ = {};
+    return t_s_ = static_cast<double>(index_of_row) / rate_hz_;
+  }
+  const std::size_t col = source_.layout().time_col;
+  if (col >= row.fields.size())
+    source_.fail(row, col,
+                 fmt::format("missing time field: the row has {} field{}", row.fields.size(),
+                             row.fields.size() == 1 ? "" : "s"));
+  time_text_ = source_.field_text(row, col);
+  stamp_ = source_.time(row);
+  if (samples_ == 0) return t_s_ = 0.0;
+  const std::optional<double> relative = axis_.relative(stamp_);
+  if (!relative)
+    source_.fail(
+        row, col,
+        fmt::format("time {} is too far from the first sample's {}", time_text_, first_time_text_));
+  return t_s_ = *relative;
+}
+
+double SampleClock::accept(const Row& row) {
+  double dt_s = 0.0;
+  if (samples_ > 0) {
+    // Errors about the step name the time field (with --rate: the first number's).
+    const std::size_t col =
+        rate_hz_ > 0.0 ? source_.layout().number_cols[0] : source_.layout().time_col;
+    if (!(t_s_ > prev_t_s_))
+      source_.fail(row, col,
+                   fmt::format("time {} is not after the previous sample's time {} (line {})",
+                               time_text_, prev_time_text_, prev_line_));
+    dt_s = t_s_ - prev_t_s_;
+    if (max_gap_s_ > 0.0 && dt_s > max_gap_s_) {
+      const std::string what =
+          fmt::format("step of {:.7g} s since line {} exceeds --max-gap {:.7g} s", dt_s, prev_line_,
+                      max_gap_s_);
+      if (strict_) source_.fail(row, col, what);
+      ctx_.diag.warn(fmt::format("{}:{}: {}", source_.input_name(), row.line, what),
+                     fmt::format("{}: step exceeds --max-gap", source_.input_name()));
+    }
+  } else if (rate_hz_ <= 0.0) {
+    axis_.set_origin(stamp_);
+    first_time_text_.assign(time_text_);
+    if (!time_unit_given_ && looks_like_finer_unit(stamp_))
+      ctx_.diag.note(finer_unit_note(source_.input_name(), row.line, time_text_));
+  }
+  prev_t_s_ = t_s_;
+  prev_line_ = row.line;
+  prev_time_text_.assign(time_text_);
+  ++samples_;
+  return dt_s;
+}
+
+SampleRun::SampleRun(const SampleOptions& o, const SampleSettings& s, RowSpec spec, Context& ctx,
+                     double max_gap_s)
+    : ctx_(ctx),
+      source_(open_row_input(o.common.input, ctx), o.common, Representation{}, std::move(spec),
+              ctx),
+      sink_(o.common, s.to, ctx),
+      rows_(source_, sink_, ctx, s.to, s.rate_hz <= 0.0, s.time_out.active, o.plot_path,
+            o.plot_euler),
+      clock_(source_, ctx, s, max_gap_s),
+      skip_invalid_(o.common.skip_invalid),
+      rate_hz_(s.rate_hz) {
+  sink_.set_time_output(s.time_out);
+}
+
+int SampleRun::read_rows() {
+  int status = 0;
+  Row row;
+  while (true) {
+    try {
+      if (!source_.next(row)) break;
+      if (row.kind != Row::Kind::data) {
+        comment(row.text);
+        continue;
+      }
+      if (!source_.has_layout()) {
+        // The first data row decides the fields; the held headers are written (names rewritten).
+        source_.resolve_layout(row);
+        rows_.write_headers();
+      }
+      data_row(row);
+    } catch (const io::ParseError& e) {
+      if (!skip_invalid_ || writing_) {
+        // The rows before the bad one are written (the stream ends there), and the output ends
+        // without the closing note.
+        if (sink_.is_open() && !writing_) before_error();
+        if (sink_.is_open()) sink_.writer().finish();
+        throw;
+      }
+      ctx_.diag.error(e.located());
+      status = 1;
+    }
+  }
+  if (!sink_.is_open()) sink_.write_headers(source_, {}, HeaderLines::all);  // no data row
+  return status;
+}
+
+RowSpec sample_row_spec(const std::string& columns, bool timed, const std::vector<int>& counts,
+                        const std::string& default_fields, const std::string& columns_hint) {
+  RowSpec spec;
+  spec.rotation = false;
+  spec.time = timed;
+  const std::size_t t = timed ? 1 : 0;
+  spec.number_count = counts[0] - static_cast<int>(t);
+  spec.same_field_count = false;
+  spec.json_strings_are_numbers = true;
+  spec.layout_rule = [=](const LayoutInput& in, RowLayout& layout) {
+    std::vector<std::size_t> cols;
+    if (columns.empty()) {
+      const std::size_t wanted = static_cast<std::size_t>(counts[0]);
+      if (in.effective_count < wanted)
+        throw io::ParseError(in.input, in.line, "",
+                             fmt::format("expected {} fields ({}), got {}", wanted, default_fields,
+                                         in.effective_count));
+      for (std::size_t i = 0; i < wanted; ++i)
+        cols.push_back(i);
+    } else {
+      try {
+        cols =
+            resolve_columns(without_hash(columns), in.names, in.field_count, counts, "--columns");
+      } catch (const ColumnError& e) {
+        throw UsageError(fmt::format("{}{}", e.what(), columns_hint));
+      }
+    }
+    if (timed) layout.time_col = cols[0];
+    layout.number_cols.assign(cols.begin() + static_cast<std::ptrdiff_t>(t), cols.end());
+  };
+  return spec;
 }
 
 }  // namespace rotkit::cli
