@@ -91,12 +91,9 @@ int run(const ComposeOptions& o, Context& ctx) {
     pose = left.pose * pose * right.pose;
     return true;
   };
-  RowSpec spec;
-  spec.rotation_columns = o.common.columns;
   RowRun run;
   run.parallel = !o.relative;  // rows are independent unless --relative links them
-  return run_rows(open_row_input(o.common.input, ctx), o.common, from, to, std::move(spec), ctx,
-                  step, run);
+  return run_input_rows(o.common, from, to, ctx, step, run);
 }
 
 }  // namespace

@@ -54,12 +54,9 @@ int run(const InverseOptions& o, Context& ctx) {
     row.pose = inverse(row.pose);
     return true;
   };
-  RowSpec spec;
-  spec.rotation_columns = o.common.columns;
   RowRun run;
   run.parallel = true;
-  return run_rows(open_row_input(o.common.input, ctx), o.common, from, to, std::move(spec), ctx,
-                  step, run);
+  return run_input_rows(o.common, from, to, ctx, step, run);
 }
 
 }  // namespace

@@ -35,7 +35,6 @@ int run(const MeanOptions& o, Context& ctx) {
   const Representation from = resolve_representation(o.common.from, o.common.degrees, "--from");
   ctx.diag.set_quiet(o.common.quiet);
   RowSpec spec;
-  spec.rotation_columns = o.common.columns;
   if (!o.weights_column.empty()) {
     spec.number_count = 1;
     spec.number_columns = o.weights_column;
@@ -74,8 +73,7 @@ int run(const MeanOptions& o, Context& ctx) {
           1.0 - *mean.rotation_mean().eigenvalue_ratio()));
     return true;
   };
-  return run_rows(open_row_input(o.common.input, ctx), o.common, from, to, std::move(spec), ctx,
-                  step, run);
+  return run_input_rows(o.common, from, to, ctx, step, run, std::move(spec));
 }
 
 }  // namespace

@@ -197,6 +197,12 @@ int run_rows(RowInput input, const CommonOptions& o, const Representation& from,
   return run_rows(source, sink, step, run);
 }
 
+int run_input_rows(const CommonOptions& o, const Representation& from, const Representation& to,
+                   Context& ctx, const RowStep& step, const RowRun& run, RowSpec spec) {
+  spec.rotation_columns = o.columns;
+  return run_rows(open_row_input(o.input, ctx), o, from, to, std::move(spec), ctx, step, run);
+}
+
 int write_argument_rows(RowSink& sink, const CommonOptions& o, Context& ctx, size_t count,
                         const ArgumentRow& row) {
   sink.open_arguments();

@@ -55,6 +55,10 @@ int run_rows(RowInput input, const CommonOptions& o, const Representation& from,
              const Representation& to, RowSpec spec, Context& ctx, const RowStep& step,
              const RowRun& run);
 
+/// run_rows on --input (o.input) with `spec`, its rotation's fields --columns (o.columns).
+int run_input_rows(const CommonOptions& o, const Representation& from, const Representation& to,
+                   Context& ctx, const RowStep& step, const RowRun& run, RowSpec spec = {});
+
 /// Gives computed row i (from 0) of write_argument_rows: sets `leading` to the text of a field
 /// before the pose (slerp's t) or leaves it empty (no such field), and returns the pose.
 using ArgumentRow = std::function<Pose(size_t i, std::string& leading)>;
