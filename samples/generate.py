@@ -20,25 +20,10 @@ import math
 import os
 import random
 
+from quaternion import qexp, qmul
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 T0_NS = 1_700_000_000_000_000_000
-
-
-def qmul(a, b):
-    aw, ax, ay, az = a
-    bw, bx, by, bz = b
-    return (aw * bw - ax * bx - ay * by - az * bz,
-            aw * bx + ax * bw + ay * bz - az * by,
-            aw * by - ax * bz + ay * bw + az * bx,
-            aw * bz + ax * by - ay * bx + az * bw)
-
-
-def qexp(v):
-    th = math.sqrt(sum(c * c for c in v))
-    if th < 1e-12:
-        return (1.0, 0.5 * v[0], 0.5 * v[1], 0.5 * v[2])
-    s = math.sin(th / 2) / th
-    return (math.cos(th / 2), s * v[0], s * v[1], s * v[2])
 
 
 def orientation(t):

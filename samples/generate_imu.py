@@ -15,6 +15,8 @@ import math
 import os
 import random
 
+from quaternion import qexp, qmul
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 RATE_HZ = 100
 DURATION_S = 20.0
@@ -23,23 +25,6 @@ BIAS_DRIFT = (0.003, 0.002, -0.004)  # rad/s per second after 2 s
 GRAVITY = 9.80665
 DIP = math.radians(60.0)
 FIELD_UT = 48.0
-
-
-def qmul(a, b):
-    aw, ax, ay, az = a
-    bw, bx, by, bz = b
-    return (aw * bw - ax * bx - ay * by - az * bz,
-            aw * bx + ax * bw + ay * bz - az * by,
-            aw * by - ax * bz + ay * bw + az * bx,
-            aw * bz + ax * by - ay * bx + az * bw)
-
-
-def qexp(v):
-    th = math.sqrt(sum(c * c for c in v))
-    if th < 1e-12:
-        return (1.0, 0.5 * v[0], 0.5 * v[1], 0.5 * v[2])
-    s = math.sin(th / 2) / th
-    return (math.cos(th / 2), s * v[0], s * v[1], s * v[2])
 
 
 def rotate_inverse(q, v):

@@ -36,8 +36,11 @@ import sys
 from fractions import Fraction
 
 import numpy as np
+
 from scipy.spatial.transform import Rotation as R
 from scipy.spatial.transform import Slerp
+
+from refcommon import write_or_verify
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 TRAJ = os.path.join(HERE, "trajectories")
@@ -378,13 +381,8 @@ def main():
     doc = {"generator": "tests/reference/gen_ape_reference.py", "numpy": np.__version__,
            "inputs": ["trajectories/ref.txt", "trajectories/est.txt"], "cases": results}
     text = json.dumps(doc, indent=1) + "\n"
-    if "--verify-only" in sys.argv:
-        with open(OUTPUT) as f:
-            assert f.read() == text, "ape_reference.json differs from a fresh computation"
-        print("ape_reference.json verified")
+    if not write_or_verify(OUTPUT, "ape_reference.json", text):
         return
-    with open(OUTPUT, "w") as f:
-        f.write(text)
     # Sanity: sim3 recovers the generating similarity's scale, every case has rows.
     sim3 = results[2]["alignment"]["scale"]
     assert abs(sim3 - 1.3) < 0.01, sim3

@@ -25,16 +25,9 @@ import sys
 
 import numpy as np
 
+from refcommon import qmul
+
 HERE = os.path.dirname(os.path.abspath(__file__))
-
-
-def qmul(p, q):
-    pw, px, py, pz = p
-    qw, qx, qy, qz = q
-    return np.array([pw * qw - px * qx - py * qy - pz * qz,
-                     pw * qx + px * qw + py * qz - pz * qy,
-                     pw * qy - px * qz + py * qw + pz * qx,
-                     pw * qz + px * qy - py * qx + pz * qw])
 
 
 def qconj(q):

@@ -31,6 +31,8 @@ import sys
 
 import numpy as np
 
+from refcommon import qmul
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 RATE_HZ = 100
 DT = 1.0 / RATE_HZ
@@ -38,15 +40,6 @@ DURATION_S = 24.0
 BIAS_RAD_S = np.radians([0.5, -0.3, 0.2])
 GRAVITY = 9.81
 MAG_WORLD_UT = np.array([0.0, 22.0, -41.0])  # ENU: north on y, dipping down
-
-
-def qmul(p, q):
-    pw, px, py, pz = p
-    qw, qx, qy, qz = q
-    return np.array([pw * qw - px * qx - py * qy - pz * qz,
-                     pw * qx + px * qw + py * qz - pz * qy,
-                     pw * qy - px * qz + py * qw + pz * qx,
-                     pw * qz + px * qy - py * qx + pz * qw])
 
 
 def rotate_inverse(q, v):

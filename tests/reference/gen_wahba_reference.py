@@ -32,8 +32,11 @@ import sys
 import warnings
 
 import numpy as np
+
 import scipy
 from scipy.spatial.transform import Rotation as R
+
+from refcommon import write_or_verify
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 OUTPUT = os.path.join(HERE, "wahba_reference.json")
@@ -168,13 +171,8 @@ def main():
     doc = {"generator": "tests/reference/gen_wahba_reference.py", "numpy": np.__version__,
            "scipy": scipy.__version__, "cases": cases}
     text = json.dumps(doc, indent=1) + "\n"
-    if "--verify-only" in sys.argv:
-        with open(OUTPUT) as f:
-            assert f.read() == text, "wahba_reference.json differs from a fresh computation"
-        print("wahba_reference.json verified")
+    if not write_or_verify(OUTPUT, "wahba_reference.json", text):
         return
-    with open(OUTPUT, "w") as f:
-        f.write(text)
     assert sum(c["determined"] for c in cases) >= 15
     print(f"wrote {OUTPUT}: {len(cases)} cases")
 

@@ -1,0 +1,29 @@
+"""What the reference generators of this folder share: Hamilton products of numpy quaternions,
+and writing a generated file or, with --verify-only, checking that the committed one holds the
+same bytes."""
+import sys
+
+import numpy as np
+
+
+def qmul(p, q):
+    """The Hamilton product p q of quaternions [w, x, y, z]."""
+    pw, px, py, pz = p
+    qw, qx, qy, qz = q
+    return np.array([pw * qw - px * qx - py * qy - pz * qz,
+                     pw * qx + px * qw + py * qz - pz * qy,
+                     pw * qy - px * qz + py * qw + pz * qx,
+                     pw * qz + px * qy - py * qx + pz * qw])
+
+
+def write_or_verify(path, name, text):
+    """Writes `text` to `path`; with --verify-only on the command line asserts instead that the
+    file holds exactly `text` (`name` in the messages). Returns True when it wrote."""
+    if "--verify-only" in sys.argv:
+        with open(path) as f:
+            assert f.read() == text, f"{name} differs from a fresh computation"
+        print(f"{name} verified")
+        return False
+    with open(path, "w") as f:
+        f.write(text)
+    return True
