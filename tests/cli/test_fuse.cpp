@@ -21,11 +21,6 @@
 
 using namespace rotkit;
 using namespace rotkit::testing;
-using rotkit::testing::Files;
-using rotkit::testing::Run;
-using rotkit::testing::run_rotkit;
-using rotkit::testing::time_quat_rows;
-using rotkit::testing::TimedQuat;
 
 namespace {
 
@@ -42,14 +37,7 @@ TEST_CASE("fuse: the reference cases through the command line", "[fuse][referenc
   const nlohmann::json& doc = rotkit::testing::reference("fuse_reference.json");
   const Files files = {{"imu.csv", reference_text("fuse/imu.csv")}};
   const std::string initial = doc["initial_text"];
-  std::vector<std::string> times;
-  {
-    std::istringstream in(files.at("imu.csv"));
-    std::string line;
-    std::getline(in, line);
-    while (std::getline(in, line))
-      times.push_back(line.substr(0, line.find(',')));
-  }
+  const std::vector<std::string> times = first_fields(files.at("imu.csv"));
   int checked = 0;
   for (const auto& c : doc["cases"]) {
     if (c.contains("initial_known") && !c["initial_known"].get<bool>()) continue;

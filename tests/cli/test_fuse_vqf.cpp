@@ -38,20 +38,22 @@ double worst_against(const std::vector<TimedQuat>& rows, const nlohmann::json& e
   return worst;
 }
 
+/// Runs `args` on `files` (exit status 0 required) and returns worst_against of its rows.
+double worst_of_run(const std::vector<std::string>& args, const Files& files,
+                    const nlohmann::json& expected) {
+  const Run r = run_rotkit(args, files);
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  return worst_against(time_quat_rows(r.out), expected);
+}
+
 }  // namespace
 
 TEST_CASE("fuse --method vqf: pyvqf's quaternions through the command line",
           "[fuse][vqf][reference]") {
   const nlohmann::json& doc = rotkit::testing::reference("vqf_reference.json");
   const Files files = {{"imu.csv", read_vqf_log()}};
-  std::vector<std::string> times;
-  {
-    std::istringstream in(files.at("imu.csv"));
-    std::string line;
-    std::getline(in, line);
-    while (std::getline(in, line))
-      times.push_back(line.substr(0, line.find(',')));
-  }
+  const std::vector<std::string> times = first_fields(files.at("imu.csv"));
   const Run imu =
       run_rotkit({"fuse", "--method", "vqf", "--columns", "1-7", "-i", "imu.csv"}, files);
   INFO(imu.err);
@@ -61,15 +63,13 @@ TEST_CASE("fuse --method vqf: pyvqf's quaternions through the command line",
   for (size_t k = 0; k < rows.size(); ++k)
     REQUIRE(rows[k].time == times[k]);  // byte for byte
   // 9D: VQF's earth frame is east-north-up.
-  const Run enu = run_rotkit(
-      {"fuse", "--method", "vqf", "--columns", "1-10", "--frame", "enu", "-i", "imu.csv"}, files);
-  REQUIRE(enu.status == 0);
-  CHECK(worst_against(time_quat_rows(enu.out), doc["quat9d"]) <= 1e-9);
+  CHECK(worst_of_run(
+            {"fuse", "--method", "vqf", "--columns", "1-10", "--frame", "enu", "-i", "imu.csv"},
+            files, doc["quat9d"]) <= 1e-9);
   // --rate 100 with the sensor fields only: the same steps.
-  const Run rate = run_rotkit(
-      {"fuse", "--method", "vqf", "--rate", "100", "--columns", "2-7", "-i", "imu.csv"}, files);
-  REQUIRE(rate.status == 0);
-  CHECK(worst_against(time_quat_rows(rate.out), doc["quat6d"]) <= 1e-9);
+  CHECK(worst_of_run(
+            {"fuse", "--method", "vqf", "--rate", "100", "--columns", "2-7", "-i", "imu.csv"},
+            files, doc["quat6d"]) <= 1e-9);
   // --initial: row 0 is it, and every row the reference in the world frame so rotated.
   const Quat q_initial(0.9, 0.1, -0.3, 0.2);
   const Run init = run_rotkit(
@@ -85,13 +85,11 @@ TEST_CASE("fuse --method vqf: pyvqf's quaternions through the command line",
   // Irregular steps: the nominal step is the first; each row's own dt is integrated.
   const nlohmann::json& irregular = doc["irregular"];
   const Files ifiles = {{"imu.csv", read_vqf_log(irregular["log"])}};
-  const Run i6 = run_rotkit({"fuse", "--method", "vqf", "-i", "imu.csv"}, ifiles);
-  REQUIRE(i6.status == 0);
-  CHECK(worst_against(time_quat_rows(i6.out), irregular["quat6d"]) <= 1e-9);
-  const Run i9 = run_rotkit(
-      {"fuse", "--method", "vqf", "--columns", "1-10", "--frame", "enu", "-i", "imu.csv"}, ifiles);
-  REQUIRE(i9.status == 0);
-  CHECK(worst_against(time_quat_rows(i9.out), irregular["quat9d"]) <= 1e-9);
+  CHECK(worst_of_run({"fuse", "--method", "vqf", "-i", "imu.csv"}, ifiles, irregular["quat6d"]) <=
+        1e-9);
+  CHECK(worst_of_run(
+            {"fuse", "--method", "vqf", "--columns", "1-10", "--frame", "enu", "-i", "imu.csv"},
+            ifiles, irregular["quat9d"]) <= 1e-9);
 }
 
 TEST_CASE("fuse --method vqf: units, the held first row, errors", "[fuse][vqf]") {

@@ -11,21 +11,12 @@
 #include <fmt/format.h>
 #include <catch2/catch.hpp>
 
+#include "support/output_rows.hpp"
 #include "support/run_rotkit.hpp"
 
-using rotkit::testing::error_message;
-using rotkit::testing::Files;
-using rotkit::testing::run_rotkit;
-using rotkit::testing::Terminals;
+using namespace rotkit::testing;
 
 namespace {
-
-size_t count_of(const std::string& text, const std::string& what) {
-  size_t n = 0;
-  for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1))
-    ++n;
-  return n;
-}
 
 bool has_text(const std::string& svg, const std::string& text) {
   return svg.find(">" + text + "</text>") != std::string::npos;

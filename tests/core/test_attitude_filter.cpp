@@ -6,7 +6,6 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
-#include <fstream>
 #include <numbers>
 #include <sstream>
 #include <string>
@@ -28,27 +27,7 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-struct Sample {
-  double t = 0.0;
-  Vec3 gyro, accel, mag;
-};
-
-std::vector<Sample> read_log(const std::string& path) {
-  std::ifstream in(path);
-  REQUIRE(in.good());
-  std::vector<Sample> out;
-  std::string line;
-  std::getline(in, line);  // header
-  while (std::getline(in, line)) {
-    std::vector<double> v;
-    std::stringstream fields(line);
-    for (std::string f; std::getline(fields, f, ',');)
-      v.push_back(std::stod(f));
-    REQUIRE(v.size() == 10);
-    out.push_back({v[0], Vec3(v[1], v[2], v[3]), Vec3(v[4], v[5], v[6]), Vec3(v[7], v[8], v[9])});
-  }
-  return out;
-}
+using Sample = rotkit::testing::ImuSample;
 
 Quat parse_wxyz(const std::string& text) {
   std::stringstream s(text);
@@ -67,7 +46,7 @@ Vec3 up_in_body(const Quat& q_world_body) {
 TEST_CASE("attitude filters: every reference case step by step", "[fuse][reference]") {
   const nlohmann::json& doc = rotkit::testing::reference("fuse_reference.json");
   const std::vector<Sample> log =
-      read_log(std::string(ROTKIT_TEST_DIR) + "/reference/" + doc["input"].get<std::string>());
+      rotkit::testing::reference_imu_log(doc["input"].get<std::string>());
   REQUIRE(log.size() == 750);
   const Quat q0 = rotkit::testing::quat_wxyz(doc["initial_wxyz"]);
   REQUIRE(doc["cases"].size() == 9);

@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <numbers>
 #include <sstream>
 #include <string>
@@ -26,26 +25,10 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-struct Sample {
-  double t = 0.0;
-  Vec3 gyro, accel, mag;
-};
+using Sample = rotkit::testing::ImuSample;
 
 std::vector<Sample> read_vqf_log(const std::string& name = "vqf/imu.csv") {
-  std::ifstream in(std::string(ROTKIT_TEST_DIR) + "/reference/" + name);
-  REQUIRE(in.good());
-  std::vector<Sample> out;
-  std::string line;
-  std::getline(in, line);  // header
-  while (std::getline(in, line)) {
-    std::vector<double> v;
-    std::stringstream fields(line);
-    for (std::string f; std::getline(fields, f, ',');)
-      v.push_back(std::stod(f));
-    REQUIRE(v.size() == 10);
-    out.push_back({v[0], Vec3(v[1], v[2], v[3]), Vec3(v[4], v[5], v[6]), Vec3(v[7], v[8], v[9])});
-  }
-  return out;
+  return rotkit::testing::reference_imu_log(name);
 }
 
 Vec3 vec3(const nlohmann::json& v) {

@@ -9,17 +9,13 @@
 #include <catch2/catch.hpp>
 
 #include "io/svg_plot.hpp"
+#include "support/output_rows.hpp"
 
 using namespace rotkit::io;
 
-namespace {
+using rotkit::testing::count_of;
 
-size_t count_of(const std::string& text, const std::string& what) {
-  size_t n = 0;
-  for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1))
-    ++n;
-  return n;
-}
+namespace {
 
 /// A number attribute of the first element that `element` starts (its last tag, when it names
 /// several: "<g class=\"legend\">\n<rect" is the legend's box).

@@ -43,6 +43,23 @@ std::vector<TimedQuat> time_quat_rows(const std::string& csv) {
   return rows;
 }
 
+std::size_t count_of(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1))
+    ++n;
+  return n;
+}
+
+std::vector<std::string> first_fields(const std::string& csv) {
+  std::vector<std::string> out;
+  std::istringstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line))
+    out.push_back(line.substr(0, line.find(',')));
+  return out;
+}
+
 Quat quat_at(const std::vector<double>& row, size_t at) {
   return Quat(row.at(at), row.at(at + 1), row.at(at + 2), row.at(at + 3));
 }

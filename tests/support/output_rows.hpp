@@ -1,6 +1,7 @@
 #pragma once
 /// Reading rotkit's text output back into numbers, and writing rotations as command-line
 /// literals with every digit, for tests that check results numerically.
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,12 @@ struct TimedQuat {
 /// The rows of such an output after its header line. Throws std::runtime_error for a row that
 /// is not a time and four numbers.
 std::vector<TimedQuat> time_quat_rows(const std::string& csv);
+
+/// How many times `what` occurs in `text` (overlapping occurrences counted).
+std::size_t count_of(const std::string& text, const std::string& what);
+
+/// The first field of each line after the first (a CSV log's times, as written).
+std::vector<std::string> first_fields(const std::string& csv);
 
 /// The Hamilton quaternion of the w x y z numbers of `row` starting at `at`.
 Quat quat_at(const std::vector<double>& row, size_t at = 0);

@@ -28,6 +28,24 @@ std::string reference_text(const std::string& file) {
   return s.str();
 }
 
+std::vector<ImuSample> reference_imu_log(const std::string& file) {
+  std::stringstream text(reference_text(file));
+  std::vector<ImuSample> out;
+  std::string line;
+  std::getline(text, line);  // header
+  while (std::getline(text, line)) {
+    std::vector<double> v;
+    std::stringstream fields(line);
+    for (std::string f; std::getline(fields, f, ',');)
+      v.push_back(std::stod(f));
+    if (v.size() != 10)
+      throw std::runtime_error(file + ": a row of " + std::to_string(v.size()) +
+                               " numbers, not 10");
+    out.push_back({v[0], Vec3(v[1], v[2], v[3]), Vec3(v[4], v[5], v[6]), Vec3(v[7], v[8], v[9])});
+  }
+  return out;
+}
+
 const nlohmann::json& operation_cases(const std::string& op, size_t at_least) {
   const nlohmann::json& cases = reference("operations.json").at(op);
   if (cases.size() < at_least)
