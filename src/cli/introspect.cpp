@@ -39,19 +39,6 @@ std::vector<const CLI::App*> visible_subcommands(const CLI::App& app) {
   return app.get_subcommands([](const CLI::App* sub) { return !sub->get_group().empty(); });
 }
 
-size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<size_t> prev(b.size() + 1), cur(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j)
-    prev[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    cur[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j)
-      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] != b[j - 1])});
-    std::swap(prev, cur);
-  }
-  return prev[b.size()];
-}
-
 void list_options(const CLI::App& app, const std::string& cmd, std::string& out) {
   for (const CLI::Option* opt : app.get_options()) {
     const std::string kind = value_kind(*opt);
@@ -118,15 +105,7 @@ std::vector<std::string> subcommand_names(const CLI::App& app) {
 }
 
 std::string did_you_mean(std::string_view text, const std::vector<std::string>& candidates) {
-  std::string best;
-  size_t best_d = std::max<size_t>(2, text.size() / 3) + 1;
-  for (const auto& c : candidates) {
-    const size_t d = edit_distance(text, c);
-    if (d < best_d) {
-      best_d = d;
-      best = c;
-    }
-  }
+  std::string best = nearest_spelling(text, candidates, 2);
   if (best.empty()) {
     // The start of exactly one candidate ("conv" for convert) is a suggestion too.
     size_t matches = 0;

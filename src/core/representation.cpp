@@ -53,15 +53,7 @@ size_t edit_distance(std::string_view a, std::string_view b) {
 }
 
 std::string suggestion(std::string_view text) {
-  std::string best;
-  size_t best_d = std::max<size_t>(3, text.size() / 3) + 1;
-  for (const auto& s : representation_spellings()) {
-    const size_t d = edit_distance(text, s);
-    if (d < best_d) {
-      best_d = d;
-      best = s;
-    }
-  }
+  const std::string best = nearest_spelling(text, representation_spellings(), 3);
   return best.empty() ? std::string() : cat({" (did you mean ", best, "?)"});
 }
 
@@ -212,6 +204,20 @@ Mat3 read_matrix3(const double* v, bool column_major, int row_stride) {
 }
 
 }  // namespace
+
+std::string nearest_spelling(std::string_view text, const std::vector<std::string>& candidates,
+                             std::size_t floor) {
+  std::string best;
+  std::size_t best_d = std::max<std::size_t>(floor, text.size() / 3) + 1;
+  for (const auto& c : candidates) {
+    const std::size_t d = edit_distance(text, c);
+    if (d < best_d) {
+      best_d = d;
+      best = c;
+    }
+  }
+  return best;
+}
 
 RepresentationParse parse_representation(std::string_view text) {
   RepresentationParse result;

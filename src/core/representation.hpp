@@ -69,6 +69,11 @@ std::vector<std::string> field_names(const Representation& rep);
 /// and all 24 Euler sequences.
 const std::vector<std::string>& representation_spellings();
 
+/// The candidate nearest to `text` in Levenshtein distance (the first of equals) when that
+/// distance is at most max(`floor`, |text| / 3); else empty. For did-you-mean suggestions.
+std::string nearest_spelling(std::string_view text, const std::vector<std::string>& candidates,
+                             std::size_t floor);
+
 /// Outcome of reading numbers as a rotation. Warnings leave a usable value; errors do not.
 enum class DecodeStatus {
   ok,

@@ -356,3 +356,15 @@ TEST_CASE("roll-pitch-yaw and yaw-pitch-roll point at euler:xyz and euler:ZYX",
   CHECK(angle_between(xyz.rotation, ros) < 1e-15);
   CHECK(angle_between(zyx.rotation, ros) < 1e-15);
 }
+
+TEST_CASE("nearest_spelling: the nearest candidate within max(floor, |text|/3) edits",
+          "[representation]") {
+  const std::vector<std::string> names = {"convert", "compose", "inverse"};
+  CHECK(rotkit::nearest_spelling("convet", names, 2) == "convert");  // one edit
+  CHECK(rotkit::nearest_spelling("cmpose", names, 2) == "compose");  // one edit
+  CHECK(rotkit::nearest_spelling("xyz", names, 2).empty());          // far from all
+  CHECK(rotkit::nearest_spelling("cnvrt", names, 2) == "convert");   // two edits: the floor
+  CHECK(rotkit::nearest_spelling("cnvrt", names, 1).empty());        // floor 1: too far
+  CHECK(rotkit::nearest_spelling("", names, 2).empty());
+  CHECK(rotkit::nearest_spelling("quatt", rotkit::representation_spellings(), 3) == "quat");
+}
