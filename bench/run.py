@@ -139,13 +139,14 @@ def write_inputs(d, rows, rng):
             f.write(f'{{"t":{t},"qw":{w},"qx":{x},"qy":{y},"qz":{z}}}\n')
     paths["quat.jsonl"] = p
     # A gyro log, 200 Hz, smooth rates.
+    def rates(t):
+        return f"{0.5 * math.sin(t)!r},{0.3 * math.cos(0.7 * t)!r},{0.2 + 0.1 * math.sin(1.3 * t)!r}"
+
     p = os.path.join(d, "gyro.csv")
     with open(p, "w") as f:
         f.write("t,wx,wy,wz\n")
         for k in range(rows):
-            t = k / 200.0
-            f.write(f"{t0 + k * 5_000_000},{0.5 * math.sin(t)!r},{0.3 * math.cos(0.7 * t)!r},"
-                    f"{0.2 + 0.1 * math.sin(1.3 * t)!r}\n")
+            f.write(f"{t0 + k * 5_000_000},{rates(k / 200.0)}\n")
     paths["gyro.csv"] = p
     # An IMU log for fuse: the same rates and an accelerometer near gravity, 200 Hz.
     p = os.path.join(d, "imu.csv")
@@ -153,8 +154,7 @@ def write_inputs(d, rows, rng):
         f.write("t,gx,gy,gz,ax,ay,az\n")
         for k in range(rows):
             t = k / 200.0
-            f.write(f"{t0 + k * 5_000_000},{0.5 * math.sin(t)!r},{0.3 * math.cos(0.7 * t)!r},"
-                    f"{0.2 + 0.1 * math.sin(1.3 * t)!r},{0.5 * math.sin(0.9 * t)!r},"
+            f.write(f"{t0 + k * 5_000_000},{rates(t)},{0.5 * math.sin(0.9 * t)!r},"
                     f"{0.4 * math.cos(0.6 * t)!r},{9.7 + 0.1 * math.sin(1.1 * t)!r}\n")
     paths["imu.csv"] = p
     # Keyframes (every 10th row of the trajectory) and query times for slerp.

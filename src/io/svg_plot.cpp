@@ -688,29 +688,31 @@ std::string format_tick(double v, double step) {
   return fmt::format("{:.{}f}", v, decimals);
 }
 
-std::vector<size_t> reduce_by_column(std::span<const double> px, std::span<const double> py) {
+namespace {
+
+/// The indices `reducer` keeps of the points (px, py).
+template <class Reducer>
+std::vector<size_t> reduce(std::span<const double> px, std::span<const double> py,
+                           Reducer reducer) {
   std::vector<Kept> kept;
-  ColumnReducer r;
   for (size_t i = 0; i < std::min(px.size(), py.size()); ++i)
-    r.add(Kept{i, px[i], py[i]}, kept);
-  r.finish(kept);
+    reducer.add(Kept{i, px[i], py[i]}, kept);
+  reducer.finish(kept);
   std::vector<size_t> out;
   for (const Kept& k : kept)
     out.push_back(k.index);
   return out;
 }
 
+}  // namespace
+
+std::vector<size_t> reduce_by_column(std::span<const double> px, std::span<const double> py) {
+  return reduce(px, py, ColumnReducer());
+}
+
 std::vector<size_t> reduce_by_distance(std::span<const double> px, std::span<const double> py,
                                        double tolerance_px) {
-  std::vector<Kept> kept;
-  DistanceReducer r(tolerance_px);
-  for (size_t i = 0; i < std::min(px.size(), py.size()); ++i)
-    r.add(Kept{i, px[i], py[i]}, kept);
-  r.finish(kept);
-  std::vector<size_t> out;
-  for (const Kept& k : kept)
-    out.push_back(k.index);
-  return out;
+  return reduce(px, py, DistanceReducer(tolerance_px));
 }
 
 void write_text_file(const std::string& path, std::string_view text) {
