@@ -252,8 +252,8 @@ Runner setup_align(CLI::App& app) {
       ->description(
           "Warnings about the data (a normalized quaternion, a projected matrix; --vectors: "
           "pairs that do not determine the rotation) are errors");
-  app.footer(std::string(kAlignHelp) + "\n" + kVectorsHelp + "\n\n" + kRepresentationHelp);
-  return [o](Context& ctx) { return run(*o, ctx); };
+  return finish_setup(
+      app, std::string(kAlignHelp) + "\n" + kVectorsHelp + "\n\n" + kRepresentationHelp, o, run);
 }
 
 }  // namespace rotkit::cli

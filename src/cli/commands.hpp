@@ -2,6 +2,7 @@
 /// The command table: one entry per subcommand, the single source of the subcommand list for
 /// the CLI, `rotkit help`, the man-page check and the shell completions.
 #include <functional>
+#include <memory>
 #include <span>
 #include <string>
 
@@ -13,6 +14,21 @@ namespace rotkit::cli {
 
 /// Runs a parsed subcommand; returns the exit status.
 using Runner = std::function<int(Context&)>;
+
+/// The end of a subcommand's setup: --help's `footer`, and the runner of `run` on the options
+/// `o` the setup registered (the runner owns them).
+template <class Options>
+Runner finish_setup(CLI::App& app, const std::string& footer, std::shared_ptr<Options> o,
+                    int (*run)(const Options&, Context&)) {
+  app.footer(footer);
+  return [o, run](Context& ctx) { return run(*o, ctx); };
+}
+
+/// The footer of a subcommand that reads and writes rotations: kRepresentationHelp, then
+/// `examples`.
+inline std::string stream_footer(const char* examples) {
+  return std::string(kRepresentationHelp) + "\n" + examples;
+}
 
 struct Command {
   const char* name;

@@ -83,4 +83,14 @@ Representation default_output(const Representation& from, bool literal_translati
   return pose;
 }
 
+InOut resolve_in_out(const CommonOptions& o, bool to_given, Context& ctx) {
+  InOut r;
+  r.from = resolve_representation(o.from, o.degrees, "--from");
+  r.to_given = to_given;
+  r.to = to_given ? resolve_representation(o.to, o.degrees, "--to") : r.from;
+  ctx.diag.set_quiet(o.quiet);
+  configure_output(o, ctx);
+  return r;
+}
+
 }  // namespace rotkit::cli

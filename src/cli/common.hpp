@@ -54,6 +54,16 @@ Representation resolve_representation(const std::string& text, bool degrees,
 /// pose= or transform= literal, --left, --right) has one.
 Representation default_output(const Representation& from, bool literal_translation);
 
+/// --from and --to of such a subcommand: `to` is --to when given (`to_given`), else --from's
+/// (default_output may still make it a pose). Applies --quiet and the output options
+/// (configure_output). Throws UsageError.
+struct Context;
+struct InOut {
+  Representation from, to;
+  bool to_given = false;
+};
+InOut resolve_in_out(const CommonOptions& o, bool to_given, Context& ctx);
+
 /// The help text of such a --to.
 inline constexpr const char* kToDefaultsToInput =
     "Representation of the output (default: --from's; pose when a ROT has a translation "

@@ -46,12 +46,7 @@ RotationLiteral literal(const std::string& text, const Representation& from,
 }
 
 int run(const ComposeOptions& o, Context& ctx) {
-  const Representation from = resolve_representation(o.common.from, o.common.degrees, "--from");
-  const bool to_given = o.to_option->count() > 0;
-  Representation to =
-      to_given ? resolve_representation(o.common.to, o.common.degrees, "--to") : from;
-  ctx.diag.set_quiet(o.common.quiet);
-  configure_output(o.common, ctx);
+  auto [from, to, to_given] = resolve_in_out(o.common, o.to_option->count() > 0, ctx);
   if (!o.rotations.empty()) {
     if (!o.left.empty() || !o.right.empty() || o.invert || o.relative)
       throw UsageError(
@@ -69,9 +64,7 @@ int run(const ComposeOptions& o, Context& ctx) {
       translation = translation || rot.rep.has_translation();
     }
     if (!to_given) to = default_output(to, translation);
-    RowSink sink(o.common, to, ctx);
-    return write_argument_rows(sink, o.common, ctx, 1,
-                               [&](size_t, std::string&) { return product; });
+    return write_argument_pose(o.common, to, ctx, product);
   }
   const RotationLiteral left =
       o.left.empty() ? RotationLiteral{Pose{}, from} : literal(o.left, from, o, "--left", ctx);
@@ -91,17 +84,15 @@ int run(const ComposeOptions& o, Context& ctx) {
     pose = left.pose * pose * right.pose;
     return true;
   };
-  RowRun run;
-  run.parallel = !o.relative;  // rows are independent unless --relative links them
-  return run_input_rows(o.common, from, to, ctx, step, run);
+  // Rows are independent unless --relative links them.
+  return run_input_rows(o.common, from, to, ctx, step, in_place_rows(!o.relative));
 }
 
 }  // namespace
 
 Runner setup_compose(CLI::App& app) {
   auto o = std::make_shared<ComposeOptions>();
-  add_stream_options(app, o->common);
-  o->to_option = app.get_option("--to")->description(kToDefaultsToInput)->default_str("");
+  o->to_option = add_stream_options_to_from(app, o->common);
   app.add_option("--left", o->left,
                  "Stream mode: multiply every row on the left by ROT ([REP=]NUMBERS, bare "
                  "numbers read with --from): L R")
@@ -117,8 +108,7 @@ Runner setup_compose(CLI::App& app) {
                  "euler:ZYX:deg=90,0,0, quat:inv=1,0,0,0) or bare numbers read with --from; "
                  "without them, rows are read from --input or stdin")
       ->type_name("ROT");
-  app.footer(std::string(kRepresentationHelp) + "\n" + kComposeExamples);
-  return [o](Context& ctx) { return run(*o, ctx); };
+  return finish_setup(app, stream_footer(kComposeExamples), o, run);
 }
 
 }  // namespace rotkit::cli

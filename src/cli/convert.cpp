@@ -84,8 +84,7 @@ Runner setup_convert(CLI::App& app) {
       ->check(CLI::IsMember({"s", "ms", "us", "ns"}));
   add_time_unit_out_option(app, o->time_unit_out,
                            "The time is the first field (unit: --time-unit, default s).");
-  app.footer(std::string(kRepresentationHelp) + "\n" + kConvertExamples);
-  return [o](Context& ctx) { return run(*o, ctx); };
+  return finish_setup(app, stream_footer(kConvertExamples), o, run);
 }
 
 }  // namespace rotkit::cli

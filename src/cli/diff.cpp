@@ -458,8 +458,7 @@ Runner setup_diff(CLI::App& app) {
       ->type_name("FILE")
       ->expected(2)
       ->required();
-  app.footer(std::string(kDiffHelp) + "\n\n" + kRepresentationHelp);
-  return [o](Context& ctx) { return run(*o, ctx); };
+  return finish_setup(app, std::string(kDiffHelp) + "\n\n" + kRepresentationHelp, o, run);
 }
 
 }  // namespace rotkit::cli

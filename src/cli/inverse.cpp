@@ -31,12 +31,7 @@ Examples:
   rotkit inverse --from pose:xyzw --to pose:xyzw -i trajectory_tum.txt)";
 
 int run(const InverseOptions& o, Context& ctx) {
-  const Representation from = resolve_representation(o.common.from, o.common.degrees, "--from");
-  const bool to_given = o.to_option->count() > 0;
-  Representation to =
-      to_given ? resolve_representation(o.common.to, o.common.degrees, "--to") : from;
-  ctx.diag.set_quiet(o.common.quiet);
-  configure_output(o.common, ctx);
+  auto [from, to, to_given] = resolve_in_out(o.common, o.to_option->count() > 0, ctx);
   if (!o.rotation.empty()) {
     reject_input_with_arguments(o.common, "inverse", "a ROT argument");
     std::string literal;  // "1 0 0 0" and "1,0,0,0" alike, as convert's VALUES
@@ -46,32 +41,26 @@ int run(const InverseOptions& o, Context& ctx) {
                                                        ctx.diag, o.common.strict);
     const Pose& pose = rot.pose;
     if (!to_given) to = default_output(from, rot.rep.has_translation());
-    RowSink sink(o.common, to, ctx);
-    return write_argument_rows(sink, o.common, ctx, 1,
-                               [&](size_t, std::string&) { return inverse(pose); });
+    return write_argument_pose(o.common, to, ctx, inverse(pose));
   }
   const RowStep step = [](Row& row, RowError&) {
     row.pose = inverse(row.pose);
     return true;
   };
-  RowRun run;
-  run.parallel = true;
-  return run_input_rows(o.common, from, to, ctx, step, run);
+  return run_input_rows(o.common, from, to, ctx, step, in_place_rows(true));
 }
 
 }  // namespace
 
 Runner setup_inverse(CLI::App& app) {
   auto o = std::make_shared<InverseOptions>();
-  add_stream_options(app, o->common);
-  o->to_option = app.get_option("--to")->description(kToDefaultsToInput)->default_str("");
+  o->to_option = add_stream_options_to_from(app, o->common);
   app.add_option("rotation", o->rotation,
                  "One rotation, [REP=]NUMBERS or bare numbers (commas or spaces) read with --from; "
                  "without it, "
                  "each row read from --input or stdin is inverted")
       ->type_name("ROT");
-  app.footer(std::string(kRepresentationHelp) + "\n" + kInverseExamples);
-  return [o](Context& ctx) { return run(*o, ctx); };
+  return finish_setup(app, stream_footer(kInverseExamples), o, run);
 }
 
 }  // namespace rotkit::cli

@@ -85,8 +85,7 @@ Runner setup_mean(CLI::App& app) {
                  "The field holding each row's weight (>= 0; 1-based index or header name); "
                  "default: equal weights")
       ->type_name("FIELD");
-  app.footer(std::string(kRepresentationHelp) + "\n" + kMeanExamples);
-  return [o](Context& ctx) { return run(*o, ctx); };
+  return finish_setup(app, stream_footer(kMeanExamples), o, run);
 }
 
 }  // namespace rotkit::cli

@@ -217,4 +217,9 @@ void add_stream_options(CLI::App& app, CommonOptions& o) {
   add_check_options(app, o);
 }
 
+const CLI::Option* add_stream_options_to_from(CLI::App& app, CommonOptions& o) {
+  add_stream_options(app, o);
+  return app.get_option("--to")->description(kToDefaultsToInput)->default_str("");
+}
+
 }  // namespace rotkit::cli

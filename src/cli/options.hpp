@@ -30,6 +30,10 @@ void add_check_options(CLI::App& app, CommonOptions& o);
 /// options, in that order (the order of --help).
 void add_stream_options(CLI::App& app, CommonOptions& o);
 
+/// add_stream_options for a subcommand whose --to defaults to --from (inverse, compose; see
+/// default_output): returns --to, to tell whether it was given.
+const CLI::Option* add_stream_options_to_from(CLI::App& app, CommonOptions& o);
+
 /// --time-unit-out UNIT (s, ms, us, ns) into `unit`: the unit of the times written, converted
 /// exactly in decimal from the input's (--time-unit); without it times are copied byte for byte.
 /// `what` ends the help text (the subcommand's times, e.g. "the time of each row").

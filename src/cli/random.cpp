@@ -108,8 +108,7 @@ Runner setup_random(CLI::App& app) {
   app.add_flag("--no-header", o->no_header, "No header line, not even text's");
   app.add_flag("--line-buffered", o->line_buffered,
                "Flush after every row (the default when stdout is a terminal)");
-  app.footer(kRandomExamples);
-  return [o](Context& ctx) { return run(*o, ctx); };
+  return finish_setup(app, kRandomExamples, o, run);
 }
 
 }  // namespace rotkit::cli

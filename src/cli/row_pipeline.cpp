@@ -232,4 +232,10 @@ int write_argument_rows(RowSink& sink, const CommonOptions& o, Context& ctx, siz
   return status;
 }
 
+int write_argument_pose(const CommonOptions& o, const Representation& to, Context& ctx,
+                        const Pose& pose) {
+  RowSink sink(o, to, ctx);
+  return write_argument_rows(sink, o, ctx, 1, [&](size_t, std::string&) { return pose; });
+}
+
 }  // namespace rotkit::cli

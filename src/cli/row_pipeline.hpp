@@ -55,6 +55,14 @@ int run_rows(RowInput input, const CommonOptions& o, const Representation& from,
              const Representation& to, RowSpec spec, Context& ctx, const RowStep& step,
              const RowRun& run);
 
+/// The RowRun of a subcommand that rewrites each row in place (the defaults), block-parallel
+/// when `parallel`.
+inline RowRun in_place_rows(bool parallel) {
+  RowRun run;
+  run.parallel = parallel;
+  return run;
+}
+
 /// run_rows on --input (o.input) with `spec`, its rotation's fields --columns (o.columns).
 int run_input_rows(const CommonOptions& o, const Representation& from, const Representation& to,
                    Context& ctx, const RowStep& step, const RowRun& run, RowSpec spec = {});
@@ -70,5 +78,9 @@ using ArgumentRow = std::function<Pose(size_t i, std::string& leading)>;
 /// reported, left out, exit status 1). Returns the exit status.
 int write_argument_rows(RowSink& sink, const CommonOptions& o, Context& ctx, size_t count,
                         const ArgumentRow& row);
+
+/// write_argument_rows of one computed pose (compose A B, inverse ROT): its only row, in `to`.
+int write_argument_pose(const CommonOptions& o, const Representation& to, Context& ctx,
+                        const Pose& pose);
 
 }  // namespace rotkit::cli

@@ -271,8 +271,7 @@ Runner setup_rpe(CLI::App& app) {
   app.add_flag("--kitti", o->kitti,
                "The KITTI odometry benchmark's drift: segments of 100-800 m of REF's path, "
                "translation in %, rotation in deg/100 m (replaces --delta, --relation)");
-  app.footer(std::string(kRpeHelp) + "\n\n" + kRepresentationHelp);
-  return [o](Context& ctx) { return run(*o, ctx); };
+  return finish_setup(app, std::string(kRpeHelp) + "\n\n" + kRepresentationHelp, o, run);
 }
 
 }  // namespace rotkit::cli

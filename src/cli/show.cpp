@@ -193,8 +193,7 @@ Runner setup_show(CLI::App& app) {
                  "spaces) read with --from")
       ->type_name("ROT")
       ->required();
-  app.footer(kShowExamples);
-  return [o](Context& ctx) { return run(*o, ctx); };
+  return finish_setup(app, kShowExamples, o, run);
 }
 
 }  // namespace rotkit::cli

@@ -566,8 +566,7 @@ Runner setup_slerp(CLI::App& app) {
   app.add_option("rotations", o->rotations,
                  "Two rotations q0 q1, each [REP=]NUMBERS or bare numbers read with --from")
       ->type_name("ROT");
-  app.footer(std::string(kRepresentationHelp) + "\n" + kSlerpExamples);
-  return [o](Context& ctx) { return run(*o, ctx); };
+  return finish_setup(app, stream_footer(kSlerpExamples), o, run);
 }
 
 }  // namespace rotkit::cli
