@@ -395,7 +395,7 @@ int write_queries(const SlerpOptions& o, const KeyframeInterpolator& interp,
                   const KeyframeReader& keyframes, QuerySource& queries, RowSink& sink,
                   Context& ctx) {
   int status = 0;
-  size_t cursor = 0;
+  KeyframeInterpolator::Cursor cursor;
   while (true) {
     try {
       const std::optional<QueryTime> q = queries.next();

@@ -26,7 +26,7 @@ bool is_finite(const Vec3& v) {
 
 }  // namespace
 
-Quat slerp(const Quat& q0_in, const Quat& q1_in, double t, bool long_path) {
+SlerpArc::SlerpArc(const Quat& q0_in, const Quat& q1_in, bool long_path) {
   const Quat q0 = q0_in.normalized();
   Quat q1 = q1_in.normalized();
   // Antipodal case: choose the representative of q1 on the requested arc.
@@ -34,18 +34,25 @@ Quat slerp(const Quat& q0_in, const Quat& q1_in, double t, bool long_path) {
   if (short_needs_flip != long_path) q1 = negated(q1);
   // Relative rotation in the body frame of q0; its w has the sign of the chosen arc.
   const Quat d = q0.conjugate() * q1;
-  Vec3 r;  // rotation vector of the path from q0 to q1, q1 = q0 Exp(r)
   if (!long_path) {
-    r = rotvec_from_quat(d);  // d.w >= 0: the arc of angle theta <= pi
+    r_ = rotvec_from_quat(d);  // d.w >= 0: the arc of angle theta <= pi
   } else {
     // d.w <= 0: Log(-d) = theta_s axis (theta_s <= pi) is the short arc; -d = Exp(r_s) and
     // d = Exp((theta_s - 2 pi) axis), the long way round the same axis.
     const Vec3 r_short = rotvec_from_quat(negated(d));
     const double theta_short = r_short.norm();
     const Vec3 axis = theta_short > 0.0 ? Vec3(r_short / theta_short) : Vec3(Vec3::UnitX());
-    r = (theta_short - 2.0 * std::numbers::pi) * axis;
+    r_ = (theta_short - 2.0 * std::numbers::pi) * axis;
   }
-  return (q0 * quat_from_rotvec(t * r)).normalized();
+  q0_ = q0;
+}
+
+Quat SlerpArc::at(double t) const {
+  return (q0_ * quat_from_rotvec(t * r_)).normalized();
+}
+
+Quat slerp(const Quat& q0, const Quat& q1, double t, bool long_path) {
+  return SlerpArc(q0, q1, long_path).at(t);
 }
 
 Pose interpolate(const Pose& a, const Pose& b, double t, bool long_path) {
@@ -170,29 +177,37 @@ std::optional<Pose> KeyframeInterpolator::at(double time_s) const {
                                    [](double t, const Keyframe& k) { return t < k.time_s; });
   // it - 1 is the last keyframe with t_i <= time_s; used as the cursor so find_segment returns
   // at once.
-  std::size_t cursor = it == keyframes_.begin() ? 0 : std::size_t(it - keyframes_.begin()) - 1;
+  Cursor cursor;
+  cursor.segment = it == keyframes_.begin() ? 0 : std::size_t(it - keyframes_.begin()) - 1;
   return evaluate(time_s, cursor);
 }
 
-std::optional<Pose> KeyframeInterpolator::at(double time_s, std::size_t& cursor) const {
+std::optional<Pose> KeyframeInterpolator::at(double time_s, Cursor& cursor) const {
   return evaluate(time_s, cursor);
 }
 
-std::optional<Pose> KeyframeInterpolator::evaluate(double time_s, std::size_t& cursor) const {
+std::optional<Pose> KeyframeInterpolator::evaluate(double time_s, Cursor& cursor) const {
   if (std::isnan(time_s)) return std::nullopt;
   if (time_s < start_time_s() || time_s > end_time_s()) {
     if (extrapolation_ == Extrapolation::none) return std::nullopt;
     return time_s < start_time_s() ? keyframes_.front().pose : keyframes_.back().pose;
   }
   if (time_s == end_time_s()) return keyframes_.back().pose;  // also the single-keyframe case
-  const std::size_t i = find_segment(time_s, cursor);
-  cursor = i;
+  const std::size_t i = find_segment(time_s, cursor.segment);
+  cursor.segment = i;
   const Keyframe& k0 = keyframes_[i];
   const Keyframe& k1 = keyframes_[i + 1];
   if (time_s == k0.time_s) return k0.pose;
   const double h = k1.time_s - k0.time_s;
   const double u = (time_s - k0.time_s) / h;
-  if (method_ == InterpolationMethod::slerp) return interpolate(k0.pose, k1.pose, u);
+  if (method_ == InterpolationMethod::slerp) {
+    // interpolate(k0.pose, k1.pose, u), its arc kept for the segment's next queries.
+    if (cursor.arc_segment != i) {
+      cursor.arc = SlerpArc(k0.pose.rotation, k1.pose.rotation);
+      cursor.arc_segment = i;
+    }
+    return Pose{cursor.arc.at(u), (1.0 - u) * k0.pose.translation + u * k1.pose.translation};
+  }
 
   const Quat q =
       squad(k0.pose.rotation, k1.pose.rotation, control_start_[i], control_end_[i + 1], u);

@@ -4,6 +4,7 @@
 /// Hamilton quaternions, active rotations; tangent vectors are rotation vectors in the body frame
 /// of the left operand, q(t) = q0 * Exp(t r) (Sola 2017, section 4.4).
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -22,6 +23,20 @@ namespace rotkit {
 /// to rounding of the normalization. Result unit norm, not canonicalized (it is continuous in
 /// t). Precondition: q0, q1 non-zero (they are normalized); t finite.
 Quat slerp(const Quat& q0, const Quat& q1, double t, bool long_path = false);
+
+/// One arc of slerp, for many fractions t between the same two rotations: the normalization of
+/// q0 and q1 and the relative rotation's Log are computed once (at construction), and at(t) is
+/// exactly slerp(q0, q1, t, long_path), bit for bit. Precondition: as slerp.
+class SlerpArc {
+ public:
+  SlerpArc() = default;  ///< the identity's arc to itself
+  SlerpArc(const Quat& q0, const Quat& q1, bool long_path = false);
+  Quat at(double t) const;
+
+ private:
+  Quat q0_ = Quat::Identity();  ///< q0, normalized
+  Vec3 r_ = Vec3::Zero();       ///< the arc's rotation vector: q1 = q0 Exp(r)
+};
 
 /// Interpolation of rigid motions: slerp(a.rotation, b.rotation, t, long_path) of the rotations
 /// (the shorter arc, or with `long_path` the other one) and linear interpolation
@@ -98,10 +113,18 @@ class KeyframeInterpolator {
   /// segment by binary search, O(log n). NaN times give nullopt.
   std::optional<Pose> at(double time_s) const;
 
-  /// Same, with a cursor (a segment index, start it at 0) for sorted queries: the segment is
+  /// Where the last query was, for the next: its segment, and (slerp) that segment's arc.
+  struct Cursor {
+    std::size_t segment = 0;             ///< the search starts here (any value: it is clamped)
+    std::size_t arc_segment = SIZE_MAX;  ///< the segment `arc` belongs to (SIZE_MAX: none)
+    SlerpArc arc;
+  };
+
+  /// Same, with a cursor (start it default-constructed) for sorted queries: the segment is
   /// searched from the cursor outwards with doubling steps and the cursor is updated, so a sweep
-  /// of m increasing times costs O(m + n) in total, and any query at most O(log n).
-  std::optional<Pose> at(double time_s, std::size_t& cursor) const;
+  /// of m increasing times costs O(m + n) in total, and any query at most O(log n); queries in
+  /// the same segment reuse its arc (the same poses as without the cursor, bit for bit).
+  std::optional<Pose> at(double time_s, Cursor& cursor) const;
 
   /// Keyframes after sign alignment and normalization.
   const std::vector<Keyframe>& keyframes() const { return keyframes_; }
@@ -115,7 +138,7 @@ class KeyframeInterpolator {
   /// Segment i with t_i <= time_s < t_{i+1}, searched from `hint`. Precondition: time_s in
   /// [start_time_s(), end_time_s()), at least two keyframes.
   std::size_t find_segment(double time_s, std::size_t hint) const;
-  std::optional<Pose> evaluate(double time_s, std::size_t& cursor) const;
+  std::optional<Pose> evaluate(double time_s, Cursor& cursor) const;
 
   std::vector<Keyframe> keyframes_;
   InterpolationMethod method_ = InterpolationMethod::slerp;

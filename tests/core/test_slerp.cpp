@@ -331,19 +331,29 @@ TEST_CASE("keyframe cursor gives the same poses as binary search", "[slerp]") {
     std::shuffle(shuffled.begin(), shuffled.end(), rng);
     std::vector<double> reversed(queries.rbegin(), queries.rend());
     for (const auto* list : {&queries, &shuffled, &reversed}) {
-      std::size_t cursor = 0;
+      KeyframeInterpolator::Cursor cursor;
       for (double q : *list) {
         const std::optional<Pose> a = k.at(q, cursor);
         const std::optional<Pose> b = k.at(q);
         REQUIRE(a.has_value());
         REQUIRE(b.has_value());
-        CHECK(distance(a->rotation, b->rotation) == 0.0);
+        CHECK(a->rotation.coeffs() == b->rotation.coeffs());  // bit for bit (the arc reused)
         CHECK(a->translation == b->translation);
+        if (method == InterpolationMethod::slerp && q > keys.front().time_s &&
+            q < keys.back().time_s) {
+          // The cursor's arc gives exactly interpolate() of the segment.
+          const std::size_t i = cursor.segment;
+          if (q == keys[i].time_s) continue;  // a keyframe's time gives the keyframe itself
+          const double u = (q - keys[i].time_s) / (keys[i + 1].time_s - keys[i].time_s);
+          const Pose direct = interpolate(k.keyframes()[i].pose, k.keyframes()[i + 1].pose, u);
+          CHECK(a->rotation.coeffs() == direct.rotation.coeffs());
+        }
       }
     }
     // A stale cursor beyond the end is harmless.
-    std::size_t cursor = 100000;
-    CHECK(distance(k.at(1.0, cursor)->rotation, k.at(1.0)->rotation) == 0.0);
+    KeyframeInterpolator::Cursor cursor;
+    cursor.segment = 100000;
+    CHECK(k.at(1.0, cursor)->rotation.coeffs() == k.at(1.0)->rotation.coeffs());
   }
 }
 
@@ -517,4 +527,22 @@ TEST_CASE("slerp matches scipy's Slerp", "[slerp]") {
       }
     }
   }
+}
+
+TEST_CASE("SlerpArc::at is slerp bit for bit", "[slerp]") {
+  Random rng(29);
+  for (int i = 0; i < 300; ++i) {
+    const Quat q0 = rng.quat();
+    // Random pairs, close pairs (1e-9 rad), antipodal and opposite-hemisphere pairs.
+    Quat q1 = rng.quat();
+    if (i % 4 == 1) q1 = q0 * quat_from_rotvec(Vec3(1e-9, -2e-9, 0.5e-9));
+    if (i % 4 == 2) q1 = Quat(-q0.w(), -q0.x(), -q0.y(), -q0.z());
+    if (i % 4 == 3) q1 = Quat(-q1.w(), -q1.x(), -q1.y(), -q1.z());
+    for (bool long_path : {false, true}) {
+      const SlerpArc arc(q0, q1, long_path);
+      for (double t : {0.0, 1e-12, 0.25, 0.5, 0.9999, 1.0, 1.5, -0.5})
+        CHECK(arc.at(t).coeffs() == slerp(q0, q1, t, long_path).coeffs());
+    }
+  }
+  CHECK(SlerpArc().at(0.3).coeffs() == Quat::Identity().coeffs());
 }
