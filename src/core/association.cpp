@@ -4,32 +4,95 @@
 
 namespace rotkit {
 
+bool NearestMatcher::push_long(double t_s) {
+  const std::size_t row = pushed_++;
+  if (!has_candidate_) {
+    has_candidate_ = true;
+    candidate_ = row;
+    candidate_t_s_ = t_s;
+    return true;
+  }
+  // Of a run of equal times the first is the candidate: the rest are never nearer.
+  if (t_s == candidate_t_s_) return false;
+  has_next_ = true;
+  next_ = row;
+  next_t_s_ = t_s;
+  return true;
+}
+
+/// The candidate only moves forward: for non-decreasing times, evo's argmin (the first of the
+/// nearest) is non-decreasing too. It moves to the next distinct time only when that is strictly
+/// nearer, which is argmin's tie rule.
+bool NearestMatcher::needs_long(double t_s) {
+  while (true) {
+    if (!has_candidate_ || !has_next_) return !ended_;
+    if (!(distance(next_t_s_, t_s) < distance(candidate_t_s_, t_s))) return false;
+    candidate_ = next_;
+    candidate_t_s_ = next_t_s_;
+    has_next_ = false;
+  }
+}
+
+std::optional<std::size_t> NearestMatcher::match(double t_s) const {
+  if (!has_candidate_ || !(distance(candidate_t_s_, t_s) <= max_dt_s_)) return std::nullopt;
+  return candidate_;
+}
+
+void InterpolationMatcher::push_est(double t_s) {
+  const double at_s = t_s + offset_s_;
+  if (pushed_++ == 0) {
+    has_first_ = true;
+    first_t_s_ = current_t_s_ = at_s;
+    return;
+  }
+  has_next_ = true;
+  next_t_s_ = at_s;
+}
+
+/// est0 only moves forward, to the last row whose successor is later than t: a repeated time's
+/// segment of length zero is skipped.
+bool InterpolationMatcher::needs_est(double t_s) {
+  if (!has_first_) return !ended_;
+  if (t_s < first_t_s_) return false;
+  while (true) {
+    if (!has_next_) return !ended_;
+    if (!(next_t_s_ <= t_s)) return false;
+    ++current_;
+    current_t_s_ = next_t_s_;
+    has_next_ = false;
+  }
+}
+
+std::optional<InterpolatedPair> InterpolationMatcher::match(std::size_t ref, double t_s) const {
+  if (!has_first_ || t_s < first_t_s_) return std::nullopt;
+  if (!has_next_) {  // est0 is EST's last row
+    if (t_s > current_t_s_) return std::nullopt;
+    return InterpolatedPair{ref, current_, current_, 0.0};
+  }
+  if (current_t_s_ == t_s) return InterpolatedPair{ref, current_, current_, 0.0};
+  const double fraction = (t_s - current_t_s_) / (next_t_s_ - current_t_s_);
+  return InterpolatedPair{ref, current_, current_ + 1, fraction};
+}
+
 namespace {
 
-/// Nearest-time matching of every time of `short_s` in `long_s`: `shift_s` is added to the
-/// times of `long_s` (or subtracted from those of `short_s`: the same difference). The pointer
-/// into `long_s` only moves forward: for non-decreasing times, evo's argmin (the first of the
-/// nearest) is non-decreasing too. It stays on the first of a run of equal times and moves to
-/// the next distinct time only when that is strictly nearer, which is argmin's tie rule.
+/// Nearest-time matching of every time of `short_s` in `long_s`: `short_shift_s` is added to the
+/// times of `short_s`, `long_shift_s` to those of `long_s` (NearestMatcher).
 template <typename Emit>
 void merge_nearest(std::span<const double> short_s, double short_shift_s,
                    std::span<const double> long_s, double long_shift_s, double max_dt_s,
                    Emit&& emit) {
-  if (long_s.empty()) return;
-  std::size_t j = 0;
-  const auto distance = [&](std::size_t k, double t) {
-    return std::abs((long_s[k] + long_shift_s) - t);
-  };
+  NearestMatcher matcher(max_dt_s, long_shift_s);
+  std::size_t pushed = 0;
   for (std::size_t i = 0; i < short_s.size(); ++i) {
     const double t = short_s[i] + short_shift_s;
-    while (true) {
-      std::size_t k = j + 1;
-      while (k < long_s.size() && long_s[k] == long_s[j])
-        ++k;
-      if (k >= long_s.size() || !(distance(k, t) < distance(j, t))) break;
-      j = k;
+    while (matcher.needs_long(t)) {
+      if (pushed < long_s.size())
+        matcher.push_long(long_s[pushed++]);
+      else
+        matcher.end_long();
     }
-    if (distance(j, t) <= max_dt_s) emit(i, j);
+    if (const std::optional<std::size_t> j = matcher.match(t)) emit(i, *j);
   }
 }
 
@@ -57,21 +120,16 @@ std::vector<InterpolatedPair> associate_interpolated(std::span<const double> ref
                                                      std::span<const double> est_s,
                                                      double offset_s) {
   std::vector<InterpolatedPair> pairs;
-  if (est_s.empty()) return pairs;
-  const std::size_t last = est_s.size() - 1;
-  const auto est_at = [&](std::size_t k) { return est_s[k] + offset_s; };
-  std::size_t k = 0;
+  InterpolationMatcher matcher(offset_s);
+  std::size_t pushed = 0;
   for (std::size_t i = 0; i < ref_s.size(); ++i) {
-    const double t = ref_s[i];
-    if (t < est_at(0) || t > est_at(last)) continue;
-    while (k < last && est_at(k + 1) <= t)
-      ++k;
-    if (k == last || est_at(k) == t) {
-      pairs.push_back({i, k, k, 0.0});
-      continue;
+    while (matcher.needs_est(ref_s[i])) {
+      if (pushed < est_s.size())
+        matcher.push_est(est_s[pushed++]);
+      else
+        matcher.end_est();
     }
-    const double fraction = (t - est_at(k)) / (est_at(k + 1) - est_at(k));
-    pairs.push_back({i, k, k + 1, fraction});
+    if (const std::optional<InterpolatedPair> p = matcher.match(i, ref_s[i])) pairs.push_back(*p);
   }
   return pairs;
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstddef>
 #include <numbers>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -21,6 +22,15 @@ using namespace rotkit;
 
 namespace {
 
+/// evo's rule for one time t: argmin over all of `longer` + shift (the first of equal
+/// distances).
+std::size_t argmin(const std::vector<double>& longer, double shift, double t) {
+  std::size_t best = 0;
+  for (std::size_t k = 1; k < longer.size(); ++k)
+    if (std::abs(longer[k] + shift - t) < std::abs(longer[best] + shift - t)) best = k;
+  return best;
+}
+
 /// evo's matching_time_indices as written: for each time of the shorter sequence, argmin over
 /// all of the longer one (the first of equal distances).
 std::vector<AssociatedPair> brute_force(const std::vector<double>& ref,
@@ -30,14 +40,11 @@ std::vector<AssociatedPair> brute_force(const std::vector<double>& ref,
   const bool est_longer = est.size() > ref.size();
   const auto& shorter = est_longer ? ref : est;
   const auto& longer = est_longer ? est : ref;
+  const double long_shift = est_longer ? offset : 0.0;
   for (std::size_t i = 0; i < shorter.size(); ++i) {
     const double t = shorter[i] + (est_longer ? 0.0 : offset);
-    std::size_t best = 0;
-    for (std::size_t k = 1; k < longer.size(); ++k)
-      if (std::abs(longer[k] + (est_longer ? offset : 0.0) - t) <
-          std::abs(longer[best] + (est_longer ? offset : 0.0) - t))
-        best = k;
-    if (std::abs(longer[best] + (est_longer ? offset : 0.0) - t) <= max_dt)
+    const std::size_t best = longer.empty() ? 0 : argmin(longer, long_shift, t);
+    if (!longer.empty() && std::abs(longer[best] + long_shift - t) <= max_dt)
       pairs.push_back(est_longer ? AssociatedPair{i, best} : AssociatedPair{best, i});
   }
   return pairs;
@@ -52,6 +59,38 @@ std::vector<double> grid_times(testing::Random& rng, int n) {
     t.push_back(k * 0.001);
   }
   return t;
+}
+
+void check_same_pairs(const std::vector<AssociatedPair>& got,
+                      const std::vector<AssociatedPair>& expected) {
+  REQUIRE(got.size() == expected.size());
+  for (std::size_t k = 0; k < got.size(); ++k) {
+    CHECK(got[k].ref == expected[k].ref);
+    CHECK(got[k].est == expected[k].est);
+  }
+}
+
+/// The first row after `k` with another time (or the size).
+std::size_t next_distinct(const std::vector<double>& t, std::size_t k) {
+  std::size_t j = k + 1;
+  while (j < t.size() && t[j] == t[k])
+    ++j;
+  return j;
+}
+
+/// Two random time sequences (grid_times: repeats and ties), an offset and a max_dt (0 in a
+/// fifth of the trials).
+struct RandomTimes {
+  std::vector<double> ref, est;
+  double max_dt = 0.0, offset = 0.0;
+};
+RandomTimes random_times(testing::Random& rng, int trial) {
+  RandomTimes r;
+  r.ref = grid_times(rng, rng.integer(0, 30));
+  r.est = grid_times(rng, rng.integer(0, 30));
+  r.max_dt = trial % 5 == 0 ? 0.0 : 0.001 * rng.integer(0, 8);
+  r.offset = 0.001 * rng.integer(-6, 6);
+  return r;
 }
 
 std::vector<Vec3> random_points(testing::Random& rng, int n) {
@@ -78,13 +117,8 @@ TEST_CASE("association: the merge finds evo's argmin pairs, ties to the earlier 
     const std::vector<double> est = grid_times(rng, rng.integer(0, 40));
     const double max_dt = 0.001 * rng.integer(0, 8);
     const double offset = 0.001 * rng.integer(-5, 5);
-    const std::vector<AssociatedPair> merged = associate_nearest(ref, est, max_dt, offset);
-    const std::vector<AssociatedPair> expected = brute_force(ref, est, max_dt, offset);
-    REQUIRE(merged.size() == expected.size());
-    for (std::size_t k = 0; k < merged.size(); ++k) {
-      CHECK(merged[k].ref == expected[k].ref);
-      CHECK(merged[k].est == expected[k].est);
-    }
+    check_same_pairs(associate_nearest(ref, est, max_dt, offset),
+                     brute_force(ref, est, max_dt, offset));
   }
 }
 
@@ -332,4 +366,121 @@ TEST_CASE("kitti drift: a straight drive seen 1 % too long, and with a yaw drift
   CHECK(rotkit::kitti_segments(std::span(ref).first(50), std::span(longer).first(50), lengths)
             .empty());
   CHECK(rotkit::average_drift({}).count == 0);
+}
+
+// The streaming matchers fed one time at a time, as `rotkit ape` feeds them while it reads: the
+// same pairs as the batch functions and as evo's brute-force argmin / a direct interpolation
+// search, and no more of the other sequence read than one row past the one they need.
+
+TEST_CASE("NearestMatcher: evo's pairs one time at a time, reading one row past the nearest",
+          "[association]") {
+  testing::Random rng(1515);
+  for (int trial = 0; trial < 500; ++trial) {
+    const auto [ref, est, max_dt, offset] = random_times(rng, trial);
+    const bool ref_short = est.size() > ref.size();
+    const std::vector<double>& shorter = ref_short ? ref : est;
+    const std::vector<double>& longer = ref_short ? est : ref;
+    const double short_shift = ref_short ? 0.0 : offset, long_shift = ref_short ? offset : 0.0;
+    NearestMatcher matcher(max_dt, long_shift);
+    std::vector<AssociatedPair> streamed;
+    std::size_t pushed = 0;
+    for (std::size_t i = 0; i < shorter.size(); ++i) {
+      const double t = shorter[i] + short_shift;
+      while (matcher.needs_long(t)) {
+        if (pushed < longer.size()) {
+          // Kept unless a repeat of the time before (the candidate's).
+          const bool kept = matcher.push_long(longer[pushed]);
+          CHECK(kept == (pushed == 0 || longer[pushed] != longer[pushed - 1]));
+          ++pushed;
+        } else {
+          matcher.end_long();
+        }
+      }
+      if (!longer.empty()) {
+        // Bounded: the rows up to the nearest time's run and the first row after it.
+        const std::size_t best = argmin(longer, long_shift, t);
+        CHECK(pushed <= next_distinct(longer, best) + 1);
+      }
+      const std::optional<std::size_t> j = matcher.match(t);
+      if (j) streamed.push_back(ref_short ? AssociatedPair{i, *j} : AssociatedPair{*j, i});
+      // The brute force: the argmin within max_dt.
+      const bool within = !longer.empty() && std::abs(longer[argmin(longer, long_shift, t)] +
+                                                      long_shift - t) <= max_dt;
+      REQUIRE(j.has_value() == within);
+      if (j) CHECK(*j == argmin(longer, long_shift, t));
+    }
+    check_same_pairs(streamed, associate_nearest(ref, est, max_dt, offset));
+  }
+}
+
+TEST_CASE("NearestMatcher: a repeated time's first row, a tie to the earlier, max_dt 0",
+          "[association]") {
+  NearestMatcher m(0.0);
+  CHECK(m.needs_long(1.0));
+  CHECK(m.push_long(1.0));
+  CHECK(m.needs_long(1.0));
+  CHECK_FALSE(m.push_long(1.0));  // a repeat of the candidate: never matched
+  CHECK(m.needs_long(1.0));
+  CHECK(m.push_long(2.0));
+  CHECK_FALSE(m.needs_long(1.0));
+  CHECK(m.match(1.0) == std::optional<std::size_t>(0));
+  CHECK_FALSE(m.needs_long(1.5));  // 0.5 from both: the tie stays on the earlier row
+  CHECK_FALSE(m.match(1.5).has_value());
+  NearestMatcher tie(0.5);
+  tie.push_long(1.0);
+  tie.push_long(2.0);
+  CHECK_FALSE(tie.needs_long(1.5));
+  CHECK(tie.match(1.5) == std::optional<std::size_t>(0));
+  NearestMatcher none(1.0);
+  none.end_long();
+  CHECK_FALSE(none.needs_long(0.0));
+  CHECK_FALSE(none.match(0.0).has_value());
+}
+
+TEST_CASE("InterpolationMatcher: associate_interpolated's segments with one row of lookahead",
+          "[association]") {
+  testing::Random rng(1516);
+  for (int trial = 0; trial < 500; ++trial) {
+    const auto [ref, est, max_dt, offset] = random_times(rng, trial);
+    InterpolationMatcher matcher(offset);
+    std::vector<InterpolatedPair> streamed;
+    std::size_t pushed = 0;
+    for (std::size_t i = 0; i < ref.size(); ++i) {
+      const double t = ref[i];
+      while (matcher.needs_est(t)) {
+        if (pushed < est.size())
+          matcher.push_est(est[pushed++]);
+        else
+          matcher.end_est();
+      }
+      // The direct search: the last EST row at or before t, t inside EST's span.
+      std::size_t at_or_before = 0;
+      while (at_or_before < est.size() && est[at_or_before] + offset <= t)
+        ++at_or_before;
+      CHECK(pushed <= at_or_before + 1);  // one row of lookahead
+      const bool inside = !est.empty() && t >= est.front() + offset && t <= est.back() + offset;
+      const std::optional<InterpolatedPair> p = matcher.match(i, t);
+      REQUIRE(p.has_value() == inside);
+      if (!p) continue;
+      const std::size_t k = at_or_before - 1;
+      CHECK(p->ref == i);
+      CHECK(p->est0 == k);
+      if (k + 1 == est.size() || est[k] + offset == t) {
+        CHECK(p->est1 == k);
+        CHECK(p->fraction == 0.0);
+      } else {
+        CHECK(p->est1 == k + 1);
+        CHECK(p->fraction == (t - (est[k] + offset)) / ((est[k + 1] + offset) - (est[k] + offset)));
+      }
+      streamed.push_back(*p);
+    }
+    const std::vector<InterpolatedPair> batch = associate_interpolated(ref, est, offset);
+    REQUIRE(streamed.size() == batch.size());
+    for (std::size_t k = 0; k < batch.size(); ++k) {
+      CHECK(streamed[k].ref == batch[k].ref);
+      CHECK(streamed[k].est0 == batch[k].est0);
+      CHECK(streamed[k].est1 == batch[k].est1);
+      CHECK(streamed[k].fraction == batch[k].fraction);
+    }
+  }
 }
