@@ -53,6 +53,19 @@ void Diagnostics::replay_into(Diagnostics& to) {
     }
   }
   recorded_.clear();
+  for (const auto& [kind, n] : recorded_counts_)
+    if (n > kShown) to.count_repeats(kind, n - kShown);
+  recorded_counts_.clear();
+}
+
+void Diagnostics::count_repeats(const std::string& kind, size_t n) {
+  if (forward_) return forward_->count_repeats(kind, n);
+  if (recording_) {
+    recorded_counts_[kind] += n;  // past kShown already: nothing more is kept
+    return;
+  }
+  warnings_ += n;
+  counts_[kind] += n;
 }
 
 void Diagnostics::line(std::string_view text) {
@@ -63,9 +76,13 @@ void Diagnostics::line(std::string_view text) {
 
 void Diagnostics::warn(std::string_view located_what, std::string_view kind) {
   if (forward_) return forward_->warn(located_what, kind);
-  if (recording_)
-    return recorded_.push_back(
-        {Recorded::Call::warn, std::string(located_what), std::string(kind)});
+  if (recording_) {
+    auto it = recorded_counts_.find(kind);
+    if (it == recorded_counts_.end()) it = recorded_counts_.emplace(std::string(kind), 0).first;
+    if (++it->second <= kShown)
+      recorded_.push_back({Recorded::Call::warn, std::string(located_what), std::string(kind)});
+    return;
+  }
   ++warnings_;
   auto it = counts_.find(kind);
   if (it == counts_.end()) it = counts_.emplace(std::string(kind), 0).first;

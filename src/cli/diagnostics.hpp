@@ -25,8 +25,10 @@ class Diagnostics {
       : capture_(capture), colour_(colour) {}
 
   /// A recorder: it prints nothing and keeps every warning, note, error and line, in order,
-  /// until replay_into(). For a reader on a second thread whose messages must come after those
-  /// of the reader before it, as if it had run after it (ape's EST after REF).
+  /// until replay_into(); of the warnings of one kind only the first kShown (the rest, which
+  /// would only be counted, are counted: constant memory for a warning on every row). For a reader
+  /// on a second thread whose messages must come after those of the reader before it, as if it had
+  /// run after it (ape's EST after REF).
   static Diagnostics recorder() {
     Diagnostics d;
     d.recording_ = true;
@@ -55,6 +57,8 @@ class Diagnostics {
 
  private:
   void emit(std::string_view line);
+  /// `n` more warnings of `kind` past the first kShown: counted, never printed.
+  void count_repeats(const std::string& kind, size_t n);
 
   /// What a recorder keeps of one call.
   struct Recorded {
@@ -67,6 +71,7 @@ class Diagnostics {
   bool recording_ = false;
   Diagnostics* forward_ = nullptr;  ///< a recorder after replay_into
   std::vector<Recorded> recorded_;
+  std::map<std::string, size_t, std::less<>> recorded_counts_;  ///< a recorder's warnings by kind
   bool colour_;
   bool quiet_ = false;
   size_t errors_ = 0, warnings_ = 0;
