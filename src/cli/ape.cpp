@@ -6,6 +6,7 @@
 #include "cli/commands.hpp"
 #include "cli/plot_output.hpp"
 #include "cli/trajectory_eval.hpp"
+#include "cli/trajectory_stream.hpp"
 #include "core/pose.hpp"
 #include "core/pose_error.hpp"
 
@@ -29,7 +30,7 @@ Association (evo's sync.associate_trajectories): for each time of the input with
 is an error naming the times each input spans. --assoc interpolate instead interpolates EST at
 every REF time inside EST's span (slerp, linear positions; the REF rows outside are left out, with
 a note). --by-index pairs the rows in order, which then hold no time (KITTI's 12 numbers a row:
---from transform:3x4); different row counts are an error.
+--from transform:3x4); different row counts are an error (after the rows written: see below).
 
 Alignment of EST before the errors (--align, default none): origin maps EST's first pose onto
 REF's; se3 and sim3 are Umeyama's least squares on the matched positions (sim3 with scale; at
@@ -42,6 +43,15 @@ ape_rot, ape_full, ape_angle_rad or ape_angle_deg), in REF's format. --summary p
 evo's and numpy's). --plot FILE also draws the errors over time with lines at their mean,
 median and RMSE, --plot-map FILE REF's positions (x, y) with EST's aligned ones coloured by
 their error, as SVG pictures (see rotkit plot).
+
+Streaming: with --align none or origin and without --summary, --plot and --plot-map, the rows
+are written while REF and EST are read, in constant memory whatever their length. --by-index
+reads them in lockstep; --assoc interpolate reads EST only as far as each REF time. Nearest
+needs both row counts first (they choose the input whose times are matched): when REF and EST
+are both files, a quick pass counts their data rows, then the rows stream; with stdin or a pipe
+(which cannot be read twice) both are read whole first. The rows and messages are those of
+reading whole, but an error in a later row (a bad field, a decreasing time, --by-index's row
+counts) comes after the rows before it were written.
 
 Examples:
   rotkit ape --align se3 --summary trajectory_tum.txt estimate_tum.txt
@@ -61,17 +71,18 @@ int run(const TrajectoryOptions& o, Context& ctx) {
   check_plot_path(o.plot_map_path, "--plot-map");
   const RelationChoice relation = parse_relation(o);
   configure_output(o.common, ctx);
+  const PairError error_of = [&](const Pose& world_T_ref, const Pose& world_T_est) {
+    return pose_error(between(world_T_ref, world_T_est), relation.relation) * relation.scale;
+  };
+  if (streamable(o) && stream_errors(o, ctx, error_of, "ape_" + relation.name)) return 0;
   Trajectory ref, est;
   ref.keep_stamps = est.keep_stamps = false;  // no pairs by time: 16 bytes a row less
   ref.keep_time_texts = !o.summary;           // REF's times are copied to the rows
   read_trajectories(o, ctx, ref, est);
   const Association a = associate_and_align(o, ctx, ref, est);
   std::vector<double> errors(a.pairs.size());
-  for (std::size_t k = 0; k < a.pairs.size(); ++k) {
-    const Pose& world_T_ref = ref.poses[a.pairs[k].ref];
-    const Pose& world_T_est = est.poses[a.pairs[k].est];
-    errors[k] = pose_error(between(world_T_ref, world_T_est), relation.relation) * relation.scale;
-  }
+  for (std::size_t k = 0; k < a.pairs.size(); ++k)
+    errors[k] = error_of(ref.poses[a.pairs[k].ref], est.poses[a.pairs[k].est]);
   const TimeRow ref_row = [&](std::size_t k) { return a.pairs[k].ref; };
   write_errors(o, ctx, ref, ref_row, errors, "ape_" + relation.name);
   write_error_plots(

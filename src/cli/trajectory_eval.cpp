@@ -167,21 +167,20 @@ Timestamp in_ref_unit(const Trajectory& traj, const Row& row, const Timestamp& t
   return *converted;
 }
 
-/// `path` names a regular file (not "-", a pipe, a terminal or a path that does not exist).
+}  // namespace
+
 bool regular_file(const std::string& path) {
   struct stat st;
   return path != "-" && ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
 }
 
-/// Repeated times: how many, and the line of the first.
-struct Repeats {
-  std::size_t count = 0;
-  std::size_t first_line = 0;
-};
+namespace {
 
-/// Row `row`'s time: checked against the previous row's and kept (stamps, t_s relative to REF's
-/// first time, texts). Decreasing times are an error at their line; repeated ones are counted.
-void add_time(Trajectory& traj, const Row& row, TimeAxis& axis, double ref_ups, Repeats& repeats) {
+/// Row `row`'s time checked against the previous row's: decreasing times are an error at their
+/// line, repeated ones are counted; the first and last times are kept. Returns its seconds since
+/// REF's first time (`axis`, whose origin the first time of all sets).
+double checked_time(Trajectory& traj, const Row& row, TimeAxis& axis, double ref_ups,
+                    TrajectoryReader::Repeats& repeats) {
   const Timestamp stamp = traj.source->time(row);
   const Timestamp in_ref = in_ref_unit(traj, row, stamp, ref_ups);
   if (!axis.has_origin()) axis.set_origin(in_ref);
@@ -190,7 +189,7 @@ void add_time(Trajectory& traj, const Row& row, TimeAxis& axis, double ref_ups, 
     traj.source->fail(row, 0, fmt::format("time {} is too far from the first time", row.time_text));
   // The order is checked on the input's own times (against the previous row's, in its unit):
   // EST's times on REF's time line may all round to one double when the units are mixed up.
-  const bool first = traj.t_s.empty();
+  const bool first = traj.rows == 0;
   const std::optional<double> own = first ? 0.0 : seconds_since(stamp, traj.last_stamp, 1.0);
   if (!own)
     traj.source->fail(row, 0,
@@ -202,19 +201,49 @@ void add_time(Trajectory& traj, const Row& row, TimeAxis& axis, double ref_ups, 
                                     traj.last_line));
     if (repeats.count++ == 0) repeats.first_line = row.line;
   }
-  if (traj.keep_stamps) traj.stamps.push_back(stamp);
   if (first) traj.first_stamp = stamp;
   traj.last_stamp = stamp;
-  traj.t_s.push_back(*t_s);
-  if (traj.keep_time_texts) {
-    traj.time_texts.append(row.fields[0]);
-    if (traj.time_texts.size() > UINT32_MAX)
-      traj.source->fail(row, 0, "the time texts exceed 4 GiB");
-    traj.time_ends.push_back(static_cast<std::uint32_t>(traj.time_texts.size()));
-  }
   if (traj.first_time.empty()) traj.first_time = row.time_text;
   traj.last_time = row.time_text;
+  return *t_s;
 }
+
+}  // namespace
+
+bool TrajectoryReader::next_data_row() {
+  while (traj_.source->next(row_))
+    if (row_.kind == Row::Kind::data) return true;
+  return false;
+}
+
+double TrajectoryReader::read_row() {
+  if (!traj_.source->has_layout()) traj_.source->resolve_layout(row_);
+  traj_.source->decode(row_);
+  const double t_s = timed_ ? checked_time(traj_, row_, axis_, ref_ups_, repeats_) : 0.0;
+  ++traj_.rows;
+  traj_.last_line = row_.line;
+  return t_s;
+}
+
+void TrajectoryReader::finish(Context& ctx) {
+  if (repeats_.count > 0)
+    ctx.diag.note(fmt::format("{}:{}: {} repeated time{} kept (a time equal to the previous row's)",
+                              traj_.name(), repeats_.first_line, repeats_.count,
+                              repeats_.count == 1 ? "" : "s"));
+  if (traj_.rows == 0)
+    throw io::ParseError(traj_.name(), 0, "", "no data row: nothing to evaluate");
+}
+
+bool TrajectoryReader::next(Context& ctx, double& t_s) {
+  if (!next_data_row()) {
+    finish(ctx);
+    return false;
+  }
+  t_s = read_row();
+  return true;
+}
+
+namespace {
 
 /// REF's first time on the time line both inputs share, from the thread that reads REF to the
 /// one that reads EST: EST's times are relative to it. And REF's failure, which stops EST.
@@ -249,37 +278,35 @@ class SharedOrigin {
 /// EST's thread stops: REF failed, or ended without a first time (REF's error is the one thrown).
 struct EstStopped {};
 
-/// Reads every data row of `traj`'s source, with its time unless --by-index (`timed` false);
-/// times relative to REF's first (`axis`, in `ref_ups` units per second). With `origin`, REF
-/// publishes the axis' origin once it is set (and EST waits for it before its first time).
-void read_rows(Trajectory& traj, TimeAxis& axis, double ref_ups, bool timed, Context& ctx,
-               SharedOrigin* origin = nullptr, bool publishes = false) {
-  Row row;
-  Repeats repeats;
-  while (traj.source->next(row)) {
-    if (row.kind != Row::Kind::data) continue;
-    if (!traj.source->has_layout()) traj.source->resolve_layout(row);
-    traj.source->decode(row);
-    if (origin && !publishes && origin->cancelled()) throw EstStopped{};
-    if (timed) {
-      if (origin && !publishes && !origin->wait()) throw EstStopped{};
-      add_time(traj, row, axis, ref_ups, repeats);
-      if (origin && publishes) origin->publish(true);
+/// Reads every data row of `reader`'s input into its trajectory: poses, and times (stamps if
+/// keep_stamps, t_s, texts if keep_time_texts) unless --by-index. With `origin`, REF publishes
+/// the axis' origin once it is set (and EST waits for it before its first row).
+void read_rows(TrajectoryReader& reader, Context& ctx, SharedOrigin* origin = nullptr,
+               bool publishes = false) {
+  Trajectory& traj = reader.trajectory();
+  while (reader.next_data_row()) {
+    if (origin && !publishes && (origin->cancelled() || (reader.timed() && !origin->wait())))
+      throw EstStopped{};
+    const double t_s = reader.read_row();
+    traj.poses.push_back(reader.row().pose);
+    if (!reader.timed()) continue;
+    if (origin && publishes) origin->publish(true);
+    if (traj.keep_stamps) traj.stamps.push_back(traj.last_stamp);
+    traj.t_s.push_back(t_s);
+    if (traj.keep_time_texts) {
+      traj.time_texts.append(reader.row().fields[0]);
+      if (traj.time_texts.size() > UINT32_MAX)
+        traj.source->fail(reader.row(), 0, "the time texts exceed 4 GiB");
+      traj.time_ends.push_back(static_cast<std::uint32_t>(traj.time_texts.size()));
     }
-    traj.poses.push_back(row.pose);
-    traj.last_line = row.line;
   }
-  if (repeats.count > 0)
-    ctx.diag.note(fmt::format("{}:{}: {} repeated time{} kept (a time equal to the previous row's)",
-                              traj.name(), repeats.first_line, repeats.count,
-                              repeats.count == 1 ? "" : "s"));
-  if (traj.poses.empty())
-    throw io::ParseError(traj.name(), 0, "", "no data row: nothing to evaluate");
+  reader.finish(ctx);
 }
 
 }  // namespace
 
-void read_trajectories(const TrajectoryOptions& o, Context& ctx, Trajectory& ref, Trajectory& est) {
+Context& open_trajectories(const TrajectoryOptions& o, Context& ctx, Trajectory& ref,
+                           Trajectory& est, bool record_est) {
   const Representation from_ref = resolve_representation(o.common.from, o.common.degrees, "--from");
   const Representation from_est = resolve_representation(
       o.from_b.empty() ? o.common.from : o.from_b, o.common.degrees, "--from-b");
@@ -288,12 +315,8 @@ void read_trajectories(const TrajectoryOptions& o, Context& ctx, Trajectory& ref
   const std::string& unit_b = o.time_unit_b.empty() ? o.time_unit : o.time_unit_b;
   if (!parse_time_unit(unit_b, est.units_per_second))
     throw UsageError(fmt::format("--time-unit-b: unknown unit '{}' (s, ms, us, ns)", unit_b));
-  // EST on a second thread: two files on disk (a pipe or a terminal is read only after REF, as
-  // one thread would: REF's error must not wait for input that may never end).
-  const bool two_threads =
-      resolve_threads(o.common.threads) > 1 && regular_file(o.files[0]) && regular_file(o.files[1]);
   Context* est_ctx = &ctx;
-  if (two_threads) {
+  if (record_est) {
     est.own_diag = std::make_unique<Diagnostics>(Diagnostics::recorder());
     est.own_ctx = std::make_unique<Context>(Context{ctx.out, *est.own_diag, ctx.open});
     est_ctx = est.own_ctx.get();
@@ -304,46 +327,87 @@ void read_trajectories(const TrajectoryOptions& o, Context& ctx, Trajectory& ref
   est.source = std::make_unique<RowSource>(open_row_input(o.files[1], *est_ctx), o.common, from_est,
                                            trajectory_spec(o.columns_b, "--columns-b", !o.by_index),
                                            *est_ctx);
+  return *est_ctx;
+}
+
+void check_row_counts(const Trajectory& ref, const Trajectory& est) {
+  if (ref.rows != est.rows)
+    throw io::ParseError(ref.rows < est.rows ? ref.name() : est.name(), 0, "",
+                         fmt::format("--by-index: {} has {} row{} and {} has {}", ref.name(),
+                                     ref.rows, ref.rows == 1 ? "" : "s", est.name(), est.rows));
+}
+
+std::optional<std::size_t> count_data_rows(const TrajectoryOptions& o, Context& ctx, bool est) {
+  Diagnostics discarded = Diagnostics::recorder();  // never replayed
+  Context quiet{ctx.out, discarded, ctx.open};
+  try {
+    const std::string& from = est && !o.from_b.empty() ? o.from_b : o.common.from;
+    const Representation rep =
+        resolve_representation(from, o.common.degrees, est ? "--from-b" : "--from");
+    RowSource source(open_row_input(o.files[est ? 1 : 0], quiet), o.common, rep,
+                     trajectory_spec(est ? o.columns_b : o.common.columns,
+                                     est ? "--columns-b" : "--columns", !o.by_index),
+                     quiet);
+    Row row;
+    std::size_t rows = 0;
+    while (source.next(row)) {
+      if (row.kind != Row::Kind::data) continue;
+      if (!source.has_layout()) source.resolve_layout(row);  // later comments are not held
+      ++rows;
+    }
+    return rows;
+  } catch (const std::exception&) {
+    return std::nullopt;  // the pass that reads the rows reports it
+  }
+}
+
+void note_left_out(Context& ctx, const Trajectory& ref, std::size_t ref_rows, std::size_t left_out,
+                   const Trajectory& est) {
+  ctx.diag.note(
+      fmt::format("{}: {} of {} rows outside the times of {} left out "
+                  "(--assoc interpolate)",
+                  ref.name(), left_out, ref_rows, est.name()));
+}
+
+void read_trajectories(const TrajectoryOptions& o, Context& ctx, Trajectory& ref, Trajectory& est) {
+  // EST on a second thread: two files on disk (a pipe or a terminal is read only after REF, as
+  // one thread would: REF's error must not wait for input that may never end).
+  const bool two_threads =
+      resolve_threads(o.common.threads) > 1 && regular_file(o.files[0]) && regular_file(o.files[1]);
+  Context& est_ctx = open_trajectories(o, ctx, ref, est, two_threads);
   // Both time lines in seconds since REF's first time, EST's converted to REF's unit first.
   TimeAxis axis(ref.units_per_second);
+  TrajectoryReader ref_reader(ref, axis, ref.units_per_second, !o.by_index);
+  TrajectoryReader est_reader(est, axis, ref.units_per_second, !o.by_index);
   if (!two_threads) {
-    read_rows(ref, axis, ref.units_per_second, !o.by_index, ctx);
-    read_rows(est, axis, ref.units_per_second, !o.by_index, ctx);
+    read_rows(ref_reader, ctx);
+    read_rows(est_reader, ctx);
   } else {
     SharedOrigin origin;
     std::exception_ptr est_failure;
-    std::thread est_reader([&] {
+    std::thread est_thread([&] {
       try {
-        read_rows(est, axis, ref.units_per_second, !o.by_index, *est_ctx, &origin, false);
+        read_rows(est_reader, est_ctx, &origin, false);
       } catch (...) {
         est_failure = std::current_exception();
       }
     });
     try {
-      read_rows(ref, axis, ref.units_per_second, !o.by_index, ctx, &origin, true);
+      read_rows(ref_reader, ctx, &origin, true);
     } catch (...) {
       origin.cancel();
-      est_reader.join();
+      est_thread.join();
       throw;  // REF's error; EST's messages are dropped, as if it had not been read
     }
     origin.publish(false);  // REF without a timed row (--by-index): nothing to wait for
-    est_reader.join();
+    est_thread.join();
     est.own_diag->replay_into(ctx.diag);
     if (est_failure) std::rethrow_exception(est_failure);
   }
-  if (o.by_index && ref.size() != est.size())
-    throw io::ParseError(
-        ref.size() < est.size() ? ref.name() : est.name(), 0, "",
-        fmt::format("--by-index: {} has {} row{} and {} has {}", ref.name(), ref.size(),
-                    ref.size() == 1 ? "" : "s", est.name(), est.size()));
+  if (o.by_index) check_row_counts(ref, est);
 }
 
-namespace {
-
-/// The error for no matched pair: the times each input spans, in its unit, and a unit mix-up
-/// when the first times suggest one.
-[[noreturn]] void no_pair(const TrajectoryOptions& o, const Trajectory& ref,
-                          const Trajectory& est) {
+void no_pair(const TrajectoryOptions& o, const Trajectory& ref, const Trajectory& est) {
   const std::string none =
       o.assoc == "interpolate"
           ? fmt::format(
@@ -370,6 +434,8 @@ namespace {
   throw io::ParseError(est.name(), 0, "", what);
 }
 
+namespace {
+
 Similarity compute_alignment(const TrajectoryOptions& o, const Trajectory& ref,
                              const Trajectory& est, const std::vector<AssociatedPair>& pairs) {
   if (o.align == "none") return Similarity{};
@@ -393,11 +459,12 @@ Similarity compute_alignment(const TrajectoryOptions& o, const Trajectory& ref,
   return *s;
 }
 
-void print_alignment(const TrajectoryOptions& o, Context& ctx, const Association& a,
-                     std::size_t ref_rows, std::size_t est_rows) {
-  ctx.diag.line(fmt::format("rotkit: {} pairs matched ({} rows of REF, {} of EST)", a.pairs.size(),
-                            ref_rows, est_rows));
-  const Similarity& s = a.alignment;
+}  // namespace
+
+void print_alignment(const TrajectoryOptions& o, Context& ctx, const Similarity& s,
+                     std::size_t pairs, std::size_t ref_rows, std::size_t est_rows) {
+  ctx.diag.line(fmt::format("rotkit: {} pairs matched ({} rows of REF, {} of EST)", pairs, ref_rows,
+                            est_rows));
   const Mat3 r = s.rotation.toRotationMatrix();
   ctx.diag.line(fmt::format("rotkit: alignment {}: p_ref = s R p_est + t", o.align));
   for (int i = 0; i < 3; ++i)
@@ -406,8 +473,6 @@ void print_alignment(const TrajectoryOptions& o, Context& ctx, const Association
                             s.translation.z()));
   ctx.diag.line(fmt::format("rotkit:   s = {}", s.scale));
 }
-
-}  // namespace
 
 namespace {
 
@@ -429,11 +494,7 @@ std::vector<AssociatedPair> interpolate_est(const TrajectoryOptions& o, Context&
     t_s[k] = ref.t_s[p.ref];
     pairs[k] = {p.ref, k};
   }
-  if (at.size() < ref.size())
-    ctx.diag.note(
-        fmt::format("{}: {} of {} rows outside the times of {} left out "
-                    "(--assoc interpolate)",
-                    ref.name(), ref.size() - at.size(), ref.size(), est.name()));
+  if (at.size() < ref.size()) note_left_out(ctx, ref, ref.size(), ref.size() - at.size(), est);
   est.poses = std::move(poses);
   est.stamps = std::move(stamps);
   est.t_s = std::move(t_s);
@@ -469,39 +530,61 @@ Association associate_and_align(const TrajectoryOptions& o, Context& ctx, const 
   if (o.align != "none")
     for (Pose& pose : est.poses)
       pose = apply_similarity(a.alignment, pose);
-  if (o.verbose) print_alignment(o, ctx, a, ref.size(), est.size());
+  if (o.verbose) print_alignment(o, ctx, a.alignment, a.pairs.size(), ref.size(), est.size());
   return a;
+}
+
+ErrorRows::ErrorRows(const TrajectoryOptions& o, Context& ctx, const Trajectory& ref, bool timed,
+                     std::string error_name)
+    : ref_(ref),
+      timed_(timed),
+      error_name_(std::move(error_name)),
+      sink_(o.common, Representation{}, ctx) {
+  sink_.set_time_output(resolve_time_output(o.time_unit_out, ref.units_per_second));
+}
+
+void ErrorRows::open() {
+  if (opened_) return;
+  opened_ = true;
+  sink_.open(*ref_.source);
+  const std::vector<std::string>& names = ref_.source->field_names();
+  if (timed_)
+    sink_.write_headers(*ref_.source, {names.empty() ? "" : sink_.time_name(names[0]), error_name_},
+                        HeaderLines::names_only);
+  else
+    sink_.write_headers(*ref_.source, {error_name_}, HeaderLines::names_only);
+}
+
+void ErrorRows::write(std::string_view time_field, double error) {
+  open();
+  sink_.begin_row();
+  if (timed_) sink_.time_field(time_field, ref_.source->is_json());
+  sink_.number_field(error);
+  sink_.end_row();
 }
 
 void write_errors(const TrajectoryOptions& o, Context& ctx, const Trajectory& ref,
                   const TimeRow& time_row, const std::vector<double>& errors,
                   const std::string& error_name) {
+  if (!o.summary) {
+    const bool timed = ref.keep_time_texts && !ref.time_ends.empty();  // not --by-index
+    ErrorRows rows(o, ctx, ref, timed, error_name);
+    rows.open();
+    for (std::size_t k = 0; k < errors.size(); ++k)
+      rows.write(timed ? ref.time_text(time_row(k)) : std::string_view(), errors[k]);
+    rows.finish();
+    return;
+  }
   RowSink sink(o.common, Representation{}, ctx);
   sink.set_time_output(resolve_time_output(o.time_unit_out, ref.units_per_second));
   sink.open(*ref.source);
-  if (o.summary) {
-    const SummaryStatistics s = summarize(errors);
-    sink.write_names({"count", "rmse", "mean", "median", "std", "min", "max", "sse"});
-    sink.begin_row();
-    sink.text_field(std::to_string(s.count), false);
-    for (double x : {s.rms, s.mean, s.median, s.std, s.min, s.max, s.sse})
-      sink.number_field(x);
-    sink.end_row();
-  } else {
-    const std::vector<std::string>& names = ref.source->field_names();
-    const bool timed = ref.keep_time_texts && !ref.time_ends.empty();  // not --by-index
-    if (timed)
-      sink.write_headers(*ref.source, {names.empty() ? "" : sink.time_name(names[0]), error_name},
-                         HeaderLines::names_only);
-    else
-      sink.write_headers(*ref.source, {error_name}, HeaderLines::names_only);
-    for (std::size_t k = 0; k < errors.size(); ++k) {
-      sink.begin_row();
-      if (timed) sink.time_field(ref.time_text(time_row(k)), ref.source->is_json());
-      sink.number_field(errors[k]);
-      sink.end_row();
-    }
-  }
+  const SummaryStatistics s = summarize(errors);
+  sink.write_names({"count", "rmse", "mean", "median", "std", "min", "max", "sse"});
+  sink.begin_row();
+  sink.text_field(std::to_string(s.count), false);
+  for (double x : {s.rms, s.mean, s.median, s.std, s.min, s.max, s.sse})
+    sink.number_field(x);
+  sink.end_row();
   sink.finish();
 }
 

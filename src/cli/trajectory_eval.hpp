@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -73,6 +74,7 @@ struct Trajectory {
   std::string time_texts;  ///< the raw time fields, concatenated (time_text(k))
   std::vector<std::uint32_t> time_ends;
   std::string first_time, last_time;  ///< the first and last rows' time texts, for messages
+  std::size_t rows = 0;               ///< data rows read
   std::size_t last_line = 0;
   double units_per_second = 1.0;
 
@@ -100,6 +102,68 @@ struct RelationChoice {
 };
 RelationChoice parse_relation(const TrajectoryOptions& o);
 
+/// Reads one input's data rows one at a time (read_trajectories reads each whole with it, ape's
+/// streaming path row by row): each row decoded, its time (unless --by-index: `timed` false)
+/// checked: a time before the previous row's is an io::ParseError at its line, repeated times
+/// are counted (one note at the end); the first and last times and texts, the row count and the
+/// last line are kept in the trajectory. Times in seconds since REF's first time (`axis`, in
+/// REF's unit, `ref_units_per_second`): REF's first row must be read before EST's.
+class TrajectoryReader {
+ public:
+  TrajectoryReader(Trajectory& traj, TimeAxis& axis, double ref_units_per_second, bool timed)
+      : traj_(traj), axis_(axis), ref_ups_(ref_units_per_second), timed_(timed) {}
+
+  /// Moves to the next data row (comments skipped), not decoded yet: false at the end.
+  bool next_data_row();
+  /// Decodes the data row of next_data_row() (row().pose) and checks its time: returns its
+  /// seconds on REF's time line (0 when not timed). Throws io::ParseError at the row.
+  double read_row();
+  /// At the end of the input: the note of repeated times ("<input>:<line of the first>: 3
+  /// repeated times kept ...") to ctx.diag, and io::ParseError "no data row" for an input
+  /// without one.
+  void finish(Context& ctx);
+  /// next_data_row() and read_row() into `t_s`; at the end finish(ctx) and false.
+  bool next(Context& ctx, double& t_s);
+
+  const Row& row() const { return row_; }
+  Trajectory& trajectory() { return traj_; }
+  bool timed() const { return timed_; }
+
+  /// Repeated times: how many, and the line of the first.
+  struct Repeats {
+    std::size_t count = 0;
+    std::size_t first_line = 0;
+  };
+
+ private:
+  Trajectory& traj_;
+  TimeAxis& axis_;
+  double ref_ups_;
+  bool timed_;
+  Row row_;
+  Repeats repeats_;
+};
+
+/// Opens REF and EST (o.files) as row sources of their --from, --columns and --time-unit (set in
+/// ref and est: source, units_per_second). With `record_est`, EST's messages go to a recorder
+/// (est.own_diag, replayed with replay_into) through its own context (est.own_ctx). Returns
+/// EST's context. Throws UsageError for bad options, io errors for an input that cannot be read.
+Context& open_trajectories(const TrajectoryOptions& o, Context& ctx, Trajectory& ref,
+                           Trajectory& est, bool record_est);
+
+/// --by-index: REF and EST have as many rows, else io::ParseError "--by-index: ref.txt has 4
+/// rows and short.txt has 3" (named after the shorter input).
+void check_row_counts(const Trajectory& ref, const Trajectory& est);
+
+/// `path` names a regular file (not "-", a pipe, a terminal or a path that does not exist): it
+/// can be read twice.
+bool regular_file(const std::string& path);
+
+/// The data rows of input o.files[est ? 1 : 0] by a cheap pass: the row source's classification
+/// of its lines (headers, comments, data rows) without decoding poses or times; nothing when it
+/// fails (its messages are discarded: the pass that reads the rows reports them).
+std::optional<std::size_t> count_data_rows(const TrajectoryOptions& o, Context& ctx, bool est);
+
 /// Reads REF and EST (o.files) whole. Throws io::ParseError for bad rows, decreasing times
 /// (file:line), times that do not fit; UsageError for bad options. With --threads above 1 and two
 /// regular files, EST is read on a second thread while REF is read: the result, the messages and
@@ -112,6 +176,42 @@ void read_trajectories(const TrajectoryOptions& o, Context& ctx, Trajectory& ref
 /// few pairs or a degenerate point set.
 Association associate_and_align(const TrajectoryOptions& o, Context& ctx, const Trajectory& ref,
                                 Trajectory& est);
+
+/// The error for no matched pair: io::ParseError naming the times each input spans
+/// (first_time, last_time), in its unit, and a unit mix-up when the first times suggest one.
+[[noreturn]] void no_pair(const TrajectoryOptions& o, const Trajectory& ref, const Trajectory& est);
+
+/// --assoc interpolate's note: `left_out` of REF's `ref_rows` rows were outside EST's times.
+void note_left_out(Context& ctx, const Trajectory& ref, std::size_t ref_rows, std::size_t left_out,
+                   const Trajectory& est);
+
+/// -v: the pair count and the rows of each input, then the alignment `s` (R, t, s) on stderr.
+void print_alignment(const TrajectoryOptions& o, Context& ctx, const Similarity& s,
+                     std::size_t pairs, std::size_t ref_rows, std::size_t est_rows);
+
+/// The per-pair rows of ape and rpe, in REF's output format: a header line of REF's time name and
+/// `error_name` (when REF has a names line; without the time when not `timed`, --by-index), then
+/// one row per pair: REF's time field as read (with --time-unit-out converted) and the error.
+class ErrorRows {
+ public:
+  /// Writes to ctx.out; messages (the time name's unit warning) to ctx.diag.
+  ErrorRows(const TrajectoryOptions& o, Context& ctx, const Trajectory& ref, bool timed,
+            std::string error_name);
+  /// Opens the output and writes the header (once; write() opens it too).
+  void open();
+  /// One row: `time_field` (REF's raw time field; ignored when not timed) and `error`.
+  void write(std::string_view time_field, double error);
+  bool is_open() const { return opened_; }
+  /// Ends the output (a JSON document closed). Also before rethrowing an error.
+  void finish() { sink_.finish(); }
+
+ private:
+  const Trajectory& ref_;
+  bool timed_;
+  std::string error_name_;
+  RowSink sink_;
+  bool opened_ = false;
+};
 
 /// Gives the REF row whose time is written with error k.
 using TimeRow = std::function<std::size_t(std::size_t k)>;

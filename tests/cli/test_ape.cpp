@@ -1,6 +1,7 @@
 // rotkit ape and rpe through the real main path: every case of tests/reference/ape_reference.json
 // (an independent numpy implementation, gen_ape_reference.py) per pair and summarized, the
 // association, alignment and pair errors, and the messages of bad input.
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -9,10 +10,12 @@
 #include <vector>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
 #include "io/number.hpp"
+#include "support/random.hpp"
 #include "support/reference.hpp"
 #include "support/run_rotkit.hpp"
 
@@ -364,4 +367,139 @@ TEST_CASE("rpe --kitti: the devkit's drift of the reference drive, per length an
   CHECK(error_message(too_short) ==
         "short.txt: --kitti: no segment of 100 m or more: short.txt has 30 matched poses, a path "
         "of 87 m");
+}
+
+namespace {
+
+/// A TUM trajectory of `n` poses on a 1 ms grid from `t0_ms` (steps of 0 to 2 `step_ms`: repeated
+/// times and ties), a header, a comment, one quaternion in 40 off unit norm (warnings past the
+/// repeat limit), and row `bad_row` (when >= 0) with a non-number. Without `timed`, no time field
+/// (--by-index).
+std::string stream_tum(rotkit::testing::Random& rng, int n, long long t0_ms, int step_ms,
+                       bool timed = true, int bad_row = -1) {
+  std::string s = timed ? "# timestamp tx ty tz qx qy qz qw\n" : "# tx ty tz qx qy qz qw\n";
+  long long t_ms = t0_ms;
+  for (int i = 0; i < n; ++i) {
+    if (i == n / 2) s += "# a comment\n";
+    t_ms += rng.integer(0, 2 * step_ms);
+    const rotkit::Quat q = rng.quat();
+    const double scale = i % 40 == 7 ? 1.01 : 1.0;
+    if (timed) s += fmt::format("{}.{:03} ", t_ms / 1000, t_ms % 1000);
+    const std::string z = i == bad_row ? "abc" : fmt::format("{}", rng.uniform(-1.0, 1.0));
+    s += fmt::format("{} {} {} {} {} {} {}\n", i * 0.01, std::sin(i * 0.1), z, q.x() * scale,
+                     q.y() * scale, q.z() * scale, q.w() * scale);
+  }
+  return s;
+}
+
+/// The run of `args` and the same run read whole (--plot draws every pair: no streaming).
+std::pair<Run, Run> streamed_and_whole(std::vector<std::string> args,
+                                       const rotkit::testing::Opener& open) {
+  Run streamed = run_rotkit(args, open);
+  args.insert(args.end(), {"--plot", "/dev/null"});
+  return {std::move(streamed), run_rotkit(args, open)};
+}
+
+/// The rows of an output after its header line.
+std::size_t row_count(const std::string& out) {
+  return static_cast<std::size_t>(std::count(out.begin(), out.end(), '\n')) -
+         (out.rfind("# ", 0) == 0 ? 1 : 0);
+}
+
+}  // namespace
+
+TEST_CASE("ape streams its rows: the bytes and messages of reading both inputs whole",
+          "[ape][stream]") {
+  using rotkit::testing::temp_file;
+  rotkit::testing::Random rng(1515);
+  struct Case {
+    const char* name;
+    int ref_rows, est_rows;
+    long long est_t0_ms;
+  };
+  const std::vector<std::vector<std::string>> options = {
+      {},
+      {"--max-dt", "0"},
+      {"--max-dt", "0.02", "--offset", "0.004", "-r", "angle", "-d"},
+      {"--offset", "-0.01", "--align", "origin", "-v"},
+      {"--assoc", "interpolate"},
+      {"--assoc", "interpolate", "--offset", "0.05", "--align", "origin", "--format", "json"},
+      {"--format", "csv", "--time-unit-out", "ms", "-r", "full"}};
+  for (const Case c :
+       {Case{"REF shorter", 300, 450, 1000002}, Case{"EST shorter", 450, 300, 1000000},
+        Case{"equal", 400, 400, 1000007}, Case{"EST later", 400, 300, 1000250}}) {
+    const std::string ref_text = stream_tum(rng, c.ref_rows, 1000000, 30);
+    const std::string est_text =
+        stream_tum(rng, c.est_rows, c.est_t0_ms, 30 * c.ref_rows / c.est_rows);
+    const std::string ref = temp_file("ref.txt", ref_text), est = temp_file("est.txt", est_text);
+    for (const std::vector<std::string>& o : options) {
+      std::vector<std::string> args = {"ape"};
+      args.insert(args.end(), o.begin(), o.end());
+      INFO(c.name << ": " << fmt::format("{}", fmt::join(args, " ")));
+      std::vector<std::string> files = args;
+      files.insert(files.end(), {ref, est});
+      const auto [streamed, whole] = streamed_and_whole(files, rotkit::testing::from_disk());
+      CHECK(streamed.status == 0);
+      CHECK(row_count(streamed.out) > 3);
+      CHECK(streamed.out == whole.out);
+      CHECK(streamed.err == whole.err);
+      // EST on stdin: nearest cannot count it first and reads whole; the others stream.
+      std::vector<std::string> piped = args;
+      piped.insert(piped.end(), {ref, "-"});
+      const auto [from_stdin, whole_stdin] =
+          streamed_and_whole(piped, rotkit::testing::from_disk(est_text));
+      CHECK(from_stdin.status == 0);
+      CHECK(from_stdin.out == streamed.out);
+      CHECK(from_stdin.err == whole_stdin.err);
+    }
+  }
+  // --by-index: no times; rows in lockstep.
+  const std::string ref = temp_file("ref.txt", stream_tum(rng, 200, 0, 0, false));
+  const std::string est = temp_file("est.txt", stream_tum(rng, 200, 0, 0, false));
+  for (const std::vector<std::string>& o :
+       {std::vector<std::string>{}, {"--align", "origin", "-r", "rot"}}) {
+    std::vector<std::string> args = {"ape", "--by-index", ref, est};
+    args.insert(args.end(), o.begin(), o.end());
+    const auto [streamed, whole] = streamed_and_whole(args, rotkit::testing::from_disk());
+    CHECK(streamed.status == 0);
+    CHECK(row_count(streamed.out) == 200);
+    CHECK(streamed.out == whole.out);
+    CHECK(streamed.err == whole.err);
+  }
+}
+
+TEST_CASE("ape streams its rows: those before a late error are written, the error is the same",
+          "[ape][stream]") {
+  using rotkit::testing::temp_file;
+  rotkit::testing::Random rng(1516);
+  const std::string ref = temp_file("ref.txt", stream_tum(rng, 500, 1000000, 30));
+  const std::string est = temp_file("est.txt", stream_tum(rng, 500, 1000003, 30, true, 400));
+  const std::string ref_bad =
+      temp_file("ref_bad.txt", stream_tum(rng, 500, 1000000, 30, true, 450));
+  struct Case {
+    std::vector<std::string> args;
+    const char* failing;  ///< the input the error names
+  };
+  for (const Case& c : {Case{{"ape", ref, est}, "est.txt:403:4"},
+                        Case{{"ape", "--assoc", "interpolate", ref, est}, "est.txt:403:4"},
+                        Case{{"ape", est, ref}, "est.txt:403:4"},
+                        Case{{"ape", "-r", "angle", ref_bad, est}, "ref_bad.txt:453:4"}}) {
+    INFO(fmt::format("{}", fmt::join(c.args, " ")));
+    const auto [streamed, whole] = streamed_and_whole(c.args, rotkit::testing::from_disk());
+    CHECK(streamed.status == 1);
+    CHECK(whole.status == 1);
+    CHECK(streamed.err == whole.err);  // REF's error when both have one, as REF is read first
+    CHECK(error_message(streamed).find(c.failing) != std::string::npos);
+    CHECK(whole.out.empty());
+    CHECK(row_count(streamed.out) > 150);  // the pairs before the bad row were written
+  }
+  // --by-index: the row counts are known at the end, after the rows of the shorter input.
+  const std::string short_est = temp_file("short.txt", stream_tum(rng, 300, 0, 0, false));
+  const std::string long_ref = temp_file("long.txt", stream_tum(rng, 320, 0, 0, false));
+  const Run mismatch =
+      run_rotkit({"ape", "--by-index", long_ref, short_est}, rotkit::testing::from_disk());
+  CHECK(mismatch.status == 1);
+  CHECK(error_message(mismatch) == fmt::format("{}: --by-index: {} has 320 rows and {} has 300",
+                                               short_est, long_ref, short_est));
+  CHECK(row_count(mismatch.out) == 300);
 }

@@ -1,7 +1,11 @@
 #include "support/run_rotkit.hpp"
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
 
 #include "cli/app.hpp"
 #include "io/errors.hpp"
@@ -31,6 +35,23 @@ Run run_rotkit(const std::vector<std::string>& args, const Files& files, Termina
     throw io::InputError(path + ": cannot open: " + std::strerror(ENOENT));
   };
   return run_rotkit(args, open, terminals);
+}
+
+std::string temp_file(const std::string& name, const std::string& text) {
+  static const std::filesystem::path folder = [] {
+    std::string pattern = (std::filesystem::temp_directory_path() / "rotkit_test_XXXXXX").string();
+    if (::mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
+    return std::filesystem::path(pattern);
+  }();
+  const std::filesystem::path path = folder / name;
+  std::ofstream(path, std::ios::binary) << text;
+  return path.string();
+}
+
+Opener from_disk(std::string stdin_text) {
+  return [stdin_text = std::move(stdin_text)](const std::string& path, const std::string&) {
+    return path == "-" ? io::string_source(stdin_text) : io::open_input(path);
+  };
 }
 
 std::string error_message(const Run& run) {

@@ -42,6 +42,13 @@ using Opener =
 /// Runs `rotkit ARGS` with the inputs that `open` gives.
 Run run_rotkit(const std::vector<std::string>& args, const Opener& open, Terminals terminals = {});
 
+/// Writes `text` to the file `name` of a temporary folder of the test process (made on the first
+/// call); returns its path.
+std::string temp_file(const std::string& name, const std::string& text);
+
+/// Opens the inputs as rotkit does (files on disk, which can be read twice), "-" as `stdin_text`.
+Opener from_disk(std::string stdin_text = "");
+
 /// The message of the last "rotkit: error: " line on stderr, without that prefix; "" if none.
 std::string error_message(const Run& run);
 
