@@ -11,6 +11,7 @@
 #include "core/association.hpp"
 #include "core/slerp.hpp"
 #include "core/timestamp.hpp"
+#include "io/errors.hpp"
 
 namespace rotkit::cli {
 
@@ -106,9 +107,16 @@ class PairStream {
       alignment_ = origin_alignment(world_T_ref, world_T_est);
     const Pose aligned =
         o_.align == "none" ? world_T_est : apply_similarity(alignment_, world_T_est);
-    if (!rows_) rows_.emplace(o_, sink_ctx_, ref_, !o_.by_index, error_name_);
-    rows_->write(ref_time_field, error_of_(world_T_ref, aligned));
     ++pairs_;
+    if (output_failure_) return;
+    try {
+      if (!rows_) rows_.emplace(o_, sink_ctx_, ref_, !o_.by_index, error_name_);
+      rows_->write(ref_time_field, error_of_(world_T_ref, aligned));
+    } catch (const io::ParseError&) {
+      // The output's own error (--strict: a time name's unit against --time-unit): thrown where
+      // reading whole throws it, after both inputs and the notes; no row after it is written.
+      output_failure_ = std::current_exception();
+    }
   }
 
   void by_index() {
@@ -187,6 +195,7 @@ class PairStream {
     const bool interpolated = o_.assoc == "interpolate" && !o_.by_index;
     if (o_.verbose)
       print_alignment(o_, ctx_, alignment_, pairs_, ref_.rows, interpolated ? pairs_ : est_.rows);
+    if (output_failure_) std::rethrow_exception(output_failure_);
     sink_diag_.replay_into(ctx_.diag);
     rows_->finish();
   }
@@ -205,7 +214,7 @@ class PairStream {
   Similarity alignment_;
   std::size_t pairs_ = 0, left_out_ = 0;
   bool ref_ended_ = false, est_ended_ = false;
-  std::exception_ptr est_failure_;
+  std::exception_ptr est_failure_, output_failure_;
 };
 
 }  // namespace

@@ -493,6 +493,23 @@ TEST_CASE("ape streams its rows: those before a late error are written, the erro
     CHECK(whole.out.empty());
     CHECK(row_count(streamed.out) > 150);  // the pairs before the bad row were written
   }
+  // --strict: a header time name whose unit is not --time-unit's fails where reading whole
+  // fails, after both inputs (EST's bad row first) and their messages, with no row written.
+  std::string named = "#t[ns] tx ty tz qx qy qz qw\n", unit_est;
+  for (int k = 0; k < 500; ++k) {
+    named += tum_row(1000 + 0.03 * k, k, 0, 0);
+    unit_est += k == 400 ? "1012.001 1 2 abc 0 0 0 1\n" : tum_row(1000.001 + 0.03 * k, k, 1, 0);
+  }
+  const std::string ns = temp_file("ns.txt", named);
+  for (const std::string& e : {temp_file("unit_est.txt", unit_est), ns}) {
+    const auto [streamed, whole] = streamed_and_whole(
+        {"ape", "--strict", "--time-unit-out", "ms", ns, e}, rotkit::testing::from_disk());
+    CHECK(streamed.status == 1);
+    CHECK(streamed.err == whole.err);
+    CHECK(streamed.out.empty());
+    CHECK(error_message(streamed).find(e == ns ? "header 't[ns]'" : "unit_est.txt:401:4") !=
+          std::string::npos);
+  }
   // --by-index: the row counts are known at the end, after the rows of the shorter input.
   const std::string short_est = temp_file("short.txt", stream_tum(rng, 300, 0, 0, false));
   const std::string long_ref = temp_file("long.txt", stream_tum(rng, 320, 0, 0, false));
