@@ -41,8 +41,8 @@ class PairStream {
         ref_reader_(ref_, axis_, ref_.units_per_second, !o.by_index),
         est_reader_(est_, axis_, ref_.units_per_second, !o.by_index) {}
 
-  /// Reads both inputs to their ends, writing the rows; `rows` the inputs' row counts for
-  /// nearest.
+  /// Reads both inputs to their ends, writing the rows; `ref_rows` and `est_rows` are their
+  /// data rows (nearest's direction; not used by the others).
   void run(std::size_t ref_rows, std::size_t est_rows) {
     try {
       try {
@@ -58,7 +58,7 @@ class PairStream {
         std::rethrow_exception(est_failure_);
       }
     } catch (...) {
-      if (rows_ && rows_->is_open()) rows_->finish();
+      if (rows_ && rows_->is_open() && !output_failure_) rows_->finish();
       throw;
     }
     finish();
