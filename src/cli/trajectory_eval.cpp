@@ -278,12 +278,14 @@ class SharedOrigin {
 /// EST's thread stops: REF failed, or ended without a first time (REF's error is the one thrown).
 struct EstStopped {};
 
-/// Reads every data row of `reader`'s input into its trajectory: poses, and times (stamps if
+/// Reads every data row of `traj` (a TrajectoryReader's arguments): poses, and times (stamps if
 /// keep_stamps, t_s, texts if keep_time_texts) unless --by-index. With `origin`, REF publishes
-/// the axis' origin once it is set (and EST waits for it before its first row).
-void read_rows(TrajectoryReader& reader, Context& ctx, SharedOrigin* origin = nullptr,
-               bool publishes = false) {
-  Trajectory& traj = reader.trajectory();
+/// the axis' origin once it is set (and EST waits for it before its first row). The reader and
+/// its row are on the stack of the thread that reads: the two threads write no shared cache line
+/// per row (two readers side by side cost the two-thread read of 1M + 1M rows 8%).
+void read_rows(Trajectory& traj, TimeAxis& axis, double ref_ups, bool timed, Context& ctx,
+               SharedOrigin* origin = nullptr, bool publishes = false) {
+  TrajectoryReader reader(traj, axis, ref_ups, timed);
   while (reader.next_data_row()) {
     if (origin && !publishes && (origin->cancelled() || (reader.timed() && !origin->wait())))
       throw EstStopped{};
@@ -377,23 +379,22 @@ void read_trajectories(const TrajectoryOptions& o, Context& ctx, Trajectory& ref
   Context& est_ctx = open_trajectories(o, ctx, ref, est, two_threads);
   // Both time lines in seconds since REF's first time, EST's converted to REF's unit first.
   TimeAxis axis(ref.units_per_second);
-  TrajectoryReader ref_reader(ref, axis, ref.units_per_second, !o.by_index);
-  TrajectoryReader est_reader(est, axis, ref.units_per_second, !o.by_index);
+  const double ref_ups = ref.units_per_second;
   if (!two_threads) {
-    read_rows(ref_reader, ctx);
-    read_rows(est_reader, ctx);
+    read_rows(ref, axis, ref_ups, !o.by_index, ctx);
+    read_rows(est, axis, ref_ups, !o.by_index, ctx);
   } else {
     SharedOrigin origin;
     std::exception_ptr est_failure;
     std::thread est_thread([&] {
       try {
-        read_rows(est_reader, est_ctx, &origin, false);
+        read_rows(est, axis, ref_ups, !o.by_index, est_ctx, &origin, false);
       } catch (...) {
         est_failure = std::current_exception();
       }
     });
     try {
-      read_rows(ref_reader, ctx, &origin, true);
+      read_rows(ref, axis, ref_ups, !o.by_index, ctx, &origin, true);
     } catch (...) {
       origin.cancel();
       est_thread.join();
