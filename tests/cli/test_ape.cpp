@@ -3,7 +3,9 @@
 // association, alignment and pair errors, and the messages of bad input.
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -14,10 +16,12 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include "io/line_reader.hpp"
 #include "io/number.hpp"
 #include "support/random.hpp"
 #include "support/reference.hpp"
 #include "support/run_rotkit.hpp"
+#include "support/test_size.hpp"
 
 using rotkit::testing::error_message;
 using rotkit::testing::Files;
@@ -519,4 +523,61 @@ TEST_CASE("ape streams its rows: those before a late error are written, the erro
   CHECK(error_message(mismatch) == fmt::format("{}: --by-index: {} has 320 rows and {} has 300",
                                                short_est, long_ref, short_est));
   CHECK(row_count(mismatch.out) == 300);
+}
+
+namespace {
+
+/// `text` read as a file is, and how much stdout the run had written when it came to the end.
+class WatchedEnd : public rotkit::io::ByteSource {
+ public:
+  WatchedEnd(const std::string& text, const std::string& out, std::size_t& out_at_end)
+      : text_(text), out_(out), out_at_end_(out_at_end) {}
+  std::size_t read(char* buf, std::size_t n) override {
+    const std::size_t k = std::min(n, text_.size() - pos_);
+    std::memcpy(buf, text_.data() + pos_, k);
+    pos_ += k;
+    if (k == 0) out_at_end_ = out_.size();
+    return k;
+  }
+
+ private:
+  const std::string& text_;
+  const std::string& out_;
+  std::size_t& out_at_end_;
+  std::size_t pos_ = 0;
+};
+
+}  // namespace
+
+TEST_CASE("ape streams its rows: most are written before EST's end is read", "[ape][stream]") {
+  using rotkit::testing::temp_file;
+  rotkit::testing::Random rng(1517);
+  const int rows = rotkit::testing::large_input_rows(20000);
+  const std::string ref_text = stream_tum(rng, rows, 1000000, 30);
+  const std::string est_text = stream_tum(rng, rows, 1000002, 30);
+  const std::string ref = temp_file("ref.txt", ref_text), est = temp_file("est.txt", est_text);
+  const std::string ref_nt = temp_file("ref_nt.txt", stream_tum(rng, rows, 0, 0, false));
+  const std::string est_nt_text = stream_tum(rng, rows, 0, 0, false);
+  const std::string est_nt = temp_file("est_nt.txt", est_nt_text);
+  // --threads 1: no writer thread, so that the run's stdout can be read while it runs.
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"ape", "-q", "--threads", "1", ref, est},
+        {"ape", "-q", "--threads", "1", "--assoc", "interpolate", ref, est},
+        {"ape", "-q", "--threads", "1", "--by-index", ref_nt, est_nt}}) {
+    INFO(fmt::format("{}", fmt::join(args, " ")));
+    std::size_t out_at_end = 0;
+    const rotkit::testing::Opener watched =
+        [&](const std::string& path,
+            const std::string& out) -> std::unique_ptr<rotkit::io::ByteSource> {
+      if (path == est || path == est_nt)
+        return std::make_unique<WatchedEnd>(path == est ? est_text : est_nt_text, out, out_at_end);
+      return rotkit::io::open_input(path);
+    };
+    const auto [streamed, whole] = streamed_and_whole(args, watched);
+    REQUIRE(streamed.status == 0);
+    CHECK(streamed.out == whole.out);
+    CHECK(out_at_end == 0);  // the last run, read whole: nothing written before both are read
+    const Run again = run_rotkit(args, watched);
+    CHECK(out_at_end > again.out.size() / 2);
+  }
 }
