@@ -1,6 +1,7 @@
 #pragma once
 /// What the trajectory evaluation subcommands (ape, rpe) share: their options (diff's input
-/// options, association, alignment, relation), reading REF and EST whole with the row source,
+/// options, association, alignment, relation), reading REF and EST whole with the row source
+/// (or row by row: TrajectoryReader, for ape's streaming path in cli/trajectory_stream.hpp),
 /// associating them by time (core/association.hpp), aligning EST (core/alignment.hpp), and
 /// writing per-pair errors or their summary with the row sink.
 #include <cstddef>
@@ -54,7 +55,8 @@ struct TrajectoryOptions {
 void add_trajectory_options(CLI::App& app, TrajectoryOptions& o, bool evaluation = true);
 
 /// One input read whole: its poses and exact times in file order, in about 110 bytes a row
-/// (REF, with its time texts) or 80 (EST).
+/// (REF, with its time texts) or 80 (EST). Streamed (cli/trajectory_stream.hpp), only its source,
+/// units, first and last times, row count and last line are set.
 struct Trajectory {
   /// EST read on a second thread (read_trajectories): the diagnostics its source reports to, a
   /// recorder replayed after REF's, and the context that holds it. Null otherwise.
