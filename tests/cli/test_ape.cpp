@@ -552,7 +552,9 @@ class WatchedEnd : public rotkit::io::ByteSource {
 TEST_CASE("ape streams its rows: most are written before EST's end is read", "[ape][stream]") {
   using rotkit::testing::temp_file;
   rotkit::testing::Random rng(1517);
-  const int rows = rotkit::testing::large_input_rows(20000);
+  // Not large_input_rows: the output must span several of the writer's flushes (64 KiB) to
+  // show rows written before EST's end, under the sanitizers too (4000 rows would be 62 KB).
+  const int rows = 20000;
   const std::string ref_text = stream_tum(rng, rows, 1000000, 30);
   const std::string est_text = stream_tum(rng, rows, 1000002, 30);
   const std::string ref = temp_file("ref.txt", ref_text), est = temp_file("est.txt", est_text);
