@@ -43,7 +43,7 @@ scale with --scale (sim3); --yaw-only aligns a translation and a rotation about 
 for visual-inertial odometry). --n-to-align N uses the first N pairs.)";
 
 const char* const kVectorsHelp = R"(
---vectors changes what align reads: one input (-i FILE, default stdin, in any input format)
+--vectors changes what align reads: one input (FILE or -i FILE, default stdin, any format)
 of vector pairs, rows ax ay az bx by bz (with --weights a seventh field w > 0; --columns picks
 the 6 or 7 fields, default the first ones), instead of REF and EST. It prints the rotation R
 minimizing sum w |a - R b|^2 (Wahba's problem: a = R b, R rotates b onto a; the SVD solution
@@ -131,11 +131,12 @@ int run_vectors(const AlignOptions& o, Context& ctx) {
       throw UsageError(
           fmt::format("align: --vectors reads vector pairs, not REF and EST: {} does not apply",
                       opt->get_name()));
-  if (!o.t.files.empty())
+  if (o.t.files.size() > 1 || (!o.t.files.empty() && !o.input.empty()))
     throw UsageError(
-        "align: --vectors reads one input of vector pairs (-i FILE, or stdin), not REF and EST");
+        "align: --vectors reads one input of vector pairs (FILE, -i FILE, or stdin), not REF and "
+        "EST");
   CommonOptions common = o.t.common;
-  common.input = o.input.empty() ? "-" : o.input;
+  common.input = !o.t.files.empty() ? o.t.files[0] : (o.input.empty() ? "-" : o.input);
   if (!(o.to_option && o.to_option->count() > 0)) common.to = "quat";
   const Representation to = resolve_representation(common.to, common.degrees, "--to");
   configure_output(common, ctx);
@@ -242,8 +243,9 @@ Runner setup_align(CLI::App& app) {
       ->description(
           "REF's pose fields: 1-based indices, ranges (2-8) or header names; default: every "
           "field after the time. With --vectors: ax ay az bx by bz (w), default the first 6 (7)");
-  app.get_option("files")->required(false)->description(
-      "REF and EST: two files, or one file and - (stdin); none with --vectors");
+  app.get_option("files")->required(false)->expected(1, 2)->description(
+      "REF and EST: two files, or one file and - (stdin); with --vectors its one input (or -i, "
+      "or stdin)");
   app.get_option("--input-format")
       ->description(
           "Input format of REF and EST (or of --vectors' input): auto, csv, semicolon, tsv, ssv, "
