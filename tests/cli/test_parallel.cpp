@@ -323,30 +323,12 @@ std::string tum(int n, bool est, int bad_row) {
   return s;
 }
 
-// Writes `text` to a file of the test's own temporary folder; returns its path.
-std::string write_temp(const std::string& name, const std::string& text) {
-  static const std::string dir = [] {
-    char tmpl[] = "/tmp/rotkit_test_XXXXXX";
-    const char* d = ::mkdtemp(tmpl);
-    REQUIRE(d != nullptr);
-    return std::string(d);
-  }();
-  const std::string path = dir + "/" + name;
-  std::FILE* f = std::fopen(path.c_str(), "wb");
-  REQUIRE(f != nullptr);
-  std::fwrite(text.data(), 1, text.size(), f);
-  std::fclose(f);
-  return path;
-}
-
 }  // namespace
 
 TEST_CASE("threads: ape, rpe and align read EST on a second thread with one thread's bytes",
           "[parallel]") {
   // Files on disk (the second thread reads only regular files), opened as rotkit opens them.
-  const Opener from_disk = [](const std::string& path, const std::string&) {
-    return rotkit::io::open_input(path);
-  };
+  const Opener from_disk = rotkit::testing::from_disk();
   const int n = 5000;
   struct Case {
     const char* name;
@@ -355,9 +337,9 @@ TEST_CASE("threads: ape, rpe and align read EST on a second thread with one thre
   };
   for (const Case c : {Case{"good", -1, -1, false}, Case{"REF bad", 1200, 700, false},
                        Case{"EST bad", -1, 3100, false}, Case{"REF empty", -1, 700, true}}) {
-    const std::string ref =
-        write_temp("ref.txt", c.ref_empty ? "# nothing\n" : tum(n, false, c.ref_bad));
-    const std::string est = write_temp("est.txt", tum(n, true, c.est_bad));
+    const std::string ref = rotkit::testing::temp_file(
+        "ref.txt", c.ref_empty ? "# nothing\n" : tum(n, false, c.ref_bad));
+    const std::string est = rotkit::testing::temp_file("est.txt", tum(n, true, c.est_bad));
     for (const std::vector<std::string>& command :
          {std::vector<std::string>{"ape", "--align", "se3", "--summary"},
           {"ape", "-r", "angle", "-d"},

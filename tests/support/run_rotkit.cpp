@@ -37,13 +37,33 @@ Run run_rotkit(const std::vector<std::string>& args, const Files& files, Termina
   return run_rotkit(args, open, terminals);
 }
 
-std::string temp_file(const std::string& name, const std::string& text) {
-  static const std::filesystem::path folder = [] {
+namespace {
+
+/// The test process's own temporary folder, removed with its files when the process ends.
+class ScratchFolder {
+ public:
+  ScratchFolder() {
     std::string pattern = (std::filesystem::temp_directory_path() / "rotkit_test_XXXXXX").string();
     if (::mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
-    return std::filesystem::path(pattern);
-  }();
-  const std::filesystem::path path = folder / name;
+    path_ = pattern;
+  }
+  ~ScratchFolder() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path_, ignored);
+  }
+  ScratchFolder(const ScratchFolder&) = delete;
+  ScratchFolder& operator=(const ScratchFolder&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+}  // namespace
+
+std::string temp_file(const std::string& name, const std::string& text) {
+  static const ScratchFolder folder;
+  const std::filesystem::path path = folder.path() / name;
   std::ofstream(path, std::ios::binary) << text;
   return path.string();
 }
