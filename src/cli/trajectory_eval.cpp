@@ -25,7 +25,10 @@
 
 namespace rotkit::cli {
 
-void add_trajectory_options(CLI::App& app, TrajectoryOptions& o, bool evaluation) {
+namespace {
+
+/// REF's and EST's representations, fields and time units, and the association options.
+void add_input_and_association_options(CLI::App& app, TrajectoryOptions& o) {
   o.common.from = kTrajectoryFrom;
   app.add_option("-f,--from", o.common.from,
                  "Representation of REF's poses after the time (default: the TUM layout "
@@ -67,6 +70,12 @@ void add_trajectory_options(CLI::App& app, TrajectoryOptions& o, bool evaluation
       ->check(CLI::IsMember({"nearest", "interpolate"}));
   app.add_flag("--by-index", o.by_index,
                "Pair the rows in order; the rows hold no time (KITTI: --from transform:3x4)");
+}
+
+}  // namespace
+
+void add_trajectory_options(CLI::App& app, TrajectoryOptions& o, bool evaluation) {
+  add_input_and_association_options(app, o);
   if (evaluation) {
     add_time_unit_out_option(app, o.time_unit_out, "REF's times of the pairs written.");
     app.add_option("--align", o.align,
