@@ -6,8 +6,7 @@ namespace rotkit {
 
 bool NearestMatcher::push_long(double t_s) {
   const std::size_t row = pushed_++;
-  if (!has_candidate_) {
-    has_candidate_ = true;
+  if (row == 0) {
     candidate_ = row;
     candidate_t_s_ = t_s;
     return true;
@@ -25,7 +24,7 @@ bool NearestMatcher::push_long(double t_s) {
 /// nearer, which is argmin's tie rule.
 bool NearestMatcher::needs_long(double t_s) {
   while (true) {
-    if (!has_candidate_ || !has_next_) return !ended_;
+    if (pushed_ == 0 || !has_next_) return !ended_;
     if (!(distance(next_t_s_, t_s) < distance(candidate_t_s_, t_s))) return false;
     candidate_ = next_;
     candidate_t_s_ = next_t_s_;
@@ -34,14 +33,13 @@ bool NearestMatcher::needs_long(double t_s) {
 }
 
 std::optional<std::size_t> NearestMatcher::match(double t_s) const {
-  if (!has_candidate_ || !(distance(candidate_t_s_, t_s) <= max_dt_s_)) return std::nullopt;
+  if (pushed_ == 0 || !(distance(candidate_t_s_, t_s) <= max_dt_s_)) return std::nullopt;
   return candidate_;
 }
 
 void InterpolationMatcher::push_est(double t_s) {
   const double at_s = t_s + offset_s_;
   if (pushed_++ == 0) {
-    has_first_ = true;
     first_t_s_ = current_t_s_ = at_s;
     return;
   }
@@ -52,7 +50,7 @@ void InterpolationMatcher::push_est(double t_s) {
 /// est0 only moves forward, to the last row whose successor is later than t: a repeated time's
 /// segment of length zero is skipped.
 bool InterpolationMatcher::needs_est(double t_s) {
-  if (!has_first_) return !ended_;
+  if (pushed_ == 0) return !ended_;
   if (t_s < first_t_s_) return false;
   while (true) {
     if (!has_next_) return !ended_;
@@ -64,7 +62,7 @@ bool InterpolationMatcher::needs_est(double t_s) {
 }
 
 std::optional<InterpolatedPair> InterpolationMatcher::match(std::size_t ref, double t_s) const {
-  if (!has_first_ || t_s < first_t_s_) return std::nullopt;
+  if (pushed_ == 0 || t_s < first_t_s_) return std::nullopt;
   if (!has_next_) {  // est0 is EST's last row
     if (t_s > current_t_s_) return std::nullopt;
     return InterpolatedPair{ref, current_, current_, 0.0};

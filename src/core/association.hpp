@@ -62,8 +62,8 @@ class NearestMatcher {
   }
 
   double max_dt_s_, long_shift_s_;
-  std::size_t pushed_ = 0;
-  bool has_candidate_ = false, has_next_ = false, ended_ = false;
+  std::size_t pushed_ = 0;  ///< rows pushed; the candidate exists once one is
+  bool has_next_ = false, ended_ = false;
   std::size_t candidate_ = 0, next_ = 0;
   double candidate_t_s_ = 0.0, next_t_s_ = 0.0;
 };
@@ -77,11 +77,6 @@ struct InterpolatedPair {
   double fraction = 0.0;
 };
 
-/// For every REF time t inside [first, last] of EST's times + offset_s, the segment of EST
-/// around it: est0 the last row with est0 + offset <= t whose successor is later than t (a
-/// repeated time's segment of length zero is skipped), fraction (t - est0) / (est1 - est0).
-/// A time equal to an EST row's gives fraction 0 at that row. REF times outside are left out.
-/// O(N + M). Precondition: both sequences non-decreasing.
 /// associate_interpolated's rule for one REF time at a time, against EST fed one time at a time:
 /// it holds EST's rows est0 and est0 + 1 (one row of lookahead, which also tells EST's last
 /// time): memory is constant. For each REF time t, in order:
@@ -107,13 +102,18 @@ class InterpolationMatcher {
 
  private:
   double offset_s_;
-  std::size_t pushed_ = 0;
-  bool has_first_ = false, has_next_ = false, ended_ = false;
+  std::size_t pushed_ = 0;  ///< rows pushed; the first exists once one is
+  bool has_next_ = false, ended_ = false;
   double first_t_s_ = 0.0;
   std::size_t current_ = 0;
   double current_t_s_ = 0.0, next_t_s_ = 0.0;
 };
 
+/// For every REF time t inside [first, last] of EST's times + offset_s, the segment of EST
+/// around it: est0 the last row with est0 + offset <= t whose successor is later than t (a
+/// repeated time's segment of length zero is skipped), fraction (t - est0) / (est1 - est0).
+/// A time equal to an EST row's gives fraction 0 at that row. REF times outside are left out.
+/// O(N + M). Precondition: both sequences non-decreasing.
 std::vector<InterpolatedPair> associate_interpolated(std::span<const double> ref_s,
                                                      std::span<const double> est_s,
                                                      double offset_s = 0.0);
