@@ -163,6 +163,22 @@ RowSpec trajectory_spec(const std::string& columns, const char* option, bool tim
   return spec;
 }
 
+/// REF's (`est` false) or EST's representation: --from, or for EST --from-b when given.
+Representation trajectory_rep(const TrajectoryOptions& o, bool est) {
+  return resolve_representation(est && !o.from_b.empty() ? o.from_b : o.common.from,
+                                o.common.degrees, est ? "--from-b" : "--from");
+}
+
+/// REF's or EST's row source, its poses read as `rep`, its messages to `ctx`.
+std::unique_ptr<RowSource> open_trajectory_source(const TrajectoryOptions& o, bool est,
+                                                  const Representation& rep, Context& ctx) {
+  return std::make_unique<RowSource>(
+      open_row_input(o.files[est ? 1 : 0], ctx), o.common, rep,
+      trajectory_spec(est ? o.columns_b : o.common.columns, est ? "--columns-b" : "--columns",
+                      !o.by_index),
+      ctx);
+}
+
 /// `t` (in `from` units per second) in REF's unit, for REF's time line.
 Timestamp in_ref_unit(const Trajectory& traj, const Row& row, const Timestamp& t,
                       double ref_units_per_second) {
@@ -318,9 +334,8 @@ void read_rows(Trajectory& traj, TimeAxis& axis, double ref_ups, bool timed, Con
 
 Context& open_trajectories(const TrajectoryOptions& o, Context& ctx, Trajectory& ref,
                            Trajectory& est, bool record_est) {
-  const Representation from_ref = resolve_representation(o.common.from, o.common.degrees, "--from");
-  const Representation from_est = resolve_representation(
-      o.from_b.empty() ? o.common.from : o.from_b, o.common.degrees, "--from-b");
+  const Representation from_ref = trajectory_rep(o, false);
+  const Representation from_est = trajectory_rep(o, true);
   if (!parse_time_unit(o.time_unit, ref.units_per_second))
     throw UsageError(fmt::format("--time-unit: unknown unit '{}' (s, ms, us, ns)", o.time_unit));
   const std::string& unit_b = o.time_unit_b.empty() ? o.time_unit : o.time_unit_b;
@@ -332,12 +347,8 @@ Context& open_trajectories(const TrajectoryOptions& o, Context& ctx, Trajectory&
     est.own_ctx = std::make_unique<Context>(Context{ctx.out, *est.own_diag, ctx.open});
     est_ctx = est.own_ctx.get();
   }
-  ref.source =
-      std::make_unique<RowSource>(open_row_input(o.files[0], ctx), o.common, from_ref,
-                                  trajectory_spec(o.common.columns, "--columns", !o.by_index), ctx);
-  est.source = std::make_unique<RowSource>(open_row_input(o.files[1], *est_ctx), o.common, from_est,
-                                           trajectory_spec(o.columns_b, "--columns-b", !o.by_index),
-                                           *est_ctx);
+  ref.source = open_trajectory_source(o, false, from_ref, ctx);
+  est.source = open_trajectory_source(o, true, from_est, *est_ctx);
   return *est_ctx;
 }
 
@@ -352,18 +363,13 @@ std::optional<std::size_t> count_data_rows(const TrajectoryOptions& o, Context& 
   Diagnostics discarded = Diagnostics::recorder();  // never replayed
   Context quiet{ctx.out, discarded, ctx.open};
   try {
-    const std::string& from = est && !o.from_b.empty() ? o.from_b : o.common.from;
-    const Representation rep =
-        resolve_representation(from, o.common.degrees, est ? "--from-b" : "--from");
-    RowSource source(open_row_input(o.files[est ? 1 : 0], quiet), o.common, rep,
-                     trajectory_spec(est ? o.columns_b : o.common.columns,
-                                     est ? "--columns-b" : "--columns", !o.by_index),
-                     quiet);
+    const std::unique_ptr<RowSource> source =
+        open_trajectory_source(o, est, trajectory_rep(o, est), quiet);
     Row row;
     std::size_t rows = 0;
-    while (source.next(row)) {
+    while (source->next(row)) {
       if (row.kind != Row::Kind::data) continue;
-      if (!source.has_layout()) source.resolve_layout(row);  // later comments are not held
+      if (!source->has_layout()) source->resolve_layout(row);  // later comments are not held
       ++rows;
     }
     return rows;
@@ -372,12 +378,12 @@ std::optional<std::size_t> count_data_rows(const TrajectoryOptions& o, Context& 
   }
 }
 
-void note_left_out(Context& ctx, const Trajectory& ref, std::size_t ref_rows, std::size_t left_out,
+void note_left_out(Context& ctx, const Trajectory& ref, std::size_t left_out,
                    const Trajectory& est) {
   ctx.diag.note(
       fmt::format("{}: {} of {} rows outside the times of {} left out "
                   "(--assoc interpolate)",
-                  ref.name(), left_out, ref_rows, est.name()));
+                  ref.name(), left_out, ref.rows, est.name()));
 }
 
 void read_trajectories(const TrajectoryOptions& o, Context& ctx, Trajectory& ref, Trajectory& est) {
@@ -504,7 +510,7 @@ std::vector<AssociatedPair> interpolate_est(const TrajectoryOptions& o, Context&
     t_s[k] = ref.t_s[p.ref];
     pairs[k] = {p.ref, k};
   }
-  if (at.size() < ref.size()) note_left_out(ctx, ref, ref.size(), ref.size() - at.size(), est);
+  if (at.size() < ref.size()) note_left_out(ctx, ref, ref.size() - at.size(), est);
   est.poses = std::move(poses);
   est.stamps = std::move(stamps);
   est.t_s = std::move(t_s);

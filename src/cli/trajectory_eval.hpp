@@ -183,8 +183,8 @@ Association associate_and_align(const TrajectoryOptions& o, Context& ctx, const 
 /// (first_time, last_time), in its unit, and a unit mix-up when the first times suggest one.
 [[noreturn]] void no_pair(const TrajectoryOptions& o, const Trajectory& ref, const Trajectory& est);
 
-/// --assoc interpolate's note: `left_out` of REF's `ref_rows` rows were outside EST's times.
-void note_left_out(Context& ctx, const Trajectory& ref, std::size_t ref_rows, std::size_t left_out,
+/// --assoc interpolate's note: `left_out` of REF's rows (ref.rows) were outside EST's times.
+void note_left_out(Context& ctx, const Trajectory& ref, std::size_t left_out,
                    const Trajectory& est);
 
 /// -v: the pair count and the rows of each input, then the alignment `s` (R, t, s) on stderr.

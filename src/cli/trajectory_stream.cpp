@@ -191,7 +191,7 @@ class PairStream {
   void finish() {
     if (o_.by_index) check_row_counts(ref_, est_);
     if (pairs_ == 0) no_pair(o_, ref_, est_);
-    if (left_out_ > 0) note_left_out(ctx_, ref_, ref_.rows, left_out_, est_);
+    if (left_out_ > 0) note_left_out(ctx_, ref_, left_out_, est_);
     const bool interpolated = o_.assoc == "interpolate" && !o_.by_index;
     if (o_.verbose)
       print_alignment(o_, ctx_, alignment_, pairs_, ref_.rows, interpolated ? pairs_ : est_.rows);
