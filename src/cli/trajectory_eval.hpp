@@ -128,7 +128,6 @@ class TrajectoryReader {
   bool next(Context& ctx, double& t_s);
 
   const Row& row() const { return row_; }
-  Trajectory& trajectory() { return traj_; }
   bool timed() const { return timed_; }
 
   /// Repeated times: how many, and the line of the first.
