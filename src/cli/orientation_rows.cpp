@@ -6,7 +6,9 @@
 #include <fmt/format.h>
 
 #include "cli/columns.hpp"
+#include "cli/parallel.hpp"
 #include "cli/plot_output.hpp"
+#include "cli/row_prefetch.hpp"
 #include "cli/timestamp.hpp"
 #include "io/errors.hpp"
 
@@ -149,12 +151,25 @@ SampleRun::SampleRun(const SampleOptions& o, const SampleSettings& s, RowSpec sp
   sink_.set_time_output(s.time_out);
 }
 
+SampleRun::~SampleRun() = default;
+
 int SampleRun::read_rows() {
   int status = 0;
   Row row;
+  bool prefetch_decided = false;
   while (true) {
     try {
-      if (!source_.next(row)) break;
+      // After the first data row (the layout known), a worker may read ahead.
+      if (!prefetch_decided && source_.has_layout()) {
+        prefetch_decided = true;
+        if (prefetch_ok(source_)) {
+          // Two busy threads on two cores: the worker reads, this one steps, formats and
+          // writes (a third, formatting thread would only take turns with them).
+          if (resolve_threads(source_.options().threads) <= 2) ctx_.out.set_async(false);
+          prefetch_ = std::make_unique<RowPrefetch>(source_);
+        }
+      }
+      if (!(prefetch_ ? prefetch_->next(row) : source_.next(row))) break;
       if (row.kind != Row::Kind::data) {
         comment(row.text);
         continue;

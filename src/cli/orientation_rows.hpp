@@ -4,6 +4,7 @@
 /// and the orientation q_world_body in --to, after the input's header lines with the names line
 /// rewritten; and with --plot the rows written as Euler angles over time.
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -17,6 +18,8 @@
 #include "core/types.hpp"
 
 namespace rotkit::cli {
+
+class RowPrefetch;
 
 class OrientationRows {
  public:
@@ -95,10 +98,11 @@ class SampleClock {
 /// integrate's and fuse's run over their input: reads the rows, hands comments and data rows to
 /// the subcommand, which writes through rows_. A bad row (io::ParseError) ends the run, after
 /// before_error() (the rows before it get their orientations), unless --skip-invalid, which
-/// reports it and goes on; the rows being written (writing_) always end it.
+/// reports it and goes on; the rows being written (writing_) always end it. After the first
+/// data row, the rows are read ahead on a second thread when prefetch_ok (cli/row_prefetch).
 class SampleRun {
  public:
-  virtual ~SampleRun() = default;
+  virtual ~SampleRun();
 
  protected:
   SampleRun(const SampleOptions& o, const SampleSettings& s, RowSpec spec, Context& ctx,
@@ -124,6 +128,7 @@ class SampleRun {
  private:
   bool skip_invalid_;
   double rate_hz_;
+  std::unique_ptr<RowPrefetch> prefetch_;  ///< declared last: stopped first
 };
 
 /// integrate's and fuse's rows, decided on the first data row: the time (unless --rate: `timed`

@@ -11,6 +11,7 @@
 #include "cli/columns.hpp"
 #include "cli/fields.hpp"
 #include "cli/parallel.hpp"
+#include "cli/row_prefetch.hpp"
 #include "io/errors.hpp"
 #include "io/number.hpp"
 #include "io/record_reader.hpp"
@@ -216,6 +217,7 @@ Row& Row::operator=(Row&&) noexcept = default;
 RowSource::RowSource(RowInput input, const CommonOptions& o, const Representation& from,
                      RowSpec spec, Context& ctx)
     : o_(o), spec_(std::move(spec)), ctx_(ctx), from_arguments_(input.from_arguments) {
+  input_may_wait_ = input.bytes->may_wait();
   const io::InputFormat format = from_arguments_ ? io::InputFormat::csv : input_format_option(o);
   reader_ = std::make_unique<io::RecordReader>(std::move(input.bytes), std::move(input.name),
                                                format, from_arguments_ ? 0 : o.header_lines);
@@ -248,6 +250,7 @@ bool RowSource::next_record(Row& row) {
     row.line = rec.line;
     row.text = rec.text;
     row.fields = rec.fields;
+    row.prefetched_ = nullptr;
     return true;
   }
   if (!has_layout_ && !detection_error_.empty()) throw UsageError(detection_error_);
@@ -445,6 +448,10 @@ void RowSource::check_field_count(const Row& row) const {
 }
 
 void RowSource::decode(Row& row, BlockResult* block) const {
+  if (row.prefetched_ != nullptr && block == nullptr) {
+    replay_decode(*row.prefetched_, row.prefetched_entry_, ctx_.diag);
+    return;
+  }
   if (spec_.same_field_count && row.fields.size() != layout_.field_count) check_field_count(row);
   // Not zero-filled: only the first rotation_cols.size() numbers are read, and they are set here.
   std::array<double, kMaxRowNumbers> in;
@@ -478,6 +485,8 @@ void RowSource::decode(Row& row, BlockResult* block) const {
 }
 
 Timestamp RowSource::time(const Row& row) const {
+  if (row.prefetched_ != nullptr && layout_.time_col != RowLayout::npos)
+    return prefetched_time(*row.prefetched_, row.prefetched_entry_);
   const size_t col = layout_.time_col;
   if (col >= row.fields.size())
     fail(row, col,
@@ -544,8 +553,8 @@ io::OutputOptions RowSource::output_options() const {
   return output_options_like(o_, *reader_);
 }
 
-bool RowSource::read_block(std::string& chunk, size_t& first_line) {
-  return reader_->read_chunk(chunk, 1 << 18, first_line) > 0;
+bool RowSource::read_block(std::string& chunk, size_t& first_line, size_t target_bytes) {
+  return reader_->read_chunk(chunk, target_bytes, first_line) > 0;
 }
 
 void RowSource::classify(std::string_view line, size_t line_no, Row& row) const {
@@ -555,6 +564,7 @@ void RowSource::classify(std::string_view line, size_t line_no, Row& row) const 
   row.line = rec.line;
   row.text = rec.text;
   row.fields = rec.fields;
+  row.prefetched_ = nullptr;
 }
 
 }  // namespace rotkit::cli

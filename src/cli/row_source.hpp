@@ -43,6 +43,7 @@ struct Record;
 namespace rotkit::cli {
 
 struct BlockResult;
+struct PrefetchBlock;
 
 /// Where a source reads from: a file or stdin, or values given on the command line.
 struct RowInput {
@@ -167,9 +168,14 @@ class Row {
 
  private:
   friend class RowSource;
+  friend class RowPrefetch;
   std::unique_ptr<io::Record> record_;
   std::array<double, kMaxRowNumbers> numbers_;
   size_t number_count_ = 0;
+  /// A row read ahead (RowPrefetch): its block, holding what time() and decode() found on the
+  /// worker thread, and its entry there.
+  const PrefetchBlock* prefetched_ = nullptr;
+  std::uint32_t prefetched_entry_ = 0;
 };
 
 class RowSource {
@@ -202,7 +208,8 @@ class RowSource {
   /// as "input: what" without the row's number; an invalid rotation, or any correction with
   /// --strict, is an error at the rotation's first field), the time text.
   /// Warnings go to `block` when given (a worker thread), else to ctx.diag. Thread-safe with a
-  /// block: changes no member.
+  /// block: changes no member. A row read ahead (RowPrefetch) was decoded on the worker: without
+  /// a block, its warnings are given now and its error thrown now, as decoding it here would.
   void decode(Row& row, BlockResult* block = nullptr) const;
 
   /// The check of decode's first step: the row has the first data row's field count
@@ -210,7 +217,8 @@ class RowSource {
   void check_field_count(const Row& row) const;
   /// The time field of a data row read exactly. Throws io::ParseError at the time field with
   /// timestamp_error's message. Reads row.fields: usable before decode (a subcommand that
-  /// reports a bad time before a bad rotation).
+  /// reports a bad time before a bad rotation). A row read ahead returns (or throws) what the
+  /// worker found.
   Timestamp time(const Row& row) const;
   /// Field `col` of a data row as text without the quotes of a quoted CSV field or JSON string
   /// (as Row::time_text), for messages before decode. Precondition: col < row.fields.size().
@@ -254,10 +262,13 @@ class RowSource {
 
   /// Block-parallel reading after the first data row (text input only, not JSON): whole lines
   /// into `chunk`; false at the end of the input.
-  bool read_block(std::string& chunk, size_t& first_line);
+  bool read_block(std::string& chunk, size_t& first_line, size_t target_bytes = 1 << 18);
   /// Makes `row` the record of one line of a block (text formats, after the headers): a data
   /// row or a comment. Thread-safe. Throws io::ParseError for binary data.
   void classify(std::string_view line, size_t line_no, Row& row) const;
+  /// A read can wait for bytes that are not there yet (a pipe, a terminal): reading ahead in
+  /// blocks would hold rows back. False for a regular file and for values in memory.
+  bool input_may_wait() const { return input_may_wait_; }
 
  private:
   /// The layout of the rows whose first data row is `rec` (RowSpec); throws as
@@ -290,6 +301,7 @@ class RowSource {
   RowSpec spec_;
   Context& ctx_;
   bool from_arguments_ = false;
+  bool input_may_wait_ = true;
   bool has_layout_ = false;
   bool unquote_numbers_ =
       true;  ///< numbers may be quoted (text input, or json_strings_are_numbers)

@@ -15,7 +15,10 @@ namespace {
 
 class FdSource : public ByteSource {
  public:
-  FdSource(int fd, std::string name, bool owned) : fd_(fd), name_(std::move(name)), owned_(owned) {}
+  FdSource(int fd, std::string name, bool owned) : fd_(fd), name_(std::move(name)), owned_(owned) {
+    struct stat st;
+    may_wait_ = !(::fstat(fd_, &st) == 0 && S_ISREG(st.st_mode));
+  }
   ~FdSource() override {
     if (owned_) ::close(fd_);
   }
@@ -27,11 +30,13 @@ class FdSource : public ByteSource {
       throw InputError(name_ + ": read error: " + std::strerror(errno));
     }
   }
+  bool may_wait() const override { return may_wait_; }
 
  private:
   int fd_;
   std::string name_;
   bool owned_;
+  bool may_wait_;
 };
 
 class StringSource : public ByteSource {
@@ -43,6 +48,7 @@ class StringSource : public ByteSource {
     pos_ += k;
     return k;
   }
+  bool may_wait() const override { return false; }
 
  private:
   std::string text_;

@@ -17,6 +17,9 @@ class ByteSource {
   virtual ~ByteSource() = default;
   /// Reads up to n bytes; returns 0 at end of input. Throws InputError on a read error.
   virtual size_t read(char* buf, size_t n) = 0;
+  /// A read can wait for bytes that are not there yet (a pipe, a terminal, a socket); false when
+  /// every byte is there to read (a regular file, a string). Unknown sources may wait.
+  virtual bool may_wait() const { return true; }
 };
 
 /// Opens `path` ("-" is stdin) for reading. Throws InputError naming the path for a missing file

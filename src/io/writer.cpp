@@ -187,7 +187,19 @@ void OutputSink::append_now(double x, int precision) {
 }
 
 void OutputSink::set_async(bool on) {
-  if (!on || async_ || target_) return;
+  if (!on) {
+    if (!async_) return;
+    hand_over(true);  // everything handed over is written (or its error thrown)
+    {
+      std::lock_guard<std::mutex> lock(async_->m);
+      async_->stop = true;
+    }
+    async_->cv.notify_all();
+    if (async_->thread.joinable()) async_->thread.join();
+    async_.reset();
+    return;
+  }
+  if (async_ || target_) return;
   hand_over(true);
   async_ = std::make_unique<Async>();  // the thread starts with the first full block
 }

@@ -47,7 +47,8 @@ class OutputSink {
   bool line_buffered() const { return line_buffered_; }
   void set_line_buffered(bool on) { line_buffered_ = on; }
   /// Formats and writes on a second thread from now on (ignored for a string target). Call it
-  /// before the first number.
+  /// before the first number. set_async(false): writes what was handed over (throwing its
+  /// error), stops the thread, and formats and writes on the caller's thread from now on.
   void set_async(bool on);
   bool async() const { return async_ != nullptr; }
 
