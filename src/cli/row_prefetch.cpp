@@ -31,10 +31,10 @@ struct PrefetchBlock {
   };
   struct Entry {  ///< one line; its number is first_line + its index
     Span text;
-    Span time_text;
-    std::uint32_t first_field = 0;  ///< into fields
-    std::uint32_t data_index = 0;   ///< into times, numbers (number_count each) and poses
-    std::uint16_t field_count = 0;
+    Span time_field;               ///< the time field as read (quotes included)
+    Span time_text;                ///< ...without them (Row::time_text)
+    std::uint32_t data_index = 0;  ///< into times, numbers (number_count each) and poses
+    std::uint32_t field_count = 0;
     std::uint8_t flags = 0;
   };
   /// What threw, or warned, on a line: in entry order.
@@ -48,7 +48,6 @@ struct PrefetchBlock {
   std::string chunk;  ///< the lines
   std::size_t first_line = 0;
   std::vector<Entry> entries;
-  std::vector<Span> fields;
   std::vector<Timestamp> times;  ///< one per data row (when the layout has a time)
   std::vector<double> numbers;   ///< number_count per data row
   std::vector<Pose> poses;       ///< one per data row (when the layout has a rotation)
@@ -61,7 +60,6 @@ struct PrefetchBlock {
   void clear() {
     chunk.clear();
     entries.clear();
-    fields.clear();
     times.clear();
     numbers.clear();
     poses.clear();
@@ -108,7 +106,7 @@ bool prefetch_ok(const RowSource& source) {
          !source.input_may_wait() && !source.from_arguments();
 }
 
-RowPrefetch::RowPrefetch(RowSource& source) : source_(source) {
+RowPrefetch::RowPrefetch(RowSource& source) : source_(source), time_col_(source.layout().time_col) {
   worker_ = std::thread([this] { work(); });
 }
 
@@ -182,10 +180,9 @@ bool RowPrefetch::fill(PrefetchBlock& b) {
     e.text = b.span(row.text);
     if (row.kind != Row::Kind::data) continue;
     e.flags = PrefetchBlock::data;
-    e.first_field = static_cast<std::uint32_t>(b.fields.size());
-    e.field_count = static_cast<std::uint16_t>(row.fields.size());
-    for (std::string_view f : row.fields)
-      b.fields.push_back(b.span(f));
+    e.field_count = static_cast<std::uint32_t>(row.fields.size());
+    if (timed && layout.time_col < row.fields.size())
+      e.time_field = b.span(row.fields[layout.time_col]);
     e.data_index = data_rows++;
     if (timed) {
       Timestamp& t = b.times.emplace_back();
@@ -251,8 +248,8 @@ bool RowPrefetch::next(Row& row) {
     return true;
   }
   row.kind = Row::Kind::data;
-  for (std::uint32_t k = 0; k < e.field_count; ++k)
-    fields_.push_back(b.view(b.fields[e.first_field + k]));
+  fields_.resize(e.field_count);
+  if (time_col_ < e.field_count) fields_[time_col_] = b.view(e.time_field);
   row.fields = fields_;
   row.number_count_ = b.number_count;
   const double* numbers = b.numbers.data() + e.data_index * b.number_count;

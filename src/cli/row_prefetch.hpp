@@ -1,12 +1,18 @@
 #pragma once
 /// Reading ahead on a second thread, for the subcommands whose rows depend on the rows before
-/// them (integrate, fuse): after the first data row, a worker reads the input in blocks of
-/// whole lines and classifies and decodes each line (RowSource::classify, time, decode), while
-/// the calling thread steps and writes the rows it hands out in input order. A row read ahead
-/// carries what the worker found: RowSource::time and decode give it back on the calling thread
-/// (its errors thrown and its warnings given then, where one thread would have), so a run is the
-/// same as one thread's, output and messages byte for byte. At most kBlocksAhead blocks wait:
-/// memory stays bounded.
+/// them and that write computed rows (integrate, fuse): after the first data row, a worker reads
+/// the input in blocks of whole lines and classifies and decodes each line (RowSource::classify,
+/// time, decode), while the calling thread steps and writes the rows it hands out in input
+/// order. A row read ahead carries what the worker found: RowSource::time and decode give it
+/// back on the calling thread (its errors thrown and its warnings given then, where one thread
+/// would have), so a run is the same as one thread's, output and messages byte for byte. At
+/// most kBlocksAhead blocks wait: memory stays bounded.
+///
+/// What crosses from one core to the other is kept small, as it costs both threads time on
+/// every row (the fields' views alone would be a third of the run): a data row handed out has
+/// its line's text, its numbers, time and pose, and as many fields as it has, of which only the
+/// time field (RowLayout::time_col) holds its text; the others are empty. For a subcommand that
+/// passes fields through, this is not the reader.
 #include <condition_variable>
 #include <cstddef>
 #include <cstdint>
@@ -52,7 +58,8 @@ class RowPrefetch {
   RowPrefetch(const RowPrefetch&) = delete;
   RowPrefetch& operator=(const RowPrefetch&) = delete;
 
-  /// The next data row or comment, as RowSource::next; its views are valid until the next call.
+  /// The next data row or comment, as RowSource::next (its fields but the time field empty);
+  /// its views are valid until the next call.
   /// Throws what reading or classifying its line threw (io::ParseError for binary data, the
   /// reader's io::InputError), in input order.
   bool next(Row& row);
@@ -64,6 +71,7 @@ class RowPrefetch {
   void stop();
 
   RowSource& source_;
+  const std::size_t time_col_;  ///< the layout's time field (npos: none)
   std::mutex m_;
   std::condition_variable ready_cv_, space_cv_;
   std::deque<std::unique_ptr<PrefetchBlock>> ready_;  ///< filled, in input order

@@ -3,7 +3,7 @@
 // stderr and exit status byte for byte: on logs of many blocks with comments, blank lines and
 // CRLF, bad rows (numbers, times, binary data, a time that goes back) with and without
 // --skip-invalid, --rate, --every, --bias mean:N. And RowPrefetch itself hands out the rows a
-// RowSource reads, line, kind, fields, numbers and time for time.
+// RowSource reads, line, kind, text, time field, numbers and time for time.
 #include <algorithm>
 #include <cstdint>
 #include <string>
@@ -188,8 +188,11 @@ TEST_CASE("prefetch: RowPrefetch hands out the rows a RowSource reads", "[prefet
     REQUIRE(ra.kind == rb.kind);
     REQUIRE(ra.text == rb.text);
     if (ra.kind != Row::Kind::data) continue;
-    REQUIRE(std::vector<std::string_view>(ra.fields.begin(), ra.fields.end()) ==
-            std::vector<std::string_view>(rb.fields.begin(), rb.fields.end()));
+    // As many fields, the time field's text (the others are not handed out).
+    REQUIRE(ra.fields.size() == rb.fields.size());
+    REQUIRE(ra.fields[0] == rb.fields[0]);
+    for (size_t j = 1; j < rb.fields.size(); ++j)
+      REQUIRE(rb.fields[j].empty());
     const Timestamp ta = a.time(ra), tb = b.time(rb);
     CHECK(ta.whole == tb.whole);
     CHECK(ta.frac == tb.frac);
