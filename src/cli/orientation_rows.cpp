@@ -165,7 +165,7 @@ int SampleRun::read_rows() {
         if (prefetch_ok(source_)) {
           // Two busy threads on two cores: the worker reads, this one steps, formats and
           // writes (a third, formatting thread would only take turns with them).
-          if (resolve_threads(source_.options().threads) <= 2 && !getenv("ASYNC")) ctx_.out.set_async(false);
+          if (resolve_threads(source_.options().threads) <= 2) ctx_.out.set_async(false);
           prefetch_ = std::make_unique<RowPrefetch>(source_);
         }
       }
