@@ -66,8 +66,9 @@ void add_output_options(CLI::App& app, CommonOptions& o) {
   app.add_option("-j,--threads", o.threads,
                  "Threads (default: one per core): row-independent subcommands transform blocks "
                  "of rows in parallel; ape, rpe and align read EST while REF is read (two files "
-                 "on disk); with 2 or more, a second thread formats and writes the output; 1 "
-                 "does everything on one thread. The output is the same")
+                 "on disk); integrate and fuse parse a file's rows ahead of the filter; with 2 "
+                 "or more, a second thread formats and writes the output; 1 does everything on "
+                 "one thread. The output is the same")
       ->type_name("N")
       ->check(CLI::NonNegativeNumber);
 }

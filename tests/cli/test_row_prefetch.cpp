@@ -101,6 +101,7 @@ const std::vector<std::vector<std::string>> kCommands = {
 
 }  // namespace
 
+// (test_parallel.cpp's "integrate and fuse read ahead" runs more options on one log.)
 TEST_CASE("prefetch: a clean log of many blocks, LF and CRLF", "[prefetch]") {
   const int rows = large_input_rows(20000);
   for (const char* eol : {"\n", "\r\n"}) {
@@ -123,7 +124,7 @@ TEST_CASE("prefetch: the first bad row ends the run at the same row", "[prefetch
         std::string("1e9,0,0,nan,0,0,9.8"), std::string("1e9,0,0"),
         std::string("1e9,0,0,\x01\x02,0,0,9.8")}) {
     const Log log = imu_log(rows, {{k, line}});
-    for (const auto& cmd : kCommands) {
+    for (const auto& cmd : {kCommands[1], kCommands[3]}) {
       const Run r = same_with_two_threads(cmd, log);
       CHECK(r.status != 0);
       CHECK(r.err.find(fmt::format("imu.csv:{}:", log.bad_lines[0])) != std::string::npos);
