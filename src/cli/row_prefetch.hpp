@@ -79,7 +79,6 @@ class RowPrefetch {
   bool stopping_ = false;
   std::unique_ptr<PrefetchBlock> current_;  ///< the block next() hands rows out of
   std::uint32_t next_entry_ = 0;
-  std::size_t next_problem_ = 0;          ///< current_'s first problem not yet passed
   std::vector<std::string_view> fields_;  ///< the fields of the row next() handed out
   std::thread worker_;
 };
