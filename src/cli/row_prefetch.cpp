@@ -16,8 +16,9 @@ constexpr std::uint32_t kLookAhead = 8;
 }  // namespace
 
 /// One block of whole lines and what the worker found of each, compact (the calling thread
-/// reads it from the other core's cache): a line's text and fields are offsets into the chunk,
-/// errors and warnings are kept apart, for the few lines that have them.
+/// reads it from the other core's cache): a line's text and its time field are offsets into the
+/// chunk, its other fields are not kept, errors and warnings are kept apart, for the few lines
+/// that have them.
 struct PrefetchBlock {
   struct Span {
     std::uint32_t offset = 0, size = 0;  ///< into chunk
