@@ -172,14 +172,16 @@ OutputSink::~OutputSink() {
   } catch (...) {
     // Errors are reported by the explicit flush at the end of a run; a destructor stays quiet.
   }
-  if (async_) {
-    {
-      std::lock_guard<std::mutex> lock(async_->m);
-      async_->stop = true;
-    }
-    async_->cv.notify_all();
-    if (async_->thread.joinable()) async_->thread.join();
+  if (async_) stop_thread();
+}
+
+void OutputSink::stop_thread() {
+  {
+    std::lock_guard<std::mutex> lock(async_->m);
+    async_->stop = true;
   }
+  async_->cv.notify_all();
+  if (async_->thread.joinable()) async_->thread.join();
 }
 
 void OutputSink::append_now(double x, int precision) {
@@ -190,12 +192,7 @@ void OutputSink::set_async(bool on) {
   if (!on) {
     if (!async_) return;
     hand_over(true);  // everything handed over is written (or its error thrown)
-    {
-      std::lock_guard<std::mutex> lock(async_->m);
-      async_->stop = true;
-    }
-    async_->cv.notify_all();
-    if (async_->thread.joinable()) async_->thread.join();
+    stop_thread();
     async_.reset();
     return;
   }

@@ -66,6 +66,8 @@ class OutputSink {
   void hand_over(bool wait);
   void write_all(const char* p, size_t n);
   void start_thread();
+  /// Stops the writer thread (async mode) once it has written what it holds.
+  void stop_thread();
   /// Writes `text` with `numbers` formatted in at their offsets (in `scratch`, when any).
   void write_block(const fmt::memory_buffer& text, const std::vector<Deferred>& numbers,
                    fmt::memory_buffer& scratch);
