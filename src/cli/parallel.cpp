@@ -181,6 +181,14 @@ void Pipeline::stop_workers() {
 
 }  // namespace
 
+std::string_view next_block_line(const std::string& chunk, size_t& start) {
+  const size_t nl = chunk.find('\n', start);
+  std::string_view line(chunk.data() + start, nl - start);
+  start = nl + 1;
+  if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+  return line;
+}
+
 int resolve_threads(int requested) {
   if (requested > 0) return requested;
   static const int cores = [] {  // glibc reads /sys for each call: once per process

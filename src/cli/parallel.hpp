@@ -8,6 +8,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "io/errors.hpp"
@@ -26,6 +27,11 @@ struct BlockResult {
   std::optional<io::ParseError> error;
   size_t gimbal_rows = 0;
 };
+
+/// The line of a block (whole lines, each ending in '\n') that starts at `start`, without its
+/// '\n' and a '\r' before it; `start` moves on to the next line. Precondition: start <
+/// chunk.size().
+std::string_view next_block_line(const std::string& chunk, size_t& start);
 
 /// Fills `chunk` with the next block of whole lines; returns false at end of input.
 using ChunkSource = std::function<bool(std::string& chunk, size_t& first_line)>;

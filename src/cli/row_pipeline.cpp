@@ -59,10 +59,7 @@ void process_block(const RowSource& source, const RowSink& sink, const RowStep& 
   size_t line_no = first_line;
   size_t start = 0;
   while (start < chunk.size()) {
-    const size_t nl = chunk.find('\n', start);
-    std::string_view line(chunk.data() + start, nl - start);
-    start = nl + 1;
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    const std::string_view line = next_block_line(chunk, start);
     try {
       source.classify(line, line_no, row);
       if (row.kind == Row::Kind::data) {

@@ -165,10 +165,7 @@ bool RowPrefetch::fill(PrefetchBlock& b) {
   std::size_t line_no = b.first_line;
   std::size_t start = 0;
   while (start < b.chunk.size()) {
-    const std::size_t nl = b.chunk.find('\n', start);
-    std::string_view line(b.chunk.data() + start, nl - start);
-    start = nl + 1;
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    const std::string_view line = next_block_line(b.chunk, start);
     const auto index = static_cast<std::uint32_t>(b.entries.size());
     PrefetchBlock::Entry& e = b.entries.emplace_back();
     try {
@@ -242,14 +239,13 @@ bool RowPrefetch::next(Row& row) {
   row.line = b.first_line + index;
   row.text = b.view(e.text);
   row.prefetched_ = nullptr;
-  fields_.clear();
   if (!(e.flags & PrefetchBlock::data)) {
     row.kind = Row::Kind::comment;
     row.fields = {};
     return true;
   }
   row.kind = Row::Kind::data;
-  fields_.resize(e.field_count);
+  fields_.assign(e.field_count, {});
   if (time_col_ < e.field_count) fields_[time_col_] = b.view(e.time_field);
   row.fields = fields_;
   row.number_count_ = b.number_count;
