@@ -17,6 +17,7 @@
 #include "cli/row_source.hpp"
 #include "io/errors.hpp"
 #include "io/line_reader.hpp"
+#include "support/random.hpp"
 #include "support/run_rotkit.hpp"
 #include "support/test_size.hpp"
 
@@ -25,15 +26,6 @@ using namespace rotkit::cli;
 using namespace rotkit::testing;
 
 namespace {
-
-/// A portable generator (the same log on every platform).
-struct Lcg {
-  std::uint64_t s;
-  double uniform() {  // [0, 1)
-    s = s * 6364136223846793005ULL + 1442695040888963407ULL;
-    return static_cast<double>(s >> 11) * 0x1.0p-53;
-  }
-};
 
 /// A 200 Hz IMU log, "t,gx,gy,gz,ax,ay,az" (times in s with 9 decimals), of `rows` data rows of
 /// about 100 bytes (many 64 KiB blocks), with a comment or a blank line now and then; `bad`:
@@ -45,7 +37,7 @@ struct Log {
 
 Log imu_log(int rows, const std::vector<std::pair<int, std::string>>& bad = {},
             const char* eol = "\n") {
-  Lcg g{12345};
+  Random g(12345);
   Log log;
   std::string& out = log.text;
   out = fmt::format("# an IMU log{}t,gx,gy,gz,ax,ay,az{}", eol, eol);
