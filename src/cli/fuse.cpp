@@ -40,7 +40,8 @@ constexpr double kAbsurdRateRadS = 35.0;
 const char* const kFuseHelp = R"(
 Input: rows with a time, three gyroscope rates and three accelerometer values (IMU), or also
 three magnetometer values (MARG): --columns T,GX,GY,GZ,AX,AY,AZ[,MX,MY,MZ] by 1-based index,
-range or header name (default: the first 7 fields; 10 fields select MARG), e.g. for the ahrs
+range or header name (default: the first 7 fields, an error when the header names a pose's
+fields there, tx or qx; 10 fields select MARG), e.g. for the ahrs
 package's repoIMU log (time; Vicon quaternion; accelerometer; gyroscope; magnetometer)
 --columns 1,9-11,6-8 or, with the magnetometer, --columns 1,9-11,6-8,12-14. A header that
 names several fields alike (X, Y, Z under each sensor) is an error: give indices. With --rate

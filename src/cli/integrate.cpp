@@ -26,7 +26,8 @@ struct IntegrateOptions : SampleOptions {
 };
 
 const char* const kIntegrateHelp = R"(
-Input: rows with a time and three angular rates (x y z), by default the first four fields;
+Input: rows with a time and three angular rates (x y z), by default the first four fields (a
+header naming a pose's fields there, tx or qx, is an error: a trajectory, not a gyroscope log);
 --columns T,X,Y,Z picks them by 1-based index or header name, e.g. for EuRoC's imu0/data.csv
 --columns timestamp,w_RS_S_x,w_RS_S_y,w_RS_S_z (or #timestamp,...) or --columns 1-4. With
 --rate HZ there is no time field (sample k is at k/HZ s, written as the output's time) and

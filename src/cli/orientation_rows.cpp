@@ -1,9 +1,12 @@
 #include "cli/orientation_rows.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <optional>
 #include <utility>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "cli/columns.hpp"
 #include "cli/parallel.hpp"
@@ -196,6 +199,26 @@ int SampleRun::read_rows() {
   return status;
 }
 
+namespace {
+
+/// A header name of a pose's field: a quaternion component with its prefix (qx, q_RS_w, not a
+/// bare x), or a position (tx, px, EuRoC's p_RS_R_x).
+bool names_pose_field(std::string_view name) {
+  std::string lower(without_hash(std::string(name)));
+  std::transform(lower.begin(), lower.end(), lower.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  while (!lower.empty() && lower.front() == ' ')
+    lower.erase(0, 1);
+  while (!lower.empty() && lower.back() == ' ')
+    lower.pop_back();
+  if (lower.size() > 1 && quaternion_component(lower) != 0) return true;
+  for (const char* p : {"tx", "ty", "tz", "px", "py", "pz"})
+    if (lower == p) return true;
+  return lower.rfind("p_rs_r_", 0) == 0;
+}
+
+}  // namespace
+
 RowSpec sample_row_spec(const std::string& columns, bool timed, const std::vector<int>& counts,
                         const std::string& default_fields, const std::string& columns_hint) {
   RowSpec spec;
@@ -215,6 +238,20 @@ RowSpec sample_row_spec(const std::string& columns, bool timed, const std::vecto
                                          in.effective_count));
       for (std::size_t i = 0; i < wanted; ++i)
         cols.push_back(i);
+      // A trajectory (TUM's timestamp tx ty tz qx qy qz qw) read as sensor readings would give
+      // orientations that look like any others: its header says what its fields are.
+      std::vector<std::string> pose_names;
+      if (in.names.size() == in.field_count)
+        for (std::size_t i = t; i < wanted; ++i)
+          if (names_pose_field(in.names[i])) pose_names.push_back(in.names[i]);
+      if (!pose_names.empty())
+        throw UsageError(fmt::format(
+            "{}: the first {} fields ({}) are named {}: {} name{} a pose's fields (a trajectory, "
+            "not sensor readings); give --columns{}",
+            in.input, wanted, default_fields,
+            fmt::join(in.names.begin(), in.names.begin() + static_cast<std::ptrdiff_t>(wanted),
+                      ", "),
+            fmt::join(pose_names, ", "), pose_names.size() == 1 ? "s" : "", columns_hint));
     } else {
       try {
         cols =
