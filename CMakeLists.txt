@@ -13,6 +13,7 @@ option(ROTKIT_BUILD_TESTS "Build the test suite" ON)
 option(ROTKIT_WERROR "Treat warnings as errors" OFF)
 option(ROTKIT_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(ROTKIT_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; implies the sanitizers)" OFF)
+option(ROTKIT_UNITY_BUILD "Compile src/core and src/cli as unity sources of up to 16 files (src/CMakeLists.txt)" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)

@@ -19,5 +19,20 @@ target_link_libraries(rotkit_cli PUBLIC rotkit_io CLI11::CLI11)
 # from sharing one precompiled header (tests/CMakeLists.txt).
 target_compile_definitions(rotkit_cli PRIVATE ROTKIT_VERSION="${PROJECT_VERSION}")
 
+# Build time (README "Build time"): core and cli compile as unity sources of up to 16 of their
+# .cpp files (CMake's UNITY_BUILD), so the third-party headers (CLI11, Eigen, fmt) are parsed,
+# and the inline functions and templates of theirs that the files use compiled, once per 16
+# files instead of once per file: rotkit from scratch in Release on 2 cores in about a third of
+# the time. A name in a .cpp's anonymous namespace must therefore be unique in its library.
+# The row path that every row of a stream goes through (io, and cli's row source, sink,
+# pipeline, read-ahead and threads; none of them includes CLI11) compiles file by file: in a
+# unity source GCC optimised it otherwise and JSON Lines conversion ran about 7% slower.
+# -DROTKIT_UNITY_BUILD=OFF compiles every file by itself.
+if(ROTKIT_UNITY_BUILD)
+  set_target_properties(rotkit_core rotkit_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 16)
+  set_source_files_properties(cli/row_source.cpp cli/row_sink.cpp cli/row_pipeline.cpp
+    cli/row_prefetch.cpp cli/parallel.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+endif()
+
 add_executable(rotkit cli/main.cpp)
 target_link_libraries(rotkit PRIVATE rotkit_cli)

@@ -10,7 +10,7 @@ namespace rotkit::cli {
 
 namespace {
 
-std::string_view trim(std::string_view s) {
+std::string_view trim_blanks(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t'))
     s.remove_prefix(1);
   while (!s.empty() && (s.back() == ' ' || s.back() == '\t'))
@@ -60,7 +60,7 @@ std::string known_names(const std::vector<std::string>& names) {
 
 size_t resolve_field(std::string_view entry, const std::vector<std::string>& names,
                      size_t field_count, std::string_view what) {
-  entry = trim(entry);
+  entry = trim_blanks(entry);
   size_t idx;
   if (parse_index(entry, idx)) {
     if (idx > field_count)
@@ -85,7 +85,7 @@ std::vector<size_t> resolve_columns(std::string_view spec, const std::vector<std
                                     size_t field_count, const std::vector<int>& counts,
                                     std::string_view what) {
   std::vector<size_t> cols;
-  spec = trim(spec);
+  spec = trim_blanks(spec);
   if (spec.empty()) {
     for (int c : counts) {  // counts are listed largest first
       if (static_cast<size_t>(c) <= field_count) {
@@ -100,7 +100,7 @@ std::vector<size_t> resolve_columns(std::string_view spec, const std::vector<std
   while (start <= spec.size()) {
     size_t end = spec.find(',', start);
     if (end == std::string_view::npos) end = spec.size();
-    const std::string_view item = trim(spec.substr(start, end - start));
+    const std::string_view item = trim_blanks(spec.substr(start, end - start));
     start = end + 1;
     if (item.empty()) throw ColumnError(fmt::format("{}: empty entry in '{}'", what, spec));
     // A range a-b of indices or names, unless the whole item is itself a name.

@@ -113,12 +113,12 @@ Examples:
   rotkit fuse --columns 1,9-11,6-8 --initial 1,0,0,0 --bias mean:100 --every 10 -i repoIMU.csv)";
 
 /// What the options mean, checked before any input is read.
-struct Settings : SampleSettings {  ///< q_initial: in --frame
+struct FuseSettings : SampleSettings {  ///< q_initial: in --frame
   AttitudeFilterOptions filter;
   bool accel_in_g = false;
 };
 
-AttitudeMethod parse_method(const std::string& name) {
+AttitudeMethod parse_attitude_method(const std::string& name) {
   if (name == "mahony") return AttitudeMethod::mahony;
   if (name == "madgwick") return AttitudeMethod::madgwick;
   if (name == "fusion") return AttitudeMethod::fusion;
@@ -136,7 +136,7 @@ WorldFrame parse_frame(const std::string& name) {
 
 /// The method's tuning options: --gain for madgwick and fusion, --kp and --ki for mahony, none
 /// for vqf (its authors' defaults).
-void parse_gains(const FuseOptions& o, Settings& s) {
+void parse_gains(const FuseOptions& o, FuseSettings& s) {
   const bool mahony = s.filter.method == AttitudeMethod::mahony;
   if (s.filter.method == AttitudeMethod::vqf && (o.gain || o.kp || o.ki))
     throw UsageError(
@@ -160,13 +160,13 @@ void parse_gains(const FuseOptions& o, Settings& s) {
   if (o.ki) s.filter.ki = *o.ki;
 }
 
-Settings make_settings(const FuseOptions& o, Context& ctx) {
-  Settings s;
+FuseSettings make_settings(const FuseOptions& o, Context& ctx) {
+  FuseSettings s;
   resolve_sample_settings(o, ctx, s);
   if (o.accel_unit != "m/s2" && o.accel_unit != "g")
     throw UsageError(fmt::format("--accel-unit: unknown unit '{}' (m/s2, g)", o.accel_unit));
   s.accel_in_g = o.accel_unit == "g";
-  s.filter.method = parse_method(o.method);
+  s.filter.method = parse_attitude_method(o.method);
   s.filter.frame = parse_frame(o.frame);
   parse_gains(o, s);
   return s;
@@ -174,7 +174,7 @@ Settings make_settings(const FuseOptions& o, Context& ctx) {
 
 /// The fields of fuse's rows: the time (unless --rate), the gyroscope, the accelerometer and
 /// optionally the magnetometer, by --columns or the first 7 (6 with --rate) fields.
-RowSpec row_spec(const FuseOptions& o, const Settings& s) {
+RowSpec row_spec(const FuseOptions& o, const FuseSettings& s) {
   const bool timed = s.rate_hz <= 0.0;
   const int t = timed ? 1 : 0;
   return sample_row_spec(
@@ -185,7 +185,7 @@ RowSpec row_spec(const FuseOptions& o, const Settings& s) {
 }
 
 /// A data row waiting for --bias mean:N, or a comment between such rows.
-struct PendingLine {
+struct FuseLine {
   bool data = false;
   size_t line = 0;
   std::string text;  ///< data: the time field as read; comment: the whole line
@@ -203,7 +203,7 @@ namespace {
 /// the first N with --bias mean:N).
 class FuseRun : public SampleRun {
  public:
-  FuseRun(const FuseOptions& o, const Settings& s, Context& ctx)
+  FuseRun(const FuseOptions& o, const FuseSettings& s, Context& ctx)
       : SampleRun(o, s, row_spec(o, s), ctx),
         o_(o),
         s_(s),
@@ -237,7 +237,7 @@ class FuseRun : public SampleRun {
       sink_.write_comment(text);
       return;
     }
-    PendingLine& p = push_pending();
+    FuseLine& p = push_pending();
     p.data = false;
     p.text.assign(text);
   }
@@ -247,7 +247,7 @@ class FuseRun : public SampleRun {
     source_.decode(row);  // the sensors' numbers, finite
     const double dt_s = clock_.accept(row);
     if (clock_.samples() == 2 && vqf()) nominal_dt_s_ = dt_s;
-    PendingLine& p = push_pending();
+    FuseLine& p = push_pending();
     p.data = true;
     p.line = row.line;
     if (has_time())
@@ -265,7 +265,7 @@ class FuseRun : public SampleRun {
     if (waits_for_nominal_step()) return;
     writing_ = true;
     for (size_t i = 0; i < pending_count_; ++i) {
-      const PendingLine& q = pending_[i];
+      const FuseLine& q = pending_[i];
       if (q.data)
         sample(q);
       else
@@ -277,13 +277,13 @@ class FuseRun : public SampleRun {
 
   /// The next slot of pending_, reused from row to row (its string keeps its capacity): a long
   /// run allocates nothing per row.
-  PendingLine& push_pending() {
+  FuseLine& push_pending() {
     if (pending_count_ == pending_.size()) pending_.emplace_back();
     return pending_[pending_count_++];
   }
 
   /// Checks of one sample's rates: a rate beyond any gyroscope's range, once.
-  void check_rate(const PendingLine& p, const Vec3& omega_rad_s) {
+  void check_rate(const FuseLine& p, const Vec3& omega_rad_s) {
     if (warned_rate_ || !(omega_rad_s.norm() > kAbsurdRateRadS)) return;
     warned_rate_ = true;
     const std::string what = fmt::format(
@@ -299,7 +299,7 @@ class FuseRun : public SampleRun {
 
   /// vqf reads the accelerometer's magnitude (its rest threshold is 0.5 m/s2): a first sample
   /// of about 1 read as m/s2, or of about 9.8 read as g, is a warning (--strict: an error).
-  void check_accel_unit(const PendingLine& p) {
+  void check_accel_unit(const FuseLine& p) {
     const double norm = p.accel.norm();
     const bool looks_g = norm > 0.5 && norm < 2.0;
     const bool looks_m_s2 = norm > 5.0 && norm < 20.0;
@@ -315,7 +315,7 @@ class FuseRun : public SampleRun {
   }
 
   /// The initial orientation, in --frame: --initial, or gravity (and the magnetic field).
-  Quat initial_orientation(const PendingLine& p) {
+  Quat initial_orientation(const FuseLine& p) {
     if (s_.q_initial) return *s_.q_initial;
     const std::optional<Quat> q_nwu_body =
         orientation_from_gravity(p.accel, marg() ? &p.mag : nullptr);
@@ -330,7 +330,7 @@ class FuseRun : public SampleRun {
     return frame_from_nwu(s_.filter.frame) * *q_nwu_body;
   }
 
-  void sample(const PendingLine& p) {
+  void sample(const FuseLine& p) {
     const Vec3 omega_rad_s = correction_.rad_s(p.gyro);
     if (!filter_) {
       AttitudeFilterOptions options = s_.filter;
@@ -349,9 +349,9 @@ class FuseRun : public SampleRun {
   }
 
   const FuseOptions& o_;
-  const Settings& s_;
+  const FuseSettings& s_;
   std::optional<AttitudeFilter> filter_;
-  std::vector<PendingLine> pending_;  ///< the first pending_count_ are waiting
+  std::vector<FuseLine> pending_;  ///< the first pending_count_ are waiting
   size_t pending_count_ = 0;
   size_t index_ = 0;  ///< samples given to the filter
   double last_t_s_ = 0.0;
@@ -403,7 +403,7 @@ Runner setup_fuse(CLI::App& app) {
                             "reverse)");
   app.footer(std::string(kFuseHelp) + "\n\n" + kRepresentationHelp);
   return [o](Context& ctx) {
-    const Settings s = make_settings(*o, ctx);
+    const FuseSettings s = make_settings(*o, ctx);
     return FuseRun(*o, s, ctx).run();
   };
 }

@@ -80,11 +80,11 @@ Examples:
   tail -f imu.csv | rotkit integrate --line-buffered)";
 
 /// What the options mean, checked before any input is read.
-struct Settings : SampleSettings {
+struct IntegrateSettings : SampleSettings {
   IntegratorOptions integrator;
 };
 
-IntegrationMethod parse_method(const std::string& name) {
+IntegrationMethod parse_integration_method(const std::string& name) {
   if (name == "euler") return IntegrationMethod::euler;
   if (name == "midpoint") return IntegrationMethod::midpoint;
   if (name == "rk4") return IntegrationMethod::rk4;
@@ -94,10 +94,10 @@ IntegrationMethod parse_method(const std::string& name) {
       fmt::format("--method: unknown method '{}' (euler, midpoint, rk4, exp, exp2)", name));
 }
 
-Settings make_settings(const IntegrateOptions& o, Context& ctx) {
-  Settings s;
+IntegrateSettings make_settings(const IntegrateOptions& o, Context& ctx) {
+  IntegrateSettings s;
   resolve_sample_settings(o, ctx, s);
-  s.integrator.method = parse_method(o.method);
+  s.integrator.method = parse_integration_method(o.method);
   if (o.interp == "linear")
     s.integrator.interp = RateInterpolation::linear;
   else if (o.interp != "cubic")
@@ -112,7 +112,7 @@ Settings make_settings(const IntegrateOptions& o, Context& ctx) {
 
 /// An input line that waits for the orientation of a sample: a data row (its time field) or a
 /// comment between data rows, kept so that the output keeps the input's order.
-struct PendingLine {
+struct IntegrateLine {
   bool data = false;
   size_t line = 0;
   size_t index = 0;  ///< sample index (data)
@@ -121,15 +121,15 @@ struct PendingLine {
   Vec3 rate = Vec3::Zero();  ///< data, while --bias mean:N waits: the rate in the gyro unit
 };
 
-/// FIFO of PendingLine whose slots are reused (their strings keep their capacity), so that a
+/// FIFO of IntegrateLine whose slots are reused (their strings keep their capacity), so that a
 /// long run allocates nothing per row.
 class PendingQueue {
  public:
   bool empty() const { return size_ == 0; }
   size_t size() const { return size_; }
-  PendingLine& at(size_t i) { return slots_[(head_ + i) % slots_.size()]; }
-  PendingLine& front() { return at(0); }
-  PendingLine& push() {
+  IntegrateLine& at(size_t i) { return slots_[(head_ + i) % slots_.size()]; }
+  IntegrateLine& front() { return at(0); }
+  IntegrateLine& push() {
     if (size_ == slots_.size()) grow();
     ++size_;
     return at(size_ - 1);
@@ -141,21 +141,21 @@ class PendingQueue {
 
  private:
   void grow() {
-    std::vector<PendingLine> bigger(std::max<size_t>(4, 2 * slots_.size()));
+    std::vector<IntegrateLine> bigger(std::max<size_t>(4, 2 * slots_.size()));
     for (size_t i = 0; i < size_; ++i)
       bigger[i] = std::move(at(i));
     slots_ = std::move(bigger);
     head_ = 0;
   }
 
-  std::vector<PendingLine> slots_;
+  std::vector<IntegrateLine> slots_;
   size_t head_ = 0;
   size_t size_ = 0;
 };
 
 /// The fields of integrate's rows: the time (unless --rate) and the three rates, by --columns
 /// T,X,Y,Z (X,Y,Z with --rate) or the first four (three) fields.
-RowSpec row_spec(const IntegrateOptions& o, const Settings& s) {
+RowSpec row_spec(const IntegrateOptions& o, const IntegrateSettings& s) {
   const bool timed = s.rate_hz <= 0.0;
   return sample_row_spec(
       o.common.columns, timed, {timed ? 4 : 3}, timed ? "a time and three rates" : "three rates",
@@ -166,7 +166,7 @@ RowSpec row_spec(const IntegrateOptions& o, const Settings& s) {
 /// orientation is final.
 class Integration : public SampleRun {
  public:
-  Integration(const IntegrateOptions& o, const Settings& s, Context& ctx)
+  Integration(const IntegrateOptions& o, const IntegrateSettings& s, Context& ctx)
       : SampleRun(o, s, row_spec(o, s), ctx, o.max_gap_s),
         s_(s),
         integrator_(s.integrator),
@@ -189,7 +189,7 @@ class Integration : public SampleRun {
       sink_.write_comment(text);
       return;
     }
-    PendingLine& p = pending_.push();
+    IntegrateLine& p = pending_.push();
     p.data = false;
     p.line = 0;
     p.text.assign(text);
@@ -201,7 +201,7 @@ class Integration : public SampleRun {
     source_.decode(row);  // the three rates
     const Vec3 rate(row.number(0), row.number(1), row.number(2));
     clock_.accept(row);
-    PendingLine& p = pending_.push();
+    IntegrateLine& p = pending_.push();
     p.data = true;
     p.line = row.line;
     p.index = index;
@@ -215,7 +215,7 @@ class Integration : public SampleRun {
       if (!bias_estimator_.add(rate)) return;
       correction_.bias = bias_estimator_.bias();
       for (size_t i = 0; i < pending_.size(); ++i) {
-        const PendingLine& q = pending_.at(i);
+        const IntegrateLine& q = pending_.at(i);
         if (q.data) push_sample(q.t_s, q.rate);
       }
     } else {
@@ -236,7 +236,7 @@ class Integration : public SampleRun {
         sink_.write_comment(pending_.front().text);
         pending_.pop();
       }
-      const PendingLine& p = pending_.front();
+      const IntegrateLine& p = pending_.front();
       if (p.index % s_.every == 0) rows_.write(p.line, p.text, p.t_s, out.q_world_body);
       pending_.pop();
     }
@@ -261,7 +261,7 @@ class Integration : public SampleRun {
     drain();
   }
 
-  const Settings& s_;
+  const IntegrateSettings& s_;
   StreamingIntegrator integrator_;
   PendingQueue pending_;
   std::vector<StreamingIntegrator::Output> ready_;
@@ -303,7 +303,7 @@ Runner setup_integrate(CLI::App& app) {
       app, *o, "Warnings are errors (--max-gap, a normalized --initial, gimbal lock in --to)");
   app.footer(std::string(kIntegrateHelp) + "\n\n" + kRepresentationHelp);
   return [o](Context& ctx) {
-    const Settings s = make_settings(*o, ctx);
+    const IntegrateSettings s = make_settings(*o, ctx);
     return Integration(*o, s, ctx).run();
   };
 }

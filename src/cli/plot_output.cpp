@@ -16,7 +16,7 @@ namespace rotkit::cli {
 
 namespace {
 
-std::string_view trimmed(std::string_view s) {
+std::string_view trimmed_label(std::string_view s) {
   while (!s.empty() && (s.front() == '#' || s.front() == ' ' || s.front() == '\t'))
     s.remove_prefix(1);
   while (!s.empty() && (s.back() == ' ' || s.back() == '\t'))
@@ -26,12 +26,12 @@ std::string_view trimmed(std::string_view s) {
 
 /// The name without its unit, and the unit ("" for none).
 std::pair<std::string, std::string> split_unit(std::string_view name) {
-  name = trimmed(name);
+  name = trimmed_label(name);
   for (const auto& [open, close] : std::array<std::pair<char, char>, 2>{{{'[', ']'}, {'(', ')'}}}) {
     const size_t at = name.rfind(open);
     if (!name.empty() && name.back() == close && at != std::string_view::npos && at > 0) {
       const std::string_view unit = name.substr(at + 1, name.size() - at - 2);
-      return {std::string(trimmed(name.substr(0, at))), std::string(trimmed(unit))};
+      return {std::string(trimmed_label(name.substr(0, at))), std::string(trimmed_label(unit))};
     }
   }
   static constexpr std::array<std::pair<std::string_view, std::string_view>, 10> suffixes = {{

@@ -5,15 +5,12 @@
 #include <optional>
 
 #include "cli/parallel.hpp"
+#include "core/pose.hpp"
 #include "io/errors.hpp"
 
 namespace rotkit::cli {
 
 namespace {
-
-bool finite(const Pose& pose) {
-  return pose.translation.allFinite() && pose.rotation.coeffs().allFinite();
-}
 
 // The step on a decoded row, then the check that its result can be written: a product or a
 // rotated vector can overflow (translations near 1e308), an error and not inf.
@@ -29,7 +26,7 @@ void step_row(const RowSource& source, const RowStep& step, const RowRun& run, R
   bool numbers_finite = true;
   for (double x : row.numbers())
     numbers_finite = numbers_finite && std::isfinite(x);
-  if (numbers_finite && finite(row.pose)) return;
+  if (numbers_finite && all_finite(row.pose)) return;
   size_t col = RowLayout::npos;
   if (!numbers_finite && run.write_numbers)
     col = layout.number_cols[0];

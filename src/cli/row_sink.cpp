@@ -6,15 +6,12 @@
 #include <fmt/format.h>
 
 #include "cli/parallel.hpp"
+#include "core/pose.hpp"
 #include "io/errors.hpp"
 
 namespace rotkit::cli {
 
 namespace {
-
-bool finite(const Pose& pose) {
-  return pose.translation.allFinite() && pose.rotation.coeffs().allFinite();
-}
 
 std::string gimbal_lock_error(const Representation& to) {
   return fmt::format("gimbal lock in {}: the third angle is not determined", to_string(to));
@@ -210,9 +207,9 @@ void RowSink::write_in_place(const RowSource& source, const Row& row, io::Record
 
 void RowSink::encode(const Pose& pose, std::string_view input, size_t line,
                      std::string_view field) {
-  const Encoded e =
-      finite(pose) ? checked_encode(to_, o_.strict, pose, encoded_, encoded_count_, gimbal_rows_)
-                   : Encoded::not_finite;
+  const Encoded e = all_finite(pose) ? checked_encode(to_, o_.strict, pose, encoded_,
+                                                      encoded_count_, gimbal_rows_)
+                                     : Encoded::not_finite;
   if (e == Encoded::not_finite)
     throw io::ParseError(std::string(input), line, std::string(field), kOverflow);
   if (e == Encoded::gimbal_lock_strict)

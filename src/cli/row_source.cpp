@@ -111,7 +111,7 @@ void resolve_rotation(const RowSpec& spec, const LayoutInput& in, RowLayout& lay
 }
 
 // `name` without surrounding whitespace.
-std::string_view trimmed(std::string_view name) {
+std::string_view trimmed_name(std::string_view name) {
   const auto space = [](char c) { return c == ' ' || c == '\t'; };
   while (!name.empty() && space(name.front()))
     name.remove_prefix(1);
@@ -147,15 +147,15 @@ std::string spelled(std::string_view order) {
 }  // namespace
 
 char quaternion_component(std::string_view name) {
-  name = trimmed(name);
+  name = trimmed_name(name);
   while (!name.empty() && name.front() == '#')
     name.remove_prefix(1);
-  name = trimmed(name);
+  name = trimmed_name(name);
   // A trailing unit: "q_RS_w []", "qw(1)".
   for (const auto& [open, close] : {std::pair{'[', ']'}, std::pair{'(', ')'}}) {
     if (!name.empty() && name.back() == close) {
       const size_t at = name.rfind(open);
-      if (at != std::string_view::npos) name = trimmed(name.substr(0, at));
+      if (at != std::string_view::npos) name = trimmed_name(name.substr(0, at));
     }
   }
   if (name.empty()) return 0;
@@ -360,7 +360,8 @@ void RowSource::resolve_layout(const Row& row) {
 
 std::string RowSource::header_label(size_t col) const {
   const auto& names = reader_->field_names();
-  if (col < names.size() && !trimmed(names[col]).empty()) return std::string(trimmed(names[col]));
+  if (col < names.size() && !trimmed_name(names[col]).empty())
+    return std::string(trimmed_name(names[col]));
   return std::to_string(col + 1);
 }
 

@@ -48,7 +48,7 @@ __int128 digits_value(std::string_view s) {
   return v;
 }
 
-std::string_view trim(std::string_view s) {
+std::string_view trim_time_text(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t'))
     s.remove_prefix(1);
   while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
@@ -79,7 +79,7 @@ bool read_digits(std::string_view s, std::int64_t& out) {
 }  // namespace
 
 bool parse_timestamp(std::string_view text, Timestamp& out) {
-  text = trim(text);
+  text = trim_time_text(text);
   std::string_view body = text;
   bool negative = false;
   if (!body.empty() && (body.front() == '+' || body.front() == '-')) {
@@ -116,7 +116,7 @@ bool parse_timestamp(std::string_view text, Timestamp& out) {
 
 std::string timestamp_error(std::string_view text) {
   double x;
-  const std::string_view t = trim(text);
+  const std::string_view t = trim_time_text(text);
   if (t.empty()) return "empty field, expected a time";
   if (io::parse_double(t, x) && std::isfinite(x))
     return fmt::format("time {} is out of range (|t| < 9e18)", io::printable(t));
@@ -225,8 +225,9 @@ UnitToken find_unit_token(std::string_view name) {
 
 std::optional<std::string> convert_time_text(std::string_view text, double from_units_per_second,
                                              double to_units_per_second) {
-  std::string_view t = trim(text);
-  if (t.size() >= 2 && t.front() == '"' && t.back() == '"') t = trim(t.substr(1, t.size() - 2));
+  std::string_view t = trim_time_text(text);
+  if (t.size() >= 2 && t.front() == '"' && t.back() == '"')
+    t = trim_time_text(t.substr(1, t.size() - 2));
   const bool negative = !t.empty() && t.front() == '-';
   if (!t.empty() && (t.front() == '-' || t.front() == '+')) t.remove_prefix(1);
   const size_t e = t.find_first_of("eE");

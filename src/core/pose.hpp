@@ -32,6 +32,11 @@ inline Vec3 inverse_transform_direction(const Pose& a_T_b, const Vec3& d_a) {
   return rotate(a_T_b.rotation.conjugate(), d_a);
 }
 
+/// Whether every coefficient of the pose (its translation and its quaternion) is finite.
+inline bool all_finite(const Pose& pose) {
+  return pose.translation.allFinite() && pose.rotation.coeffs().allFinite();
+}
+
 /// The relative motion a^-1 b (manif's `between`): for poses world_T_a and world_T_b, the pose
 /// a_T_b of b in the frame of a, so that a * between(a, b) = b up to rounding. Computed as
 /// inverse(a) * b.
