@@ -65,7 +65,8 @@ void add_output_options(CLI::App& app, CommonOptions& o) {
                "Flush after every row (the default when stdout is a terminal)");
   app.add_option("-j,--threads", o.threads,
                  "Threads (default: one per core): row-independent subcommands transform blocks "
-                 "of rows in parallel; ape, rpe and align read EST while REF is read (two files "
+                 "of rows in parallel, as does slerp --keyframes with its --at times; ape, rpe "
+                 "and align read EST while REF is read (two files "
                  "on disk); integrate and fuse parse a file's rows ahead of the filter; with 2 "
                  "or more, a second thread formats and writes the output; 1 does everything on "
                  "one thread. The output is the same")

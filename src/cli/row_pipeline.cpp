@@ -35,80 +35,28 @@ void step_row(const RowSource& source, const RowStep& step, const RowRun& run, R
   source.fail(row, col, kOverflow);
 }
 
-// Block-parallel mode after the first data row: text input, rows independent of each other, an
-// output format without state across rows, and not line-buffered (which wants each row now).
+// Block-parallel mode after the first data row: rows independent of each other (run.parallel
+// or no step), each written in place, and block_parallel_ok.
 bool parallel_ok(const RowSource& source, const RowSink& sink, const RowStep& step,
                  const RowRun& run) {
-  return resolve_threads(source.options().threads) > 1 && (run.parallel || !step) &&
-         run.write_rows && !run.summary && !source.is_json() &&
-         sink.writer().options().format != io::OutputFormat::json &&
-         !source.context().out.line_buffered();
+  return (run.parallel || !step) && run.write_rows && !run.summary &&
+         block_parallel_ok(source, sink);
 }
 
 // One block of whole lines on a worker thread: the work of the sequential loop on each line,
 // into the block's own output. Changes neither the source nor the sink.
 void process_block(const RowSource& source, const RowSink& sink, const RowStep& step,
                    const RowRun& run, const std::string& chunk, size_t first_line, BlockResult& r) {
-  io::OutputSink out(&r.out);
-  io::RecordWriter w(out, sink.writer().options());
-  w.set_names(sink.writer().names());
-  Row row;
-  size_t line_no = first_line;
-  size_t start = 0;
-  while (start < chunk.size()) {
-    const std::string_view line = next_block_line(chunk, start);
-    try {
-      source.classify(line, line_no, row);
-      if (row.kind == Row::Kind::data) {
-        source.decode(row, &r);
-        step_row(source, step, run, row);
-        sink.write_in_place(source, row, w, r);
-      } else {
-        w.raw_line(row.text);
-      }
-    } catch (const io::ParseError& e) {
-      if (!source.options().skip_invalid) {
-        r.error = e;
-        break;
-      }
-      r.events.push_back({true, e.located(), {}});
+  BlockOutput output(sink, r);
+  for_each_block_row(source, chunk, first_line, r, [&](Row& row) {
+    if (row.kind == Row::Kind::data) {
+      source.decode(row, &r);
+      step_row(source, step, run, row);
+      sink.write_in_place(source, row, output.writer, r);
+    } else {
+      output.writer.raw_line(row.text);
     }
-    ++line_no;
-  }
-  out.flush();
-}
-
-int run_parallel(RowSource& source, RowSink& sink, const RowStep& step, const RowRun& run) {
-  Context& ctx = source.context();
-  int status = 0;
-  std::optional<io::ParseError> stop;
-  run_blocks(
-      resolve_threads(source.options().threads),
-      [&](std::string& chunk, size_t& first_line) { return source.read_block(chunk, first_line); },
-      [&](const std::string& chunk, size_t first_line, BlockResult& r) {
-        process_block(source, sink, step, run, chunk, first_line, r);
-      },
-      [&](BlockResult& r) {
-        auto& b = ctx.out.buffer();
-        b.append(r.out.data(), r.out.data() + r.out.size());
-        ctx.out.row_done();
-        for (const auto& ev : r.events) {
-          if (ev.is_error) {
-            ctx.diag.error(ev.text);
-            status = 1;
-          } else {
-            ctx.diag.warn(ev.text, ev.group);
-          }
-        }
-        sink.add_gimbal_rows(r.gimbal_rows);
-        if (r.error) {
-          stop = r.error;
-          return false;
-        }
-        return true;
-      });
-  if (stop) throw *stop;
-  return status;
+  });
 }
 
 // The first data row's layout is known: the output's fields and header.
@@ -140,6 +88,54 @@ void end_rows(const RowSource& source, RowSink& sink, const RowRun& run) {
 
 }  // namespace
 
+bool block_parallel_ok(const RowSource& source, const RowSink& sink) {
+  return resolve_threads(source.options().threads) > 1 && !source.is_json() &&
+         sink.writer().options().format != io::OutputFormat::json &&
+         !source.context().out.line_buffered();
+}
+
+BlockOutput::BlockOutput(const RowSink& sink, BlockResult& block)
+    : bytes(&block.out), writer(bytes, sink.writer().options()) {
+  writer.set_names(sink.writer().names());
+}
+
+BlockOutput::~BlockOutput() {
+  bytes.flush();
+}
+
+int run_block_parallel(RowSource& source, RowSink& sink, const BlockFn& fn, size_t block_bytes) {
+  Context& ctx = source.context();
+  int status = 0;
+  std::optional<io::ParseError> stop;
+  run_blocks(
+      resolve_threads(source.options().threads),
+      [&](std::string& chunk, size_t& first_line) {
+        return source.read_block(chunk, first_line, block_bytes);
+      },
+      fn,
+      [&](BlockResult& r) {
+        auto& b = ctx.out.buffer();
+        b.append(r.out.data(), r.out.data() + r.out.size());
+        ctx.out.row_done();
+        for (const auto& ev : r.events) {
+          if (ev.is_error) {
+            ctx.diag.error(ev.text);
+            status = 1;
+          } else {
+            ctx.diag.warn(ev.text, ev.group);
+          }
+        }
+        sink.add_gimbal_rows(r.gimbal_rows);
+        if (r.error) {
+          stop = r.error;
+          return false;
+        }
+        return true;
+      });
+  if (stop) throw *stop;
+  return status;
+}
+
 int run_rows(RowSource& source, RowSink& sink, const RowStep& step, const RowRun& run) {
   int status = 0;
   bool parallel_decided = false;
@@ -163,7 +159,10 @@ int run_rows(RowSource& source, RowSink& sink, const RowStep& step, const RowRun
       if (!parallel_decided) {
         parallel_decided = true;
         if (parallel_ok(source, sink, step, run)) {
-          status = std::max(status, run_parallel(source, sink, step, run));
+          const BlockFn fn = [&](const std::string& chunk, size_t first_line, BlockResult& r) {
+            process_block(source, sink, step, run, chunk, first_line, r);
+          };
+          status = std::max(status, run_block_parallel(source, sink, fn));
           break;
         }
       }

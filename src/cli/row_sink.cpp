@@ -207,8 +207,13 @@ void RowSink::write_in_place(const RowSource& source, const Row& row, io::Record
 
 void RowSink::encode(const Pose& pose, std::string_view input, size_t line,
                      std::string_view field) {
-  const Encoded e = all_finite(pose) ? checked_encode(to_, o_.strict, pose, encoded_,
-                                                      encoded_count_, gimbal_rows_)
+  encode_into(pose, input, line, field, encoded_, encoded_count_, gimbal_rows_);
+}
+
+void RowSink::encode_into(const Pose& pose, std::string_view input, size_t line,
+                          std::string_view field, std::array<double, kMaxRowNumbers>& out,
+                          int& count, size_t& gimbal_rows) const {
+  const Encoded e = all_finite(pose) ? checked_encode(to_, o_.strict, pose, out, count, gimbal_rows)
                                      : Encoded::not_finite;
   if (e == Encoded::not_finite)
     throw io::ParseError(std::string(input), line, std::string(field), kOverflow);
@@ -225,12 +230,29 @@ void RowSink::text_field(std::string_view text, bool json) {
 }
 
 void RowSink::time_field(std::string_view text, bool json) {
-  if (!time_out_.active) return text_field(text, json);
+  write_time(*writer_, text, json);
+}
+
+void RowSink::write_time(io::RecordWriter& w, std::string_view text, bool json) const {
+  if (!time_out_.active) return w.raw_field(text, json);
   const std::optional<std::string> converted =
       convert_time_text(text, time_out_.from_units_per_second, time_out_.to_units_per_second);
   if (!converted)  // the caller read it as a time: only text that is not a number gets here
     throw io::ParseError(input_name_, 0, "", timestamp_error(text));
-  writer_->raw_field(*converted, true);
+  w.raw_field(*converted, true);
+}
+
+void RowSink::write_time_pose(std::string_view time_text, bool json, const Pose& pose,
+                              std::string_view input, size_t line, io::RecordWriter& w,
+                              BlockResult& block) const {
+  std::array<double, kMaxRowNumbers> rotation;
+  int count = 0;
+  encode_into(pose, input, line, {}, rotation, count, block.gimbal_rows);
+  w.begin_row();
+  write_time(w, time_text, json);
+  for (int i = 0; i < count; ++i)
+    w.number_field(rotation[i]);
+  w.end_row();
 }
 
 std::string RowSink::time_name(std::string_view name) {

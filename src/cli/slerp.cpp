@@ -253,8 +253,13 @@ class QuerySource {
       spec.rotation = false;
       spec.time = true;
       spec.same_field_count = false;
-      at_ = std::make_unique<RowSource>(open_row_input(o.at, ctx), CommonOptions{},
-                                        Representation{}, std::move(spec), ctx);
+      // The query file is read with the default options (--columns, --header-lines and the
+      // others describe the keyframes), but for how its rows are read block-parallel.
+      CommonOptions at_options;
+      at_options.threads = o.common.threads;
+      at_options.skip_invalid = o.common.skip_invalid;
+      at_ = std::make_unique<RowSource>(open_row_input(o.at, ctx), at_options, Representation{},
+                                        std::move(spec), ctx);
       name_ = at_->input_name();
     } else if (!o.times.empty()) {
       list_ = parse_times(o.times);
@@ -288,6 +293,26 @@ class QuerySource {
 
   const std::string& name() const { return name_; }
 
+  /// The --at file's rows (nullptr for --times and --rate), for the block-parallel loop.
+  RowSource* at_source() const { return at_.get(); }
+
+  /// The query time of a data row of the --at file (its layout known): its first field, a
+  /// finite number read exactly; `text` views the row. Thread-safe.
+  QueryTime at_query(const Row& row) const {
+    const std::string_view raw = row.fields.empty() ? std::string_view() : row.fields[0];
+    const std::string_view field = row.fields.empty() ? raw : at_->field_text(row, 0);
+    double x;
+    if (!io::parse_double(field, x) || !std::isfinite(x))
+      at_->fail(row, 0,
+                field.empty()
+                    ? std::string("empty field, expected a time")
+                    : fmt::format("time '{}' is not a finite number", io::printable(field)));
+    Timestamp stamp;
+    if (!parse_timestamp(field, stamp)) at_->fail(row, 0, timestamp_error(field));
+    const bool json = at_->is_json();
+    return QueryTime{relative(stamp, field, row.line), json ? raw : field, json, row.line, stamp};
+  }
+
  private:
   /// --rate's next time, exact in decimal (RateClock); -p rounds it, but whole nanoseconds stay
   /// integers.
@@ -320,24 +345,12 @@ class QuerySource {
           format_timestamp(keyframes.last()), time_unit_name(units_per_second)));
   }
 
-  /// The next data row of the --at file: its first field, a finite number read exactly.
+  /// The next data row of the --at file.
   std::optional<QueryTime> next_at() {
     while (at_->next(row_)) {
       if (row_.kind != Row::Kind::data) continue;
       if (!at_->has_layout()) at_->resolve_layout(row_);
-      const std::string_view raw = row_.fields.empty() ? std::string_view() : row_.fields[0];
-      const std::string_view field = row_.fields.empty() ? raw : at_->field_text(row_, 0);
-      double x;
-      if (!io::parse_double(field, x) || !std::isfinite(x))
-        at_->fail(row_, 0,
-                  field.empty()
-                      ? std::string("empty field, expected a time")
-                      : fmt::format("time '{}' is not a finite number", io::printable(field)));
-      Timestamp stamp;
-      if (!parse_timestamp(field, stamp)) at_->fail(row_, 0, timestamp_error(field));
-      const bool json = at_->is_json();
-      return QueryTime{relative(stamp, field, row_.line), json ? raw : field, json, row_.line,
-                       stamp};
+      return at_query(row_);
     }
     return std::nullopt;
   }
@@ -389,31 +402,73 @@ std::string unit_hint(const KeyframeReader& keyframes, const std::optional<Times
       time_unit_name(m->units_per_second_a), time_unit_name(m->units_per_second_b));
 }
 
+/// The pose at query time `q`; io::ParseError when `q` is outside the keyframes' times.
+Pose pose_at(const KeyframeInterpolator& interp, KeyframeInterpolator::Cursor& cursor,
+             const KeyframeReader& keyframes, const QuerySource& queries, const QueryTime& q) {
+  const std::optional<Pose> pose = interp.at(q.time_s, cursor);
+  if (!pose)
+    throw io::ParseError(
+        queries.name(), q.line, "",
+        fmt::format("query time {} is outside the keyframes' times [{}, {}] "
+                    "(--extrapolate hold uses the end keyframes){}",
+                    io::printable(q.text), format_timestamp(keyframes.origin()),
+                    format_timestamp(keyframes.last()),
+                    unit_hint(keyframes, q.stamp, keyframes.axis().units_per_second())));
+  return *pose;
+}
+
+/// Query blocks of 64 KiB: a row of one time field gives a row about five times as long (a
+/// block's output about 330 KB), and 256 KiB blocks took 33 MB of memory against 19 MB for 500k
+/// queries on two threads, and no less time.
+constexpr size_t kQueryBlockBytes = size_t{1} << 16;
+
+/// The rest of the --at file block-parallel: each block's query rows on a worker thread, as the
+/// sequential loop writes them (comments and blank lines left out). Returns the exit status.
+int write_queries_parallel(const KeyframeInterpolator& interp, const KeyframeReader& keyframes,
+                           const QuerySource& queries, RowSink& sink) {
+  RowSource& at = *queries.at_source();
+  return run_block_parallel(
+      at, sink,
+      [&](const std::string& chunk, size_t first_line, BlockResult& block) {
+        BlockOutput output(sink, block);
+        KeyframeInterpolator::Cursor cursor;
+        for_each_block_row(at, chunk, first_line, block, [&](Row& row) {
+          if (row.kind != Row::Kind::data) return;
+          const QueryTime q = queries.at_query(row);
+          sink.write_time_pose(q.text, q.json, pose_at(interp, cursor, keyframes, queries, q),
+                               queries.name(), q.line, output.writer, block);
+        });
+      },
+      kQueryBlockBytes);
+}
+
 /// Writes the pose at each query time: the query time's text, then the rotation with --to.
-/// Returns the exit status (1 after --skip-invalid errors).
+/// --at's rows after the first are read block-parallel when block_parallel_ok. Returns the exit
+/// status (1 after --skip-invalid errors).
 int write_queries(const SlerpOptions& o, const KeyframeInterpolator& interp,
                   const KeyframeReader& keyframes, QuerySource& queries, RowSink& sink,
                   Context& ctx) {
   int status = 0;
   KeyframeInterpolator::Cursor cursor;
+  bool parallel_decided = false;
   while (true) {
     try {
       const std::optional<QueryTime> q = queries.next();
       if (!q) break;
-      const std::optional<Pose> pose = interp.at(q->time_s, cursor);
-      if (!pose)
-        throw io::ParseError(
-            queries.name(), q->line, "",
-            fmt::format("query time {} is outside the keyframes' times [{}, {}] "
-                        "(--extrapolate hold uses the end keyframes){}",
-                        io::printable(q->text), format_timestamp(keyframes.origin()),
-                        format_timestamp(keyframes.last()),
-                        unit_hint(keyframes, q->stamp, keyframes.axis().units_per_second())));
-      sink.encode(*pose, queries.name(), q->line);  // before the row: no half row on an error
+      const Pose pose = pose_at(interp, cursor, keyframes, queries, *q);
+      sink.encode(pose, queries.name(), q->line);  // before the row: no half row on an error
       sink.begin_row();
       sink.time_field(q->text, q->json);
       sink.rotation_fields();
       sink.end_row();
+      // Decided once, after the first good query row: nothing it depends on changes later.
+      if (!parallel_decided) {
+        parallel_decided = true;
+        if (queries.at_source() && block_parallel_ok(*queries.at_source(), sink)) {
+          status = std::max(status, write_queries_parallel(interp, keyframes, queries, sink));
+          break;
+        }
+      }
     } catch (const io::ParseError& e) {
       if (!o.common.skip_invalid) {
         sink.writer().finish();  // the output ends at the bad row, without the closing note

@@ -70,6 +70,22 @@ std::string make_input(bool with_errors) {
   return s;
 }
 
+// `args` with --threads 2 and with --threads 3 give `serial`'s (their run with --threads 1)
+// stdout, stderr and exit status.
+void check_threads_2_and_3(const std::vector<std::string>& args, const Files& files,
+                           const Run& serial) {
+  for (const char* t : {"2", "3"}) {
+    auto many = args;
+    many.insert(many.end(), {"--threads", t});
+    const Run parallel = run_rotkit(many, files);
+    INFO("threads " << t);
+    CHECK(parallel.status == serial.status);
+    CHECK(parallel.err == serial.err);
+    CHECK(parallel.out.size() == serial.out.size());
+    CHECK(parallel.out == serial.out);
+  }
+}
+
 }  // namespace
 
 TEST_CASE("threads: N workers give the same bytes as one (--threads)", "[parallel]") {
@@ -282,16 +298,101 @@ TEST_CASE("threads: integrate and fuse read ahead with the same bytes as one thr
         } else {
           CHECK(serial.status == 0);
         }
-        for (const char* t : {"2", "3"}) {
-          auto many = args;
-          many.insert(many.end(), {"--threads", t});
-          const Run ahead = run_rotkit(many, {{"imu.csv", input}});
-          INFO("threads " << t);
-          CHECK(ahead.status == serial.status);
-          CHECK(ahead.err == serial.err);
-          CHECK(ahead.out.size() == serial.out.size());
-          CHECK(ahead.out == serial.out);
+        check_threads_2_and_3(args, {{"imu.csv", input}}, serial);
+      }
+    }
+  }
+}
+
+namespace {
+
+// slerp's query times: ~80k rows (several blocks), times in ns inside the keyframes' span, a
+// comment line, a blank line, CRLF line ends from the middle on, a query time in seconds, not
+// ns (outside the keyframes' times: an error with a unit hint) and, with `errors`, a word and a
+// number that is not finite.
+constexpr int kQueries = large_input_rows(80000);
+constexpr int kOutsideQuery = kQueries / 80 * 23;  // the first bad row
+constexpr int kWordQuery = kQueries / 80 * 57;
+
+int query_line(int i) {
+  return 1 + i + (i > kQueries / 3 ? 1 : 0) + (i > kQueries / 2 ? 1 : 0);
+}
+
+std::string make_queries(bool errors) {
+  std::string s;
+  for (int i = 0; i < kQueries; ++i) {
+    if (i == kQueries / 3 + 1) s += "# a comment\n";
+    if (i == kQueries / 2 + 1) s += "\n";
+    const char* end = i > kQueries / 2 ? "\r\n" : "\n";
+    if (i == kOutsideQuery) {
+      s += fmt::format("1700000000{}", end);  // seconds, not ns: far before the keyframes
+    } else if (errors && i == kWordQuery) {
+      s += fmt::format("abc{}", end);
+    } else if (errors && i == kWordQuery + 1) {
+      s += fmt::format("1e400{}", end);  // not finite
+    } else {
+      s += fmt::format("{}{}", 1700000000000000000LL + 1000000LL * i + 1234LL * (i % 7), end);
+    }
+  }
+  return s;
+}
+
+// Keyframes every 50 ms in ns over the queries' span, one at exact gimbal lock for euler:ZYX.
+std::string make_keyframes() {
+  Random rng(11);
+  std::string s = "# t,qw,qx,qy,qz\n";
+  const int n = kQueries / 50 + 2;
+  for (int i = 0; i < n; ++i) {
+    const Quat q = i == 7 ? Quat(0.5, 0.5, 0.5, -0.5) : rng.quat();
+    s += fmt::format("{},{},{},{},{}\n", 1700000000000000000LL + 50000000LL * i, q.w(), q.x(),
+                     q.y(), q.z());
+  }
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("threads: slerp's query times block-parallel with the same bytes as one thread",
+          "[parallel]") {
+  const std::string keys = make_keyframes();
+  for (const bool errors : {false, true}) {
+    const std::string queries = make_queries(errors);
+    const std::vector<std::vector<std::string>> commands = {
+        {"--time-unit", "ns"},
+        {"--time-unit", "ns", "--to", "euler:ZYX:deg", "-p", "4"},
+        {"--time-unit", "ns", "--time-unit-out", "s", "--to", "matrix", "--format", "tsv"},
+        {"--time-unit", "ns", "--method", "squad", "--to", "rotvec"},
+        {"--time-unit", "ns", "--format", "text"},
+    };
+    for (const auto& command : commands) {
+      for (const bool skip : {false, true}) {
+        std::vector<std::string> args = {"slerp", "-k", "k.csv", "--at", "q.txt"};
+        args.insert(args.end(), command.begin(), command.end());
+        if (skip) args.emplace_back("--skip-invalid");
+        auto one = args;
+        one.insert(one.end(), {"--threads", "1"});
+        const Files files = {{"k.csv", keys}, {"q.txt", queries}};
+        const Run serial = run_rotkit(one, files);
+        INFO("errors " << errors << " " << fmt::format("{}", fmt::join(args, " ")));
+        INFO(serial.err.substr(0, 400));
+        // The run met the bad rows: it stops at the first, or reports each with --skip-invalid.
+        CHECK(serial.status == 1);
+        const std::string first_bad = fmt::format("q.txt:{}:", query_line(kOutsideQuery));
+        CHECK(serial.err.find("rotkit: error: " + first_bad) != std::string::npos);
+        CHECK(serial.err.find("look like different units") != std::string::npos);
+        if (skip) {
+          CHECK(serial.out.size() > 20u * (kQueries - 4));
+          if (errors)
+            CHECK(serial.err.find(fmt::format("q.txt:{}:1:", query_line(kWordQuery))) !=
+                  std::string::npos);
+        } else {
+          CHECK(serial.err.find("rotkit: error: " + first_bad) ==
+                serial.err.rfind("rotkit: error: "));
         }
+        if (skip && command.size() > 3 &&
+            command[3] == "euler:ZYX:deg")  // the closing note, after the last row
+          CHECK(serial.err.find("gimbal lock") != std::string::npos);
+        check_threads_2_and_3(args, files, serial);
       }
     }
   }
