@@ -2,7 +2,7 @@
 // the same number parser and prints the same count of numbers with the same writer as rotkit,
 // with no rotation logic. rotkit's throughput is reported as a ratio to this program's.
 //
-//   rotkit_floor [--math euler] IN OUT < input > output
+//   rotkit_floor [--math euler|sincos] IN OUT < input > output
 // parses the last IN fields of every data row as numbers and writes the leading fields through,
 // then OUT numbers (the parsed ones, cycled); headers and comments pass through.
 //
@@ -12,6 +12,10 @@
 // (three fma and one sqrt each, as a correctly rounded hypot needs), one sqrt of their squares
 // and three atan2 — the work scipy's as_euler does too. No rotkit code: the floor of the math,
 // not a copy of it.
+//
+// --math sincos (IN 3, OUT 9): the floor of an Euler angle (degrees) -> rotation matrix
+// conversion: per row three angles scaled to radians, their sines and cosines (three sincos, as
+// scipy's from_euler makes) and the nine entries of R = Rz(a) Ry(b) Rx(c) from them.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -46,27 +50,44 @@ void euler_math(double* values) {
   values[2] = std::atan2(b, a) - std::atan2(-d, c);
 }
 
+// The libm work of three angles in degrees -> a rotation matrix; values[0..2] in, [0..8] out.
+void sincos_math(double* values) {
+  constexpr double kRadPerDeg = 3.14159265358979323846 / 180.0;
+  const double a = values[0] * kRadPerDeg, b = values[1] * kRadPerDeg, c = values[2] * kRadPerDeg;
+  const double sa = std::sin(a), ca = std::cos(a), sb = std::sin(b), cb = std::cos(b);
+  const double sc = std::sin(c), cc = std::cos(c);
+  const double m[9] = {ca * cb, ca * sb * sc - sa * cc, ca * sb * cc + sa * sc,
+                       sa * cb, sa * sb * sc + ca * cc, sa * sb * cc - ca * sc,
+                       -sb,     cb * sc,                cb * cc};
+  std::memcpy(values, m, sizeof m);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool math_euler = false;
+  enum class Math { none, euler, sincos } math = Math::none;
   if (argc > 1 && std::strcmp(argv[1], "--math") == 0) {
-    if (argc < 3 || std::strcmp(argv[2], "euler") != 0) {
-      std::fputs("rotkit_floor: --math takes 'euler'\n", stderr);
+    if (argc >= 3 && std::strcmp(argv[2], "euler") == 0) {
+      math = Math::euler;
+    } else if (argc >= 3 && std::strcmp(argv[2], "sincos") == 0) {
+      math = Math::sincos;
+    } else {
+      std::fputs("rotkit_floor: --math takes 'euler' or 'sincos'\n", stderr);
       return 2;
     }
-    math_euler = true;
     argc -= 2;
     argv += 2;
   }
   if (argc != 3) {
-    std::fputs("usage: rotkit_floor [--math euler] IN OUT < input > output\n", stderr);
+    std::fputs("usage: rotkit_floor [--math euler|sincos] IN OUT < input > output\n", stderr);
     return 2;
   }
   const size_t n_in = std::strtoul(argv[1], nullptr, 10);
   const size_t n_out = std::strtoul(argv[2], nullptr, 10);
-  if (n_in == 0 || n_in > 16 || (math_euler && (n_in != 4 || n_out != 3))) {
-    std::fputs("rotkit_floor: IN is 1 to 16 (4 with --math euler, and OUT 3)\n", stderr);
+  if (n_in == 0 || n_in > 16 || (math == Math::euler && (n_in != 4 || n_out != 3)) ||
+      (math == Math::sincos && (n_in != 3 || n_out != 9))) {
+    std::fputs("rotkit_floor: IN is 1 to 16 (--math euler: IN 4 and OUT 3; sincos: 3 and 9)\n",
+               stderr);
     return 2;
   }
   using namespace rotkit::io;
@@ -91,12 +112,14 @@ int main(int argc, char** argv) {
       if (nf < n_in) return 1;
       for (size_t k = 0; k < n_in; ++k)
         if (!parse_double(rec.fields[nf - n_in + k], values[k])) return 1;
-      if (math_euler) euler_math(values);
+      if (math == Math::euler) euler_math(values);
+      if (math == Math::sincos) sincos_math(values);
       writer->begin_row();
       for (size_t k = 0; k + n_in < nf; ++k)
         writer->raw_field(rec.fields[k], reader.is_json());
+      const size_t cycle = math == Math::sincos ? n_out : n_in;
       for (size_t k = 0; k < n_out; ++k)
-        writer->number_field(values[k % n_in]);
+        writer->number_field(values[k % cycle]);
       writer->end_row();
     }
     if (writer) writer->finish();

@@ -8,8 +8,8 @@ Generates its inputs (in a temporary folder), then for each job runs the contend
 alternately --repeat times and reports the median wall time as rows/s and MB/s, the ratio to
 the floor (bench/floor.cpp: same reader, number parser and writer, no rotation logic; for the
 conversions that compute trigonometry also its --math floor, which makes the same libm calls per
-row), the ratio to the Python script a user would write (pandas + scipy, when importable) beside
-the floor's own ratio to it, the ratio to an older rotkit binary (--baseline: the before/after
+row: --math euler for quat->euler, --math sincos for euler->matrix), the ratio to the Python
+script a user would write (pandas + scipy, when importable) beside the floors' own ratios to it, the ratio to an older rotkit binary (--baseline: the before/after
 of a change, measured in the same run) and the peak RSS. Prints a Markdown table, then each
 performance target with its measured value. Use Debian's /usr/bin/python3 for the pandas/scipy
 contender.
@@ -20,7 +20,8 @@ rows: --rows 200000 --jobs fuse,integrate) and as a share of integrate's rows/s 
 
 Targets: rotkit --threads 1 at >= 90% of the math floor for quat->euler and >= 85%
 of the plain floor for the pure-I/O conversions; >= 15x pandas+scipy wherever the floor itself
-reaches 15x (elsewhere the two ratios are reported side by side); --threads 2 at >= 90% of what
+reaches 15x (the math floor for a conversion that has one: it makes the libm calls every
+implementation must; elsewhere the two ratios are reported side by side); --threads 2 at >= 90% of what
 two independent --threads 1 processes on the two halves achieve at the same moment; peak RSS
 <= 16 MiB; start-up <= 1.5x the floor's bare start.
 """
@@ -251,12 +252,15 @@ def print_targets(rows_out, speedup, pair_speedup, stream_rss, start_ratio):
             if got is not None:
                 check(f"{r['label']} ≥ {share:.0%} of the {kind} floor", f"{got:.0%}", got >= share)
         if r["py"] is not None and r["floor_py"] is not None:
-            if r["floor_py"] >= 15:
-                check(f"{r['label']} ≥ 15× pandas+scipy (the floor reaches {r['floor_py']:.1f}×)",
+            # A conversion's floor is its math floor where it has one (module docstring).
+            which, reach = ("math floor", r["math_py"]) if r["math_py"] else ("floor", r["floor_py"])
+            if reach >= 15:
+                check(f"{r['label']} ≥ 15× pandas+scipy (the {which} reaches {reach:.1f}×)",
                       f"{r['py']:.1f}×", r["py"] >= 15)
             else:
-                lines.append(f"- {r['label']}: {r['py']:.1f}× pandas+scipy; the floor itself "
-                             f"{r['floor_py']:.1f}× (under 15×: no target)")
+                lines.append(f"- {r['label']}: {r['py']:.1f}× pandas+scipy; the {which} itself "
+                             f"{reach:.1f}× (under 15×: no target; the plain floor "
+                             f"{r['floor_py']:.1f}×)")
         if r["base"] is not None:
             check(f"{r['label']} not slower than the baseline", f"{r['base']:.2f}×",
                   r["base"] >= 0.95)
@@ -345,6 +349,8 @@ def main():
             contenders = {"rotkit": [rotkit] + argv, "floor": [floor, str(n_in), str(n_out)]}
             if "euler:ZYX" in argv and argv[0] == "convert":
                 contenders["floor_math"] = [floor, "--math", "euler", str(n_in), str(n_out)]
+            if "euler:ZYX:deg" in argv and "matrix" in argv and argv[0] == "convert":
+                contenders["floor_math"] = [floor, "--math", "sincos", str(n_in), str(n_out)]
             if baseline and has_subcommand(baseline, sub):
                 contenders["baseline"] = [baseline] + argv
             if py and have_py:
@@ -387,7 +393,8 @@ def main():
             rows_out.append(dict(label=label, rps=args.rows / med["rotkit"],
                                  mbs=size_mb / med["rotkit"], floor=ratio("floor"),
                                  math=ratio("floor_math"), py=ratio("python"),
-                                 floor_py=ratio("python", "floor"), base=ratio("baseline"),
+                                 floor_py=ratio("python", "floor"),
+                                 math_py=ratio("python", "floor_math"), base=ratio("baseline"),
                                  rss=rss["rotkit"], target=target))
             print(f"done {label}", file=sys.stderr)
         # Start-up: one conversion from command-line values vs the floor on empty input.
@@ -417,11 +424,12 @@ def main():
         pct = lambda x: f"{x:.0%}" if x is not None else "–"
         times_x = lambda x: f"{x:.1f}×" if x is not None else "–"
         print("| job | rows/s | MB/s | vs floor | vs math floor | vs pandas+scipy | floor vs "
-              "pandas+scipy | vs baseline | peak RSS |")
-        print("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
+              "pandas+scipy | math floor vs pandas+scipy | vs baseline | peak RSS |")
+        print("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
         for r in rows_out:
             print(f"| {r['label']} | {r['rps'] / 1e6:.2f} M | {r['mbs']:.0f} | {pct(r['floor'])} | "
                   f"{pct(r['math'])} | {times_x(r['py'])} | {times_x(r['floor_py'])} | "
+                  f"{times_x(r['math_py'])} | "
                   f"{times_x(r['base']) if r['base'] else '–'} | {r['rss']:.1f} MiB |")
         by_label = {r["label"]: r for r in rows_out}
         csv_job, jsonl_job = "convert quat→euler:ZYX (CSV)", "convert quat→euler:ZYX (JSONL)"
