@@ -56,9 +56,15 @@ void sincos_math(double* values) {
   const double a = values[0] * kRadPerDeg, b = values[1] * kRadPerDeg, c = values[2] * kRadPerDeg;
   const double sa = std::sin(a), ca = std::cos(a), sb = std::sin(b), cb = std::cos(b);
   const double sc = std::sin(c), cc = std::cos(c);
-  const double m[9] = {ca * cb, ca * sb * sc - sa * cc, ca * sb * cc + sa * sc,
-                       sa * cb, sa * sb * sc + ca * cc, sa * sb * cc - ca * sc,
-                       -sb,     cb * sc,                cb * cc};
+  const double m[9] = {ca * cb,
+                       ca * sb * sc - sa * cc,
+                       ca * sb * cc + sa * sc,
+                       sa * cb,
+                       sa * sb * sc + ca * cc,
+                       sa * sb * cc - ca * sc,
+                       -sb,
+                       cb * sc,
+                       cb * cc};
   std::memcpy(values, m, sizeof m);
 }
 
