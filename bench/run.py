@@ -389,7 +389,7 @@ def main():
             if multi:
                 speedup = med["rotkit1"] / med["rotkit"]
                 pair_speedup = med["rotkit1"] / med["pair"]
-            ratio = lambda k, den="rotkit": (med[k] / med[den]) if k in med else None
+            ratio = lambda k, den="rotkit": (med[k] / med[den]) if k in med and den in med else None
             rows_out.append(dict(label=label, rps=args.rows / med["rotkit"],
                                  mbs=size_mb / med["rotkit"], floor=ratio("floor"),
                                  math=ratio("floor_math"), py=ratio("python"),
