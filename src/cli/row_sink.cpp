@@ -243,11 +243,22 @@ void RowSink::write_time(io::RecordWriter& w, std::string_view text, bool json) 
 }
 
 void RowSink::write_time_pose(std::string_view time_text, bool json, const Pose& pose,
+                              std::string_view input, size_t line) {
+  write_time_pose(time_text, json, pose, input, line, *writer_, gimbal_rows_);
+}
+
+void RowSink::write_time_pose(std::string_view time_text, bool json, const Pose& pose,
                               std::string_view input, size_t line, io::RecordWriter& w,
                               BlockResult& block) const {
+  write_time_pose(time_text, json, pose, input, line, w, block.gimbal_rows);
+}
+
+void RowSink::write_time_pose(std::string_view time_text, bool json, const Pose& pose,
+                              std::string_view input, size_t line, io::RecordWriter& w,
+                              size_t& gimbal_rows) const {
   std::array<double, kMaxRowNumbers> rotation;
   int count = 0;
-  encode_into(pose, input, line, {}, rotation, count, block.gimbal_rows);
+  encode_into(pose, input, line, {}, rotation, count, gimbal_rows);  // before the row: no half row
   w.begin_row();
   write_time(w, time_text, json);
   for (int i = 0; i < count; ++i)

@@ -152,9 +152,12 @@ class RowSink {
   /// The fields of the last encode().
   void rotation_fields();
   void end_row();
-  /// A computed row of a time field and `pose` into `w` on a worker thread (slerp's queries,
-  /// cli/row_pipeline.hpp's block-parallel pieces): encode(pose, input, line), time_field and
-  /// rotation_fields; gimbal lock is counted in `block`. Thread-safe: changes no member.
+  /// A computed row of a time field (time_field) and `pose` (slerp's queries):
+  /// encode(pose, input, line), then the row.
+  void write_time_pose(std::string_view time_text, bool json, const Pose& pose,
+                       std::string_view input, size_t line);
+  /// The same into `w` on a worker thread (cli/row_pipeline.hpp's block-parallel pieces):
+  /// gimbal lock is counted in `block`. Thread-safe: changes no member.
   void write_time_pose(std::string_view time_text, bool json, const Pose& pose,
                        std::string_view input, size_t line, io::RecordWriter& w,
                        BlockResult& block) const;
@@ -171,6 +174,9 @@ class RowSink {
  private:
   void write_in_place(const RowSource& source, const Row& row, io::RecordWriter& w,
                       size_t& gimbal_rows) const;
+  void write_time_pose(std::string_view time_text, bool json, const Pose& pose,
+                       std::string_view input, size_t line, io::RecordWriter& w,
+                       size_t& gimbal_rows) const;
   /// encode() into `out`, counting gimbal lock in `gimbal_rows`.
   void encode_into(const Pose& pose, std::string_view input, size_t line, std::string_view field,
                    std::array<double, kMaxRowNumbers>& out, int& count, size_t& gimbal_rows) const;

@@ -455,12 +455,8 @@ int write_queries(const SlerpOptions& o, const KeyframeInterpolator& interp,
     try {
       const std::optional<QueryTime> q = queries.next();
       if (!q) break;
-      const Pose pose = pose_at(interp, cursor, keyframes, queries, *q);
-      sink.encode(pose, queries.name(), q->line);  // before the row: no half row on an error
-      sink.begin_row();
-      sink.time_field(q->text, q->json);
-      sink.rotation_fields();
-      sink.end_row();
+      sink.write_time_pose(q->text, q->json, pose_at(interp, cursor, keyframes, queries, *q),
+                           queries.name(), q->line);
       // Decided once, after the first good query row: nothing it depends on changes later.
       if (!parallel_decided) {
         parallel_decided = true;
