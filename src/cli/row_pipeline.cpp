@@ -114,9 +114,7 @@ int run_block_parallel(RowSource& source, RowSink& sink, const BlockFn& fn, size
       },
       fn,
       [&](BlockResult& r) {
-        auto& b = ctx.out.buffer();
-        b.append(r.out.data(), r.out.data() + r.out.size());
-        ctx.out.row_done();
+        ctx.out.write_bytes(r.out);
         for (const auto& ev : r.events) {
           if (ev.is_error) {
             ctx.diag.error(ev.text);

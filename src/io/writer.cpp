@@ -294,6 +294,19 @@ void OutputSink::hand_over(bool wait) {
   if (a.error) std::rethrow_exception(a.error);
 }
 
+void OutputSink::write_bytes(std::string_view bytes) {
+  if (bytes.size() < kFlushAt) {
+    buf_.append(bytes.data(), bytes.data() + bytes.size());
+    row_done();
+    return;
+  }
+  hand_over(true);
+  if (target_)
+    target_->append(bytes);
+  else
+    write_all(bytes.data(), bytes.size());
+}
+
 void OutputSink::write_all(const char* p, size_t n) {
   while (n > 0) {
     const ssize_t w = ::write(fd_, p, n);

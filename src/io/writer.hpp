@@ -44,6 +44,10 @@ class OutputSink {
       hand_over(false);
   }
   void flush() { hand_over(true); }
+  /// Writes `bytes` after everything before them. A large block (a block-parallel run's rows,
+  /// formatted on a worker) is written from where it is, on the caller's thread, once what was
+  /// handed over before it is written: no copy into the buffer, which would grow to its size.
+  void write_bytes(std::string_view bytes);
   bool line_buffered() const { return line_buffered_; }
   void set_line_buffered(bool on) { line_buffered_ = on; }
   /// Formats and writes on a second thread from now on (ignored for a string target). Call it

@@ -475,6 +475,41 @@ TEST_CASE("OutputSink async: the writer thread's errors reach the caller", "[wri
   });
 }
 
+TEST_CASE("OutputSink::write_bytes: blocks in order with the rows around them", "[writer]") {
+  // Numbers given before a block are formatted before it (on the writer thread in async mode);
+  // a large block is written from where it is, a small one through the buffer.
+  const std::string large(3 * 65536 + 17, 'L');
+  const auto rows = [&](OutputSink& sink) {
+    for (int i = 0; i < 5000; ++i) {
+      sink.number(i * 0.125, -1);
+      sink.buffer().push_back('\n');
+      sink.row_done();
+      if (i % 1000 == 999) sink.write_bytes(large);
+      if (i % 1000 == 500) sink.write_bytes("small\n");
+    }
+  };
+  std::string expected;
+  for (int i = 0; i < 5000; ++i) {
+    expected += fmt::format("{}\n", i * 0.125);
+    if (i % 1000 == 999) expected += large;
+    if (i % 1000 == 500) expected += "small\n";
+  }
+  CHECK(through_file(false, rows) == expected);
+  CHECK(through_file(true, rows) == expected);
+  std::string out;
+  {
+    OutputSink sink(&out);
+    rows(sink);
+  }
+  CHECK(out == expected);
+  on_closed_pipe([&](int fd) {
+    OutputSink sink(fd);
+    sink.set_async(true);
+    sink.number(1.5, -1);
+    CHECK_THROWS_AS(sink.write_bytes(large), rotkit::io::BrokenPipe);
+  });
+}
+
 TEST_CASE("OutputSink async is ignored for a string target", "[writer]") {
   std::string out;
   OutputSink sink(&out);
