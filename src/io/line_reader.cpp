@@ -1,5 +1,6 @@
 #include "line_reader.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 
@@ -123,15 +124,19 @@ size_t LineReader::read_chunk(std::string& out, size_t target_bytes) {
   while (appended < target_bytes) {
     const char* start = buf_.data() + begin_;
     const size_t avail = end_ - begin_;
-    // The last newline among the buffered bytes: everything up to it is whole lines.
+    // The last newline within the bytes still wanted: everything up to it is whole lines. None
+    // there: the line that crosses target_bytes, whole, when its newline is buffered.
+    const size_t window = std::min(avail, target_bytes - appended);
     const char* last = nullptr;
-    for (const char* p = start + avail; p > start;) {
+    for (const char* p = start + window; p > start;) {
       --p;
       if (*p == '\n') {
         last = p;
         break;
       }
     }
+    if (last == nullptr && avail > window)
+      last = static_cast<const char*>(std::memchr(start + window, '\n', avail - window));
     if (last != nullptr) {
       const size_t n = static_cast<size_t>(last - start) + 1;
       out.append(start, n);

@@ -45,8 +45,9 @@ class LineReader {
   void consume(size_t n);
 
   /// Appends whole lines (each with its '\n'; one is added to a last unterminated line) to out
-  /// until at least target_bytes were appended or the input ends; returns the number of lines
-  /// appended (0 at end of input). For block-parallel processing after next() was used.
+  /// until at least target_bytes were appended or the input ends, and no more than the line
+  /// that crosses target_bytes; returns the number of lines appended (0 at end of input). For
+  /// block-parallel processing after next() was used.
   size_t read_chunk(std::string& out, size_t target_bytes);
 
   /// 1-based number of the line last returned.

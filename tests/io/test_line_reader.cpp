@@ -1,4 +1,5 @@
 // io/line_reader: block reads, line splitting, CRLF, BOM, long lines, any chunking of the source.
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <vector>
@@ -130,6 +131,45 @@ TEST_CASE("LineReader reads in blocks, not the whole input at once", "[line_read
     ++n;
   CHECK(n == 1000);
   CHECK(raw->reads() > 10);
+}
+
+TEST_CASE("LineReader read_chunk: whole lines, at least the target, at most one line more",
+          "[line_reader]") {
+  // Lines of 1 to 40 bytes and one of 5000 (longer than the buffer and than the target).
+  std::string text;
+  size_t longest = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const std::string line = i == 7777 ? std::string(5000, 'x') : std::string(1 + i % 40, 'a');
+    longest = std::max(longest, line.size() + 1);
+    text += line + "\n";
+  }
+  text += "last";  // unterminated: read_chunk adds its newline
+  for (const size_t buffer : {size_t{64}, size_t{4096}, size_t{1} << 18}) {
+    for (const size_t target : {size_t{1}, size_t{1000}, size_t{65536}}) {
+      LineReader r(std::make_unique<ChunkedSource>(text, 777), buffer);
+      std::string_view line;
+      REQUIRE(r.next(line));  // read_chunk follows next(), as in a block-parallel run
+      std::string all(line);
+      all += '\n';
+      size_t lines = 1;
+      std::string chunk;
+      while (const size_t n = r.read_chunk(chunk, target)) {
+        INFO("buffer " << buffer << ", target " << target << ", chunk " << chunk.size());
+        REQUIRE(chunk.back() == '\n');
+        CHECK(static_cast<size_t>(std::count(chunk.begin(), chunk.end(), '\n')) == n);
+        // Below the target only at the end of the input; past it by less than the crossing line.
+        const size_t last_line = chunk.size() - 1 - chunk.rfind('\n', chunk.size() - 2);
+        if (chunk.size() < target) CHECK(all.size() + chunk.size() == text.size() + 1);
+        if (chunk.size() > target) CHECK(chunk.size() - last_line < target);
+        lines += n;
+        all += chunk;
+        chunk.clear();
+        CHECK(r.line_number() == lines);
+      }
+      CHECK(all == text + "\n");
+      CHECK(lines == 20001);
+    }
+  }
 }
 
 TEST_CASE("LineReader peek and consume give the raw bytes", "[line_reader]") {
