@@ -4,7 +4,8 @@
 //
 //   rotkit_floor [--math euler|sincos] IN OUT < input > output
 // parses the last IN fields of every data row as numbers and writes the leading fields through,
-// then OUT numbers (the parsed ones, cycled); headers and comments pass through.
+// then OUT numbers (the parsed ones, cycled); headers and comments pass through. JSON object rows
+// are written as objects (the leading fields' keys, then v1..vOUT), as rotkit writes them.
 //
 // --math euler (IN 4, OUT 3): the floor of a quaternion -> Euler angle conversion. Per row it
 // makes the libm calls such a conversion cannot avoid and writes their results: the norm of the
@@ -21,7 +22,9 @@
 #include <cstdlib>
 #include <cstring>
 #include <memory>
+#include <string>
 #include <string_view>
+#include <vector>
 
 #include "io/errors.hpp"
 #include "io/number.hpp"
@@ -103,6 +106,7 @@ int main(int argc, char** argv) {
     Record rec;
     std::unique_ptr<RecordWriter> writer;
     double values[16];
+    bool named = false;
     while (reader.next(rec)) {
       if (!writer) {
         OutputOptions o;
@@ -116,6 +120,16 @@ int main(int argc, char** argv) {
       }
       const size_t nf = rec.fields.size();
       if (nf < n_in) return 1;
+      if (!named && reader.json_objects()) {
+        // Objects out for objects in, as rotkit writes them: the leading fields' keys, then
+        // v1, v2, ... (as long as rotkit's Z1, Y2, X3 and qw, qx, ...).
+        named = true;
+        std::vector<std::string> names(reader.field_names().begin(),
+                                       reader.field_names().begin() + (nf - n_in));
+        for (size_t k = 0; k < n_out; ++k)
+          names.push_back(fmt::format("v{}", k + 1));
+        writer->set_names(names);
+      }
       for (size_t k = 0; k < n_in; ++k)
         if (!parse_double(rec.fields[nf - n_in + k], values[k])) return 1;
       if (math == Math::euler) euler_math(values);

@@ -8,7 +8,8 @@ Generates its inputs (in a temporary folder), then for each job runs the contend
 alternately --repeat times and reports the median wall time as rows/s and MB/s, the ratio to
 the floor (bench/floor.cpp: same reader, number parser and writer, no rotation logic; for the
 conversions that compute trigonometry also its --math floor, which makes the same libm calls per
-row: --math euler for quat->euler, --math sincos for euler->matrix), the ratio to the Python
+row: --math euler for quat->euler, --math sincos for euler->matrix; JSON object rows out for
+JSON object rows in, keyed as rotkit's), the ratio to the Python
 script a user would write (pandas + scipy, when importable) beside the floors' own ratios to it, the ratio to an older rotkit binary (--baseline: the before/after
 of a change, measured in the same run) and the peak RSS. Prints a Markdown table, then each
 performance target with its measured value. Use Debian's /usr/bin/python3 for the pandas/scipy
@@ -18,7 +19,7 @@ fuse: its own imu.csv (200 Hz gyroscope + accelerometer) against the ahrs packag
 (when `import ahrs` works, e.g. PYTHONPATH=/path/to/ahrs; the issue asks >= 100x over 200k
 rows: --rows 200000 --jobs fuse,integrate) and as a share of integrate's rows/s (>= 70%).
 
-Targets: rotkit --threads 1 at >= 90% of the math floor for quat->euler and >= 85%
+Targets: rotkit --threads 1 at >= 90% of the math floor for quat->euler (CSV and JSON Lines) and >= 85%
 of the plain floor for the pure-I/O conversions; >= 15x pandas+scipy wherever the floor itself
 reaches 15x (the math floor for a conversion that has one: it makes the libm calls every
 implementation must; elsewhere the two ratios are reported side by side); --threads 2 at >= 90% of what
@@ -319,7 +320,7 @@ def main():
         # target ("math"|"plain", share of that floor's rows/s) or None.
         jobs = [
             ("convert quat→euler:ZYX (CSV)", "quat.csv", ["convert", "--to", "euler:ZYX"] + one, (4, 3), ("csv", "quat2euler"), "convert", ("math", 0.90)),
-            ("convert quat→euler:ZYX (JSONL)", "quat.jsonl", ["convert", "--to", "euler:ZYX"] + one, (4, 3), ("jsonl", "quat2euler"), "convert", None),
+            ("convert quat→euler:ZYX (JSONL)", "quat.jsonl", ["convert", "--to", "euler:ZYX"] + one, (4, 3), ("jsonl", "quat2euler"), "convert", ("math", 0.90)),
             ("convert matrix→quat (CSV)", "matrix.csv", ["convert", "--from", "matrix"] + one, (9, 4), ("csv", "matrix2quat"), "convert", ("plain", 0.85)),
             ("convert euler:ZYX:deg→matrix (CSV)", "euler.csv", ["convert", "--from", "euler:ZYX:deg", "--to", "matrix"] + one, (3, 9), ("csv", "euler2matrix"), "convert", ("plain", 0.85)),
             ("convert quat→quat:xyzw (CSV)", "quat.csv", ["convert", "--to", "quat:xyzw"] + one, (4, 4), ("csv", "quat2xyzw"), "convert", ("plain", 0.85)),
