@@ -56,7 +56,7 @@ counts) comes after the rows before it were written.
 Examples:
   rotkit ape --align se3 --summary trajectory_tum.txt estimate_tum.txt
       count rmse mean median std min max sse
-      401 0.01723757890612637 0.015767909036491525 0.015198706464818128 0.006964708978978325 0.0020790915428306714 0.04303933570483615 0.11915078474451803
+      401 0.01723757890612635 0.01576790903649151 0.015198706464818128 0.006964708978978323 0.002079091542830395 0.04303933570483615 0.11915078474451776
   rotkit ape --relation angle --degrees --align posyaw trajectory_tum.txt estimate_tum.txt
   rotkit ape --time-unit ns --time-unit-b s --from pose --from-b pose:xyzw --align se3 --summary trajectory.csv estimate_tum.txt
   rotkit ape --align se3 --plot ape.svg --plot-map ape_map.svg trajectory_tum.txt estimate_tum.txt >ape.txt

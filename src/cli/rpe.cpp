@@ -66,12 +66,12 @@ hold no time: --by-index --from transform:3x4 --from-b transform:3x4.
 Examples:
   rotkit rpe --relation angle --degrees --summary trajectory_tum.txt estimate_tum.txt
       count rmse mean median std min max sse
-      400 0.4525492055136928 0.4196082193469085 0.4122487071809471 0.16949845328967267 0.03810559122028913 0.9512829177465454 81.92031336442984
+      400 0.45254920551369293 0.4196082193469082 0.4122487071809429 0.1694984532896731 0.03810559122028706 0.9512829177465421 81.92031336442987
   rotkit rpe --delta 1 --delta-unit m --all-pairs --summary trajectory_tum.txt estimate_tum.txt
   rotkit rpe --delta 0.5 --delta-unit s --align se3 trajectory_tum.txt estimate_tum.txt
   rotkit rpe --relation angle --degrees --plot rpe.svg --summary trajectory_tum.txt estimate_tum.txt
       count rmse mean median std min max sse
-      400 0.4525492055136928 0.4196082193469085 0.4122487071809471 0.16949845328967267 0.03810559122028913 0.9512829177465454 81.92031336442984
+      400 0.45254920551369293 0.4196082193469082 0.4122487071809429 0.1694984532896731 0.03810559122028706 0.9512829177465421 81.92031336442987
   rotkit rpe --time-unit ns --time-unit-b s --from pose --from-b pose:xyzw --delta 10 --delta-unit deg --pairs-from-ref trajectory.csv estimate_tum.txt
   rotkit rpe --kitti --summary --by-index --from transform:3x4 --from-b transform:3x4 00.txt 00_est.txt
       count trans_pct rot_deg_per_100m

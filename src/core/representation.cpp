@@ -177,8 +177,21 @@ double normalize_scaled(V&& v) {
   return m * n;  // may be inf: only reported
 }
 
+/// q / |q| as scipy's Rotation.from_quat computes it (numpy's norm of x y z w: the squares summed
+/// in that order, one sqrt, each component divided by it): the same bits as scipy, and a
+/// quaternion whose squares sum to exactly 1 passes unchanged. Where the squares would overflow
+/// or the norm be lost to underflow (|q| beyond about 2^±450), scaled by the largest component
+/// first (normalize_scaled).
 DecodeResult check_quat(Quat& q, const Tolerance& tol) {
-  const double n = normalize_scaled(q.coeffs());
+  auto& c = q.coeffs();  // x y z w
+  const double n2 = ((c[0] * c[0] + c[1] * c[1]) + c[2] * c[2]) + c[3] * c[3];
+  double n;
+  if (n2 >= 0x1p-900 && n2 <= 0x1p900) {
+    n = std::sqrt(n2);
+    c /= n;
+  } else {
+    n = normalize_scaled(c);
+  }
   if (n == 0.0) return {DecodeStatus::zero_quaternion, 0.0};
   if (std::abs(n - 1.0) > tol.quat_norm) return {DecodeStatus::quat_normalized, n};
   return {};

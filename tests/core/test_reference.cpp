@@ -389,6 +389,43 @@ TEST_CASE("reference transforms3d: sxyz / rzyx spellings", "[reference]") {
   CHECK(seen.size() == 24);
 }
 
+TEST_CASE("reference normalize: quaternion input is scipy's from_quat bit for bit", "[reference]") {
+  // normalize.json (gen_normalize_reference.py): scipy's q / |q| of unit quaternions as files
+  // hold them, of scaled ones and of special values. rotkit's decoded quaternion (sign as given,
+  // before any output canonicalization) has the same bits; so a quaternion that scipy leaves
+  // unchanged is passed through unchanged, in every quaternion spelling.
+  const nlohmann::json& ref = reference("normalize.json");
+  CHECK(ref.at("scipy") == "1.10.1");
+  size_t cases = 0, unchanged = 0;
+  for (const char* section : {"unit", "scaled", "special"}) {
+    for (const auto& c : ref.at(section)) {
+      const std::vector<double> in = c.at("quat_wxyz_in");
+      const Quat want = quat_wxyz(c.at("quat_wxyz"));
+      INFO(section << ": " << c.dump());
+      Pose p;
+      const DecodeResult r = decode(rep_of("quat"), in, p);
+      REQUIRE_FALSE(is_error(r.status));
+      CHECK(p.rotation.coeffs() == want.coeffs());
+      CHECK(
+          decode(rep_of("quat:xyzw"), std::vector<double>{in[1], in[2], in[3], in[0]}, p).status ==
+          r.status);
+      CHECK(p.rotation.coeffs() == want.coeffs());
+      // quat:jpl: scalar last, the conjugate of the Hamilton quaternion.
+      CHECK(decode(rep_of("quat:jpl"), std::vector<double>{-in[1], -in[2], -in[3], in[0]}, p)
+                .status == r.status);
+      CHECK(p.rotation.coeffs() == want.coeffs());
+      // The status: normalized (a warning) exactly when |q| is off 1 by more than the tolerance.
+      const double norm = std::sqrt(in[0] * in[0] + in[1] * in[1] + in[2] * in[2] + in[3] * in[3]);
+      CHECK((r.status == DecodeStatus::quat_normalized) ==
+            (std::abs(norm - 1.0) > Tolerance{}.quat_norm));
+      ++cases;
+      unchanged += Quat(in[0], in[1], in[2], in[3]).coeffs() == p.rotation.coeffs();
+    }
+  }
+  CHECK(cases == 520);
+  CHECK(unchanged == 220);  // 206 of the 300 unit rotations and 14 special values
+}
+
 TEST_CASE("reference rotations: representation encode and decode", "[reference]") {
   for (const auto& c : reference("rotations.json").at("cases")) {
     const auto [name, q, R, rv, p] = rotation_case(c);

@@ -31,6 +31,8 @@ def rows(case, sep=","):
     text = open(os.path.join(HERE, case, "expout")).read()
     out = []
     for line in text.splitlines():
+        if sep == " ":
+            line = line.lstrip(" ")  # the text format right-aligns its columns
         if not line.strip() or line.startswith("#") or not (line[0].isdigit() or line[0] in "-+."):
             continue
         out.append(line.split(sep) if sep != " " else line.split())
@@ -145,7 +147,7 @@ def main():
     want = [list(from_wxyz(*nums(i[1:5])).as_rotvec()) for i in ins]
     for case, sep in [("format_csv", ","), ("format_tsv", "\t"), ("format_ssv", " ")]:
         check(case, [nums(o[1:]) for o in rows(case, sep)], want)
-    check("format_text", [nums(o[1:]) for o in rows("format_text", " ")], np.round(want, 6), 1e-12)
+    check("format_text", [nums(o[1:]) for o in rows("format_text", " ")], want)
     for case in ["format_json", "format_jsonl"]:
         text = open(os.path.join(HERE, case, "expout")).read()
         objs = json.loads(text) if case == "format_json" else [json.loads(l) for l in text.splitlines()]
