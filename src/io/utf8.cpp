@@ -1,5 +1,8 @@
 #include "utf8.hpp"
 
+#include <cstdint>
+#include <cstring>
+
 namespace rotkit::io {
 
 size_t utf8_sequence_length(std::string_view t) {
@@ -30,8 +33,19 @@ size_t utf8_sequence_length(std::string_view t) {
 }
 
 bool is_text(std::string_view t) {
+  constexpr uint64_t kOnes = 0x0101010101010101, kHighs = 0x8080808080808080;
   size_t i = 0;
   while (i < t.size()) {
+    if (i + 8 <= t.size()) {
+      // Eight ASCII bytes with no NUL at once: no byte >= 0x80 (a high bit) and none 0 (the
+      // high bit of (x - 1..1) & ~x is set for some byte exactly when one is 0).
+      uint64_t x;
+      std::memcpy(&x, t.data() + i, 8);
+      if (((x | ((x - kOnes) & ~x)) & kHighs) == 0) {
+        i += 8;
+        continue;
+      }
+    }
     const unsigned char c = static_cast<unsigned char>(t[i]);
     if (c >= 0x01 && c < 0x80) {
       ++i;
