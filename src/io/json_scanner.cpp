@@ -187,12 +187,21 @@ std::string_view JsonScanner::value(std::string_view text, size_t& i, size_t lin
     if (i == std::string_view::npos) fail(line, "unexpected end of JSON row");
     if (!nlohmann::json::accept(text.substr(start, i - start))) fail(line, "invalid JSON value");
   } else {
-    while (i < text.size() && !is_json_space(text[i]) && text[i] != ',' && text[i] != ']' &&
-           text[i] != '}')
-      ++i;
-    const std::string_view v = text.substr(start, i - start);
-    if (v != "true" && v != "false" && v != "null" && !is_json_number(v))
-      fail(line, "invalid JSON value '" + printable(v) + "'");
+    const auto ends_value = [&](size_t k) {
+      return k == text.size() || is_json_space(text[k]) || text[k] == ',' || text[k] == ']' ||
+             text[k] == '}';
+    };
+    // A number, read once; otherwise the token up to the next delimiter is a literal or wrong.
+    const size_t number = json_number_length(text.substr(i));
+    if (number > 0 && ends_value(i + number)) {
+      i += number;
+    } else {
+      while (!ends_value(i))
+        ++i;
+      const std::string_view v = text.substr(start, i - start);
+      if (v != "true" && v != "false" && v != "null")
+        fail(line, "invalid JSON value '" + printable(v) + "'");
+    }
   }
   return text.substr(start, i - start);
 }

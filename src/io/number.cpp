@@ -35,7 +35,7 @@ bool parse_double(std::string_view text, double& out) {
   return true;
 }
 
-bool is_json_number(std::string_view s) {
+size_t json_number_length(std::string_view s) {
   size_t i = 0;
   const auto digits = [&] {
     const size_t start = i;
@@ -47,17 +47,20 @@ bool is_json_number(std::string_view s) {
   if (i < s.size() && s[i] == '0')
     ++i;
   else if (!digits())
-    return false;
+    return 0;
+  // A fraction or exponent that does not complete ends the number before it: "1." is not one.
+  const size_t integer_end = i;
   if (i < s.size() && s[i] == '.') {
     ++i;
-    if (!digits()) return false;
+    if (!digits()) return integer_end;
   }
+  const size_t fraction_end = i;
   if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
     ++i;
     if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
-    if (!digits()) return false;
+    if (!digits()) return fraction_end;
   }
-  return i == s.size();
+  return i;
 }
 
 namespace {

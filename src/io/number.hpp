@@ -14,8 +14,15 @@ namespace rotkit::io {
 /// reads as 0. Returns false when the text is not exactly one number.
 bool parse_double(std::string_view text, double& out);
 
-/// True when text is a number in JSON's grammar: -?(0|[1-9][0-9]*)(.[0-9]+)?([eE][+-]?[0-9]+)?
-bool is_json_number(std::string_view text);
+/// Length of the longest start of text that is a number in JSON's grammar,
+/// -?(0|[1-9][0-9]*)(.[0-9]+)?([eE][+-]?[0-9]+)?, or 0 when none is ("1." and "1e" are not).
+size_t json_number_length(std::string_view text);
+
+/// True when text is a number in JSON's grammar (the whole of it).
+inline bool is_json_number(std::string_view text) {
+  const size_t n = json_number_length(text);
+  return n > 0 && n == text.size();
+}
 
 /// Longest text write_shortest writes: "-1.2345678901234567e-308" is 24 characters.
 inline constexpr size_t kShortestMax = 24;

@@ -3,6 +3,7 @@
 #include <cstring>
 #include <limits>
 #include <string>
+#include <utility>
 
 #include <catch2/catch.hpp>
 
@@ -109,6 +110,24 @@ TEST_CASE("parse_double reads nan and inf (the core rejects them)", "[number]") 
   CHECK(parsed("+inf") == std::numeric_limits<double>::infinity());
   CHECK_FALSE(parses("nanx"));
   CHECK_FALSE(parses("infinit"));
+}
+
+TEST_CASE("json_number_length: the longest start of the text in JSON's number grammar",
+          "[number]") {
+  using rotkit::io::is_json_number;
+  using rotkit::io::json_number_length;
+  const std::pair<const char*, size_t> cases[] = {
+      {"0", 1},     {"-0", 2},     {"12", 2},    {"-12.5", 5}, {"1e5", 3},
+      {"1E+05", 5}, {"2.5e-3", 6}, {"0.000", 5}, {"1.", 1},    {"1.e5", 1},
+      {"1e", 1},    {"1e+", 1},    {"1.5e", 3},  {"01", 1},    {"-01", 2},
+      {"1,2", 1},   {"3]", 1},     {"4 ", 1},    {"1.5.5", 3}, {"", 0},
+      {"-", 0},     {"+1", 0},     {".5", 0},    {"e5", 0},    {"x1", 0},
+      {"nan", 0},   {"inf", 0},    {"-inf", 0},  {"1e5e5", 3}, {"123456789012345678901", 21}};
+  for (const auto& [text, length] : cases) {
+    INFO(text);
+    CHECK(json_number_length(text) == length);
+    CHECK(is_json_number(text) == (length > 0 && length == std::strlen(text)));
+  }
 }
 
 TEST_CASE("append_number prints the shortest round-trip text", "[number]") {

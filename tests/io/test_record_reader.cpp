@@ -688,6 +688,20 @@ TEST_CASE("malformed JSON documents are errors", "[record_reader][json]") {
   CHECK(std::string(error_of("[[1, 2, 3 4]]").what()) == "expected ',' or ']' in the JSON row");
   CHECK(std::string(error_of("[[1, abc]]").what()) == "invalid JSON value 'abc'");
   CHECK(std::string(error_of("[[1, 01]]").what()) == "invalid JSON value '01'");
+  // A number's start followed by more than a delimiter is one wrong token, named whole.
+  for (const char* bad : {"1.", "1e", "1e+", "-", "+1", ".5", "1.5x", "2e3.5", "0x10", "1_000",
+                          "nan", "Infinity", "tru", "nulll", "True"}) {
+    INFO(bad);
+    CHECK(std::string(error_of(std::string("[[1, ") + bad + "]]").what()) ==
+          std::string("invalid JSON value '") + bad + "'");
+  }
+  // Numbers and literals end at a space, comma, bracket or brace.
+  Record rec;
+  RecordReader ok(string_source("[[-0.5e+3 ,true,null\t, 0 ], [1E-2,false]]"), "in");
+  REQUIRE(ok.next(rec));
+  CHECK(rec.fields == std::vector<std::string_view>{"-0.5e+3", "true", "null", "0"});
+  REQUIRE(ok.next(rec));
+  CHECK(rec.fields == std::vector<std::string_view>{"1E-2", "false"});
   CHECK(error_of("[[1,2],\n[3,4]\n,{\"a\":1}]").line() == 3);
 }
 
