@@ -48,9 +48,11 @@ void euler_math(double* values) {
   const double a = w - y, b = x + z, c = y + w, d = z - x;
   const double ab = hypot_dd(a, b), cd = hypot_dd(c, d);
   const double m = std::sqrt(ab * ab + cd * cd);
-  values[0] = std::atan2(b, a) + std::atan2(-d, c);
+  // Each atan2 once (the compiler does not merge two calls: atan2 may set errno).
+  const double half_sum = std::atan2(b, a), half_diff = std::atan2(-d, c);
+  values[0] = half_sum + half_diff;
   values[1] = 2.0 * std::atan2(cd, ab) - m;
-  values[2] = std::atan2(b, a) - std::atan2(-d, c);
+  values[2] = half_sum - half_diff;
 }
 
 // The libm work of three angles in degrees -> a rotation matrix; values[0..2] in, [0..8] out.
