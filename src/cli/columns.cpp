@@ -6,17 +6,11 @@
 
 #include <fmt/format.h>
 
+#include "cli/text.hpp"
+
 namespace rotkit::cli {
 
 namespace {
-
-std::string_view trim_blanks(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t'))
-    s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t'))
-    s.remove_suffix(1);
-  return s;
-}
 
 bool parse_index(std::string_view s, size_t& out) {
   if (s.empty()) return false;

@@ -12,6 +12,7 @@
 #include "cli/parallel.hpp"
 #include "cli/plot_output.hpp"
 #include "cli/row_prefetch.hpp"
+#include "cli/text.hpp"
 #include "cli/timestamp.hpp"
 #include "io/errors.hpp"
 
@@ -204,13 +205,10 @@ namespace {
 /// A header name of a pose's field: a quaternion component with its prefix (qx, q_RS_w, not a
 /// bare x), or a position (tx, px, EuRoC's p_RS_R_x).
 bool names_pose_field(std::string_view name) {
-  std::string lower(without_hash(std::string(name)));
+  const std::string hashless = without_hash(std::string(name));
+  std::string lower(trim_chars(hashless, " ", " "));
   std::transform(lower.begin(), lower.end(), lower.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  while (!lower.empty() && lower.front() == ' ')
-    lower.erase(0, 1);
-  while (!lower.empty() && lower.back() == ' ')
-    lower.pop_back();
   if (lower.size() > 1 && quaternion_component(lower) != 0) return true;
   for (const char* p : {"tx", "ty", "tz", "px", "py", "pz"})
     if (lower == p) return true;

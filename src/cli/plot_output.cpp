@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "cli/text.hpp"
 #include "io/errors.hpp"
 #include "io/number.hpp"
 
@@ -16,12 +17,9 @@ namespace rotkit::cli {
 
 namespace {
 
+// A header name without its leading '#' and the blanks around it.
 std::string_view trimmed_label(std::string_view s) {
-  while (!s.empty() && (s.front() == '#' || s.front() == ' ' || s.front() == '\t'))
-    s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t'))
-    s.remove_suffix(1);
-  return s;
+  return trim_chars(s, "# \t", " \t");
 }
 
 /// The name without its unit, and the unit ("" for none).

@@ -12,6 +12,7 @@
 #include "cli/fields.hpp"
 #include "cli/parallel.hpp"
 #include "cli/row_prefetch.hpp"
+#include "cli/text.hpp"
 #include "io/errors.hpp"
 #include "io/number.hpp"
 #include "io/record_reader.hpp"
@@ -110,16 +111,6 @@ void resolve_rotation(const RowSpec& spec, const LayoutInput& in, RowLayout& lay
                     in.effective_count - layout.number_cols.size()));
 }
 
-// `name` without surrounding whitespace.
-std::string_view trimmed_name(std::string_view name) {
-  const auto space = [](char c) { return c == ' ' || c == '\t'; };
-  while (!name.empty() && space(name.front()))
-    name.remove_prefix(1);
-  while (!name.empty() && space(name.back()))
-    name.remove_suffix(1);
-  return name;
-}
-
 // A quaternion prefix (quaternion_component): one of its parts is q, quat, quaternion or
 // orientation.
 bool is_quaternion_prefix(std::string_view prefix) {
@@ -147,15 +138,15 @@ std::string spelled(std::string_view order) {
 }  // namespace
 
 char quaternion_component(std::string_view name) {
-  name = trimmed_name(name);
+  name = trim_blanks(name);
   while (!name.empty() && name.front() == '#')
     name.remove_prefix(1);
-  name = trimmed_name(name);
+  name = trim_blanks(name);
   // A trailing unit: "q_RS_w []", "qw(1)".
   for (const auto& [open, close] : {std::pair{'[', ']'}, std::pair{'(', ')'}}) {
     if (!name.empty() && name.back() == close) {
       const size_t at = name.rfind(open);
-      if (at != std::string_view::npos) name = trimmed_name(name.substr(0, at));
+      if (at != std::string_view::npos) name = trim_blanks(name.substr(0, at));
     }
   }
   if (name.empty()) return 0;
@@ -360,8 +351,8 @@ void RowSource::resolve_layout(const Row& row) {
 
 std::string RowSource::header_label(size_t col) const {
   const auto& names = reader_->field_names();
-  if (col < names.size() && !trimmed_name(names[col]).empty())
-    return std::string(trimmed_name(names[col]));
+  if (col < names.size() && !trim_blanks(names[col]).empty())
+    return std::string(trim_blanks(names[col]));
   return std::to_string(col + 1);
 }
 

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "cli/text.hpp"
 #include "io/errors.hpp"
 #include "io/number.hpp"
 
@@ -49,11 +50,7 @@ __int128 digits_value(std::string_view s) {
 }
 
 std::string_view trim_time_text(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t'))
-    s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
-    s.remove_suffix(1);
-  return s;
+  return trim_chars(s, " \t", " \t\r");
 }
 
 bool all_digits(std::string_view s) {
