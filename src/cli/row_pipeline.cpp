@@ -99,10 +99,6 @@ BlockOutput::BlockOutput(const RowSink& sink, BlockResult& block)
   writer.set_names(sink.writer().names());
 }
 
-BlockOutput::~BlockOutput() {
-  bytes.flush();
-}
-
 int run_block_parallel(RowSource& source, RowSink& sink, const BlockFn& fn, size_t block_bytes) {
   Context& ctx = source.context();
   int status = 0;

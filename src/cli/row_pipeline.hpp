@@ -91,7 +91,6 @@ int run_block_parallel(RowSource& source, RowSink& sink, const BlockFn& fn,
 /// bytes (flushed when it goes).
 struct BlockOutput {
   BlockOutput(const RowSink& sink, BlockResult& block);
-  ~BlockOutput();
   BlockOutput(const BlockOutput&) = delete;
   BlockOutput& operator=(const BlockOutput&) = delete;
 

@@ -294,7 +294,8 @@ class QuerySource {
   const std::string& name() const { return name_; }
 
   /// The --at file's rows (nullptr for --times and --rate), for the block-parallel loop.
-  RowSource* at_source() const { return at_.get(); }
+  RowSource* at_source() { return at_.get(); }
+  const RowSource* at_source() const { return at_.get(); }
 
   /// The query time of a data row of the --at file (its layout known): its first field, a
   /// finite number read exactly; `text` views the row. Thread-safe.
@@ -425,8 +426,8 @@ constexpr size_t kQueryBlockBytes = size_t{1} << 16;
 /// The rest of the --at file block-parallel: each block's query rows on a worker thread, as the
 /// sequential loop writes them (comments and blank lines left out). Returns the exit status.
 int write_queries_parallel(const KeyframeInterpolator& interp, const KeyframeReader& keyframes,
-                           const QuerySource& queries, RowSink& sink) {
-  RowSource& at = *queries.at_source();
+                           QuerySource& queries, RowSink& sink) {
+  RowSource& at = *queries.at_source();  // read in blocks here; the workers use it const
   return run_block_parallel(
       at, sink,
       [&](const std::string& chunk, size_t first_line, BlockResult& block) {
