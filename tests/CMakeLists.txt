@@ -48,6 +48,12 @@ foreach(layer core io cli)
     target_link_libraries(${layer}_tests PRIVATE rotkit_catch_main rotkit_${layer} rotkit_test_support)
     target_compile_options(${layer}_tests PRIVATE ${ROTKIT_TEST_OPTIONS})
     catch_discover_tests(${layer}_tests TEST_PREFIX "${layer}: ")
+    # Unity sources of up to 8 test files (as src/, README "Build time"): Catch2's macros make
+    # unique names; a helper in a test file's anonymous namespace needs a name of its own in its
+    # executable, and the constants the files share come from support/constants.hpp.
+    if(ROTKIT_UNITY_BUILD)
+      set_target_properties(${layer}_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+    endif()
   endif()
 endforeach()
 # The third-party headers are parsed once, into cli_tests' precompiled header, which io_tests

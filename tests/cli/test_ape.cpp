@@ -37,7 +37,7 @@ const Files& reference_inputs() {
 }
 
 /// The rows of a space-separated output after its header line: fields as text.
-std::vector<std::vector<std::string>> rows_of(const std::string& out) {
+std::vector<std::vector<std::string>> text_rows_of(const std::string& out) {
   std::vector<std::vector<std::string>> rows;
   std::istringstream in(out);
   for (std::string line; std::getline(in, line);) {
@@ -77,7 +77,7 @@ TEST_CASE("ape, rpe: every reference case, per pair and summarized", "[ape][refe
     INFO(fmt::format("rotkit {}", fmt::join(args, " ")));
     const Run rows = run_rotkit(args, reference_inputs());
     REQUIRE(rows.status == 0);
-    const std::vector<std::vector<std::string>> got = rows_of(rows.out);
+    const std::vector<std::vector<std::string>> got = text_rows_of(rows.out);
     const nlohmann::json& expected = c["rows"];
     REQUIRE(got.size() == expected.size());
     for (std::size_t k = 0; k < got.size(); ++k) {
@@ -91,7 +91,7 @@ TEST_CASE("ape, rpe: every reference case, per pair and summarized", "[ape][refe
     REQUIRE(summary.status == 0);
     CHECK(summary.out.substr(0, summary.out.find('\n')) ==
           "count rmse mean median std min max sse");
-    const std::vector<std::vector<std::string>> s = rows_of(summary.out);
+    const std::vector<std::vector<std::string>> s = text_rows_of(summary.out);
     REQUIRE(s.size() == 1);
     REQUIRE(s[0].size() == 8);
     const nlohmann::json& e = c["summary"];
@@ -233,7 +233,7 @@ TEST_CASE("ape --by-index: KITTI rows of 12 numbers, paired in order", "[ape]") 
                                 "angle", "--degrees", "--summary", "ref.txt", "est.txt"},
                                files);
   REQUIRE(angle.status == 0);
-  const std::vector<std::vector<std::string>> s = rows_of(angle.out);
+  const std::vector<std::vector<std::string>> s = text_rows_of(angle.out);
   REQUIRE(s.size() == 1);
   CHECK(s[0][0] == "4");
   CHECK(close(number(s[0][1]), 90.0));
@@ -344,7 +344,7 @@ TEST_CASE("rpe --kitti: the devkit's drift of the reference drive, per length an
   summary_args.insert(summary_args.begin() + 1, "--summary");
   const Run summary = run_rotkit(summary_args, files);
   REQUIRE(summary.status == 0);
-  const std::vector<std::vector<std::string>> s = rows_of(summary.out);
+  const std::vector<std::vector<std::string>> s = text_rows_of(summary.out);
   CHECK(summary.out.substr(0, summary.out.find('\n')) == "count trans_pct rot_deg_per_100m");
   REQUIRE(s.size() == 1);
   REQUIRE(s[0].size() == 3);

@@ -11,6 +11,7 @@
 #include "cli/row_pipeline.hpp"
 #include "io/errors.hpp"
 #include "io/number.hpp"
+#include "support/constants.hpp"
 #include "support/run_rotkit.hpp"
 
 using namespace rotkit;
@@ -19,7 +20,7 @@ using namespace rotkit::testing;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using rotkit::testing::kPi;
 
 /// Runs `rotkit convert ARGS`. `files` maps input paths ("-" is stdin) to their text.
 Run convert(std::vector<std::string> args, const Files& files = {}) {

@@ -18,7 +18,7 @@ using namespace rotkit::cli;
 
 namespace {
 
-struct Run {
+struct RowsContext {
   std::string out, err;
   io::OutputSink sink{&out};
   Diagnostics diag{&err};
@@ -44,7 +44,7 @@ std::string parse_error(const std::function<void()>& f) {
 }  // namespace
 
 TEST_CASE("row source: a time field read exactly, the rotation after it", "[rows]") {
-  Run r;
+  RowsContext r;
   RowSpec spec;
   spec.time = true;
   spec.json_strings_are_numbers = true;
@@ -79,7 +79,7 @@ TEST_CASE("row source: a time field read exactly, the rotation after it", "[rows
 }
 
 TEST_CASE("row source: a row with a time and too few rotation fields", "[rows]") {
-  Run r;
+  RowsContext r;
   RowSpec spec;
   spec.time = true;
   const Representation quat = resolve_representation("quat", false, "--from");
@@ -92,7 +92,7 @@ TEST_CASE("row source: a row with a time and too few rotation fields", "[rows]")
 }
 
 TEST_CASE("row source: a subcommand's own layout rule, rows of any length", "[rows]") {
-  Run r;
+  RowsContext r;
   RowSpec spec;
   spec.rotation = false;
   spec.same_field_count = false;
@@ -117,7 +117,7 @@ TEST_CASE("row source: a subcommand's own layout rule, rows of any length", "[ro
 }
 
 TEST_CASE("row sink: computed rows under the input's names line", "[rows]") {
-  Run r;
+  RowsContext r;
   CommonOptions o;
   RowSpec spec;
   spec.time = true;
@@ -145,7 +145,7 @@ TEST_CASE("row sink: gimbal lock noted once, or an error with --strict", "[rows]
   Pose pitch_up;
   pitch_up.rotation = Quat(std::sqrt(0.5), 0.0, std::sqrt(0.5), 0.0);
   {
-    Run r;
+    RowsContext r;
     CommonOptions o;
     RowSink sink(o, zyx, r.ctx);
     sink.open_arguments("q.csv");
@@ -157,7 +157,7 @@ TEST_CASE("row sink: gimbal lock noted once, or an error with --strict", "[rows]
           "rotkit: warning: q.csv: 2 rows at gimbal lock for euler:ZYX: third angle "
           "set to 0\n");
   }
-  Run r;
+  RowsContext r;
   CommonOptions o;
   o.strict = true;
   RowSink sink(o, zyx, r.ctx);
@@ -194,7 +194,7 @@ struct FirstRow {
 
 FirstRow first_row(const std::string& text, RowSpec spec, const std::string& from = "quat",
                    const CommonOptions& o = CommonOptions{}) {
-  Run r;
+  RowsContext r;
   RowSource source(text_input(text, "in.csv"), o, resolve_representation(from, false, "--from"),
                    std::move(spec), r.ctx);
   Row row;
@@ -284,7 +284,7 @@ TEST_CASE("header detection: no data rows after more than 3 header lines is an e
 
 TEST_CASE("a header name selected by name must name one field", "[rows][columns]") {
   const auto usage_error = [](const std::string& text, const std::string& columns) {
-    Run r;
+    RowsContext r;
     RowSpec spec;
     spec.rotation_columns = columns;
     RowSource source(text_input(text, "in.csv"), CommonOptions{},
@@ -332,7 +332,7 @@ namespace {
 // Reads `text` as --from `from` to its end; the warnings, or the error.
 std::string read_all(const std::string& text, const std::string& from, bool strict = false,
                      RowSpec spec = RowSpec{}, const std::string& name = "in.csv") {
-  Run r;
+  RowsContext r;
   CommonOptions o;
   o.strict = strict;
   RowSource source(text_input(text, name), o, resolve_representation(from, false, "--from"),
@@ -406,7 +406,7 @@ TEST_CASE("row source: JSON objects without --columns read the quaternion by key
           "[rows][order]") {
   // Reads the first data row of `text` as `from`: the warnings and the rotation (w x y z).
   const auto first = [](const std::string& text, const std::string& from, bool time) {
-    Run r;
+    RowsContext r;
     CommonOptions o;
     RowSpec spec;
     spec.time = time;

@@ -19,13 +19,14 @@
 #include "core/madgwick.hpp"
 #include "core/mahony.hpp"
 #include "core/quaternion.hpp"
+#include "support/constants.hpp"
 #include "support/reference.hpp"
 
 using namespace rotkit;
 
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
+using rotkit::testing::kDeg;
 
 using Sample = rotkit::testing::ImuSample;
 

@@ -15,7 +15,7 @@ using namespace rotkit;
 
 namespace {
 
-constexpr double pi = std::numbers::pi;
+using std::numbers::pi;
 
 const Quat kBase = Quat(0.3, -0.5, 0.7, 0.1).normalized();
 const Vec3 kAxis = Vec3(1.0, 2.0, -2.0).normalized();

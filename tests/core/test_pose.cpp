@@ -23,9 +23,9 @@ using namespace rotkit;
 
 namespace {
 
-constexpr double pi = std::numbers::pi;
+using std::numbers::pi;
 
-double max_abs(const Vec3& a, const Vec3& b) {
+double max_abs_vec(const Vec3& a, const Vec3& b) {
   return (a - b).cwiseAbs().maxCoeff();
 }
 
@@ -75,7 +75,7 @@ nlohmann::json load_reference() {
   return nlohmann::json::parse(in);
 }
 
-Vec3 vec_of(const nlohmann::json& j) {
+Vec3 vec3_of(const nlohmann::json& j) {
   return Vec3(j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>());
 }
 
@@ -83,7 +83,7 @@ Pose pose_of(const nlohmann::json& j) {
   const auto& q = j.at("quat_wxyz");
   return Pose{Quat(q.at(0).get<double>(), q.at(1).get<double>(), q.at(2).get<double>(),
                    q.at(3).get<double>()),
-              vec_of(j.at("translation"))};
+              vec3_of(j.at("translation"))};
 }
 
 }  // namespace
@@ -94,11 +94,11 @@ TEST_CASE("pose: the inverse action undoes the action, on points and directions"
     for (int k = 0; k < 5; ++k) {
       const Vec3 p = random_vec(rng, 5.0);
       const double scale = std::max({1.0, p.norm(), T.translation.norm()});
-      CHECK(max_abs(inverse_transform_point(T, transform_point(T, p)), p) <= 4e-15 * scale);
-      CHECK(max_abs(transform_point(T, inverse_transform_point(T, p)), p) <= 4e-15 * scale);
-      CHECK(max_abs(inverse_transform_direction(T, transform_direction(T, p)), p) <=
+      CHECK(max_abs_vec(inverse_transform_point(T, transform_point(T, p)), p) <= 4e-15 * scale);
+      CHECK(max_abs_vec(transform_point(T, inverse_transform_point(T, p)), p) <= 4e-15 * scale);
+      CHECK(max_abs_vec(inverse_transform_direction(T, transform_direction(T, p)), p) <=
             4e-15 * p.norm());
-      CHECK(max_abs(transform_direction(T, inverse_transform_direction(T, p)), p) <=
+      CHECK(max_abs_vec(transform_direction(T, inverse_transform_direction(T, p)), p) <=
             4e-15 * p.norm());
       // Lengths are kept: a rigid motion.
       CHECK(std::abs(transform_direction(T, p).norm() - p.norm()) <= 4e-15 * p.norm());
@@ -115,13 +115,14 @@ TEST_CASE("pose: the action agrees with the product and the inverse of poses", "
     const Vec3 p = random_vec(rng, 5.0);
     const double scale = std::max({1.0, p.norm(), a.translation.norm(), b.translation.norm()});
     // (a b) p = a (b p): the product applies b first.
-    CHECK(max_abs(transform_point(a * b, p), transform_point(a, transform_point(b, p))) <=
+    CHECK(max_abs_vec(transform_point(a * b, p), transform_point(a, transform_point(b, p))) <=
           8e-15 * scale);
-    CHECK(max_abs(transform_direction(a * b, p),
-                  transform_direction(a, transform_direction(b, p))) <= 8e-15 * scale);
+    CHECK(max_abs_vec(transform_direction(a * b, p),
+                      transform_direction(a, transform_direction(b, p))) <= 8e-15 * scale);
     // The inverse action is the action of the inverse pose.
-    CHECK(max_abs(inverse_transform_point(a, p), transform_point(inverse(a), p)) <= 8e-15 * scale);
-    CHECK(max_abs(inverse_transform_direction(a, p), transform_direction(inverse(a), p)) <=
+    CHECK(max_abs_vec(inverse_transform_point(a, p), transform_point(inverse(a), p)) <=
+          8e-15 * scale);
+    CHECK(max_abs_vec(inverse_transform_direction(a, p), transform_direction(inverse(a), p)) <=
           8e-15 * scale);
   }
 }
@@ -136,7 +137,7 @@ TEST_CASE("pose: transform_direction ignores the translation", "[pose]") {
     // and it is the rotation alone: a point's image without the translation
     CHECK(transform_direction(moved, d) == transform_point(rotation_only, d));
     // while a point does move with the translation
-    CHECK(max_abs(transform_point(moved, d) - transform_direction(moved, d), t) <=
+    CHECK(max_abs_vec(transform_point(moved, d) - transform_direction(moved, d), t) <=
           4e-15 * std::max(1.0, t.norm() + d.norm()));
   }
 }
@@ -151,19 +152,19 @@ TEST_CASE("pose: identity, pi rotations and antipodal quaternions act as expecte
 
   // A half turn about z with a translation: (x, y, z) -> (-x, -y, z) + t.
   const Pose half_turn{Quat(0, 0, 0, 1), Vec3(1, 2, 3)};
-  CHECK(max_abs(transform_point(half_turn, p), Vec3(-0.5, 4.0, 3.25)) <= 1e-15);
-  CHECK(max_abs(transform_direction(half_turn, p), Vec3(-1.5, 2.0, 0.25)) <= 1e-15);
-  CHECK(max_abs(inverse_transform_point(half_turn, Vec3(-0.5, 4.0, 3.25)), p) <= 1e-15);
+  CHECK(max_abs_vec(transform_point(half_turn, p), Vec3(-0.5, 4.0, 3.25)) <= 1e-15);
+  CHECK(max_abs_vec(transform_direction(half_turn, p), Vec3(-1.5, 2.0, 0.25)) <= 1e-15);
+  CHECK(max_abs_vec(inverse_transform_point(half_turn, Vec3(-0.5, 4.0, 3.25)), p) <= 1e-15);
   // A half turn is its own inverse on directions.
-  CHECK(max_abs(inverse_transform_direction(half_turn, p), transform_direction(half_turn, p)) <=
+  CHECK(max_abs_vec(inverse_transform_direction(half_turn, p), transform_direction(half_turn, p)) <=
         1e-15);
 
   // q and -q are the same rotation: the same images, to rounding.
   std::mt19937_64 rng(14);
   for (const Quat& q : fixture_rotations()) {
     const Pose T{q, Vec3(0.5, -1, 2)}, U{Quat(-q.coeffs()), Vec3(0.5, -1, 2)};
-    CHECK(max_abs(transform_point(T, p), transform_point(U, p)) <= 4e-15 * 3.0);
-    CHECK(max_abs(inverse_transform_point(T, p), inverse_transform_point(U, p)) <= 4e-15 * 3.0);
+    CHECK(max_abs_vec(transform_point(T, p), transform_point(U, p)) <= 4e-15 * 3.0);
+    CHECK(max_abs_vec(inverse_transform_point(T, p), inverse_transform_point(U, p)) <= 4e-15 * 3.0);
   }
 }
 
@@ -176,17 +177,17 @@ TEST_CASE("pose: between(a, b) composed with a gives b", "[pose]") {
     const Pose back = a * d;
     const double scale = std::max({1.0, a.translation.norm(), b.translation.norm()});
     CHECK(angle_between(back.rotation, b.rotation) <= 4e-15);
-    CHECK(max_abs(back.translation, b.translation) <= 8e-15 * scale);
+    CHECK(max_abs_vec(back.translation, b.translation) <= 8e-15 * scale);
     // between(a, a) is the identity; between(identity, b) is b.
     const Pose self = between(a, a);
     CHECK(rotation_angle(self.rotation) <= 4e-15);
     CHECK(self.translation.norm() <= 8e-15 * scale);
     const Pose from_identity = between(Pose{}, b);
     CHECK(angle_between(from_identity.rotation, b.rotation) <= 4e-15);
-    CHECK(max_abs(from_identity.translation, b.translation) <= 4e-15 * scale);
+    CHECK(max_abs_vec(from_identity.translation, b.translation) <= 4e-15 * scale);
     // the frame of the relative pose: between(a, b) p = a^-1 (b p)
     const Vec3 p(0.3, -0.7, 1.1);
-    CHECK(max_abs(transform_point(d, p), inverse_transform_point(a, transform_point(b, p))) <=
+    CHECK(max_abs_vec(transform_point(d, p), inverse_transform_point(a, transform_point(b, p))) <=
           8e-15 * (scale + 1.0));
   }
 }
@@ -224,15 +225,15 @@ TEST_CASE("pose: the action does not overflow near the largest double where the 
   // Back: p_a - t = (-1.5e308, ...) fits, and so does its rotation.
   const Vec3 back = inverse_transform_point(T, p_a);
   REQUIRE(back.allFinite());
-  CHECK(max_abs(back, p_b) <= 1e294);
+  CHECK(max_abs_vec(back, p_b) <= 1e294);
   // Directions near the largest double, both ways.
   const Vec3 d(1e308, -1e308, 0);
   const Vec3 d_a = transform_direction(T, d);
   REQUIRE(d_a.allFinite());
-  CHECK(max_abs(d_a, Vec3(1e308, 1e308, 0)) <= 1e294);
+  CHECK(max_abs_vec(d_a, Vec3(1e308, 1e308, 0)) <= 1e294);
   const Vec3 d_b = inverse_transform_direction(T, d_a);
   REQUIRE(d_b.allFinite());
-  CHECK(max_abs(d_b, d) <= 1e294);
+  CHECK(max_abs_vec(d_b, d) <= 1e294);
   // A result beyond the range of a double is inf: nothing is invented.
   const Pose far{quarter, Vec3(1.5e308, 0, 0)};
   CHECK_FALSE(transform_point(far, Vec3(0, -1.5e308, 0)).allFinite());
@@ -240,7 +241,7 @@ TEST_CASE("pose: the action does not overflow near the largest double where the 
   const Pose a{quarter, Vec3(1.5e308, -1.5e308, 0)}, b{quarter, Vec3(1.5e308, -1.4e308, 0)};
   const Pose ab = between(a, b);
   REQUIRE(ab.translation.allFinite());
-  CHECK(max_abs(ab.translation, Vec3(0.1e308, 0, 0)) <= 1e294);
+  CHECK(max_abs_vec(ab.translation, Vec3(0.1e308, 0, 0)) <= 1e294);
 }
 
 TEST_CASE("pose: reference values from scipy and numpy", "[pose][reference]") {
@@ -251,16 +252,16 @@ TEST_CASE("pose: reference values from scipy and numpy", "[pose][reference]") {
     const Pose T = pose_of(c);
     const auto& points = c.at("points");
     for (size_t k = 0; k < points.size(); ++k) {
-      const Vec3 v = vec_of(points.at(k));
+      const Vec3 v = vec3_of(points.at(k));
       const double scale = std::max({1.0, v.norm(), T.translation.norm()});
-      CHECK(max_abs(transform_point(T, v), vec_of(c.at("transformed_points").at(k))) <=
+      CHECK(max_abs_vec(transform_point(T, v), vec3_of(c.at("transformed_points").at(k))) <=
             4e-15 * scale);
-      CHECK(max_abs(inverse_transform_point(T, v),
-                    vec_of(c.at("inverse_transformed_points").at(k))) <= 4e-15 * scale);
-      CHECK(max_abs(transform_direction(T, v), vec_of(c.at("transformed_directions").at(k))) <=
+      CHECK(max_abs_vec(inverse_transform_point(T, v),
+                        vec3_of(c.at("inverse_transformed_points").at(k))) <= 4e-15 * scale);
+      CHECK(max_abs_vec(transform_direction(T, v), vec3_of(c.at("transformed_directions").at(k))) <=
             4e-15 * scale);
-      CHECK(max_abs(inverse_transform_direction(T, v),
-                    vec_of(c.at("inverse_transformed_directions").at(k))) <= 4e-15 * scale);
+      CHECK(max_abs_vec(inverse_transform_direction(T, v),
+                        vec3_of(c.at("inverse_transformed_directions").at(k))) <= 4e-15 * scale);
     }
   }
   REQUIRE(ref.at("between").size() >= 10);

@@ -25,6 +25,7 @@
 #include "core/representation.hpp"
 #include "core/rotvec.hpp"
 #include "core/types.hpp"
+#include "support/constants.hpp"
 #include "support/euler_ranges.hpp"
 #include "support/reference.hpp"
 
@@ -36,7 +37,7 @@ using rotkit::testing::reference;
 
 namespace {
 
-constexpr double pi = std::numbers::pi;
+using std::numbers::pi;
 
 // --- tolerances (measured maxima against scipy 1.10.1 / transforms3d 0.4 in comments) --------
 // |matrix_from_quat(q) - scipy as_matrix|: same formula, different operation order. Measured
@@ -190,7 +191,7 @@ Vec3 vec_of(const std::vector<double>& v) {
   return Vec3(v.at(0), v.at(1), v.at(2));
 }
 
-constexpr double kDeg = pi / 180.0;
+using rotkit::testing::kDeg;
 
 }  // namespace
 

@@ -12,6 +12,7 @@
 #include "core/quaternion.hpp"
 #include "core/representation.hpp"
 #include "core/rotvec.hpp"
+#include "support/constants.hpp"
 #include "support/euler_ranges.hpp"
 #include "support/random.hpp"
 
@@ -19,7 +20,7 @@ using namespace rotkit;
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using rotkit::testing::kPi;
 
 Representation rep(const std::string& s) {
   const auto p = parse_representation(s);

@@ -11,6 +11,7 @@
 #include "core/quaternion.hpp"
 #include "core/rotvec.hpp"
 #include "core/slerp.hpp"
+#include "support/constants.hpp"
 #include "support/quaternions.hpp"
 #include "support/random.hpp"
 #include "support/reference.hpp"
@@ -20,7 +21,7 @@ namespace {
 using namespace rotkit;
 using namespace rotkit::testing;
 
-constexpr double kPi = std::numbers::pi;
+using rotkit::testing::kPi;
 
 /// Pairs (q0, q1) whose relative rotation angles cover (0, pi), with q1 in either hemisphere.
 std::vector<std::pair<Quat, Quat>> fixture_pairs() {

@@ -10,6 +10,8 @@
 #include "core/quaternion.hpp"
 #include "core/rotvec.hpp"
 #include "core/slerp.hpp"
+#include "support/constants.hpp"
+#include "support/quaternions.hpp"
 
 namespace {
 
@@ -22,15 +24,10 @@ using rotkit::StreamingInterpolator;
 using rotkit::Vec3;
 using Where = rotkit::StreamingInterpolator::Where;
 
-constexpr double kPi = std::numbers::pi;
+using rotkit::testing::kPi;
 
-double distance(const Quat& a, const Quat& b) {
-  return (a.coeffs() - b.coeffs()).cwiseAbs().maxCoeff();
-}
-
-double sign_free_distance(const Quat& a, const Quat& b) {
-  return std::min(distance(a, b), (a.coeffs() + b.coeffs()).cwiseAbs().maxCoeff());
-}
+using rotkit::testing::distance;
+using rotkit::testing::sign_free_distance;
 
 }  // namespace
 

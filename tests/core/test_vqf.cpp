@@ -17,13 +17,14 @@
 #include "core/attitude_filter.hpp"
 #include "core/quaternion.hpp"
 #include "core/vqf.hpp"
+#include "support/constants.hpp"
 #include "support/reference.hpp"
 
 using namespace rotkit;
 
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
+using rotkit::testing::kDeg;
 
 using Sample = rotkit::testing::ImuSample;
 

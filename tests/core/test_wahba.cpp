@@ -13,6 +13,7 @@
 #include "core/quaternion.hpp"
 #include "core/rotvec.hpp"
 #include "core/wahba.hpp"
+#include "support/constants.hpp"
 #include "support/quaternions.hpp"
 #include "support/random.hpp"
 #include "support/reference.hpp"
@@ -22,7 +23,7 @@ namespace {
 using namespace rotkit;
 using namespace rotkit::testing;
 
-constexpr double kPi = std::numbers::pi;
+using rotkit::testing::kPi;
 
 /// Pairs a_i = R b_i of `n` random b_i (lengths 0.5 to 2) under `r`.
 void noiseless_pairs(const Quat& r, int n, Random& rng, std::vector<Vec3>& a,
