@@ -114,6 +114,10 @@ int main(int argc, char** argv) {
         OutputOptions o;
         if (reader.format() == InputFormat::jsonl) o.format = OutputFormat::jsonl;
         if (reader.format() == InputFormat::whitespace) o.format = OutputFormat::ssv;
+        if (reader.format() == InputFormat::tsv) o.format = OutputFormat::tsv;
+        // The input's dialect, as rotkit gives it: its leading fields are copied byte for byte.
+        if (!reader.is_json()) o.input_delimiter = reader.delimiter();
+        if (reader.format() == InputFormat::semicolon) o.delimiter = ';';
         writer = std::make_unique<RecordWriter>(sink, o);
       }
       if (rec.kind != Record::Kind::data) {
