@@ -4,27 +4,27 @@
   python3 bench/run.py [--build build] [--rows 1000000] [--repeat 5] [--jobs convert,...]
                        [--stream-rows 10000000] [--no-python] [--baseline OLD_ROTKIT]
 
-Generates its inputs (in a temporary folder), then for each job runs the contenders
-alternately --repeat times and reports the median wall time as rows/s and MB/s, the ratio to
-the floor (bench/floor.cpp: same reader, number parser and writer, no rotation logic; for the
-conversions that compute trigonometry also its --math floor, which makes the same libm calls per
-row: --math euler for quat->euler, --math sincos for euler->matrix; JSON object rows out for
-JSON object rows in, keyed as rotkit's), the ratio to the Python
-script a user would write (pandas + scipy, when importable) beside the floors' own ratios to it, the ratio to an older rotkit binary (--baseline: the before/after
-of a change, measured in the same run) and the peak RSS. Prints a Markdown table, then each
-performance target with its measured value. Use Debian's /usr/bin/python3 for the pandas/scipy
-contender.
+Generates its inputs (in a temporary folder), then for each job runs the contenders alternately
+--repeat times and reports the median wall time as rows/s and MB/s, the ratio to the floor
+(bench/floor.cpp: same reader, number parser and writer, no rotation logic; for the conversions
+that compute trigonometry also its --math floor, which makes the same libm calls per row: --math
+euler for quat->euler, --math sincos for euler->matrix; JSON object rows out for JSON object
+rows in, keyed as rotkit's), the ratio to the Python script a user would write (pandas + scipy,
+when importable) beside the floors' own ratios to it, the ratio to an older rotkit binary
+(--baseline: the before/after of a change, measured in the same run) and the peak RSS. Prints a
+Markdown table, then each performance target with its measured value. Use Debian's
+/usr/bin/python3 for the pandas/scipy contender.
 
 fuse: its own imu.csv (200 Hz gyroscope + accelerometer) against the ahrs package's Madgwick
 (when `import ahrs` works, e.g. PYTHONPATH=/path/to/ahrs; the issue asks >= 100x over 200k
 rows: --rows 200000 --jobs fuse,integrate) and as a share of integrate's rows/s (>= 70%).
 
-Targets: rotkit --threads 1 at >= 90% of the math floor for quat->euler (CSV and JSON Lines) and >= 85%
-of the plain floor for the pure-I/O conversions; >= 15x pandas+scipy wherever the floor itself
-reaches 15x (the math floor for a conversion that has one: it makes the libm calls every
-implementation must; elsewhere the two ratios are reported side by side); --threads 2 at >= 90% of what
-two independent --threads 1 processes on the two halves achieve at the same moment; peak RSS
-<= 16 MiB; start-up <= 1.5x the floor's bare start.
+Targets: rotkit --threads 1 at >= 90% of the math floor for quat->euler (CSV and JSON Lines) and
+>= 85% of the plain floor for the pure-I/O conversions; >= 15x pandas+scipy wherever the floor
+itself reaches 15x (the math floor for a conversion that has one: it makes the libm calls every
+implementation must; elsewhere the two ratios are reported side by side); --threads 2 at >= 90%
+of what two independent --threads 1 processes on the two halves achieve at the same moment; peak
+RSS <= 16 MiB; start-up <= 1.5x the floor's bare start.
 """
 import argparse
 import math
