@@ -13,16 +13,17 @@ namespace rotkit::cli {
 namespace {
 
 // The step on a decoded row, then the check that its result can be written: a product or a
-// rotated vector can overflow (translations near 1e308), an error and not inf.
+// rotated vector can overflow (translations near 1e308), an error and not inf. Without a step
+// the row is as decoded, hence finite (decode's numbers are, and so is a pose decoded from
+// finite numbers); the sink checks its own encoding.
 void step_row(const RowSource& source, const RowStep& step, const RowRun& run, Row& row) {
+  if (!step) return;
   const RowLayout& layout = source.layout();
-  if (step) {
-    RowError error;
-    if (!step(row, error))
-      source.fail(row,
-                  error.number == RowLayout::npos ? error.number : layout.number_cols[error.number],
-                  error.what);
-  }
+  RowError error;
+  if (!step(row, error))
+    source.fail(row,
+                error.number == RowLayout::npos ? error.number : layout.number_cols[error.number],
+                error.what);
   bool numbers_finite = true;
   for (double x : row.numbers())
     numbers_finite = numbers_finite && std::isfinite(x);

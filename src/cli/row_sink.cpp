@@ -33,6 +33,13 @@ Encoded checked_encode(const Representation& to, bool strict, const Pose& pose,
   return Encoded::ok;
 }
 
+// The error of a row whose pose checked_encode could not write.
+[[noreturn]] void fail_encoding(const RowSource& source, const Row& row, Encoded e,
+                                const Representation& to) {
+  if (e == Encoded::not_finite) source.fail(row, source.layout().rotation_cols[0], kOverflow);
+  source.fail(row, RowLayout::npos, gimbal_lock_error(to));
+}
+
 }  // namespace
 
 InPlaceLayout in_place_layout(const RowSource& source, const Representation& to,
@@ -161,29 +168,13 @@ void RowSink::write_in_place(const RowSource& source, const Row& row, io::Record
   int count = 0;
   if (in_place_rotation_) {
     const Encoded e = checked_encode(to_, o_.strict, row.pose, rotation, count, gimbal_rows);
-    if (e == Encoded::not_finite) source.fail(row, source.layout().rotation_cols[0], kOverflow);
-    if (e == Encoded::gimbal_lock_strict) source.fail(row, RowLayout::npos, gimbal_lock_error(to_));
+    if (e != Encoded::ok) fail_encoding(source, row, e, to_);
   }
-  for (const OutputField& f : in_place_.fields) {
-    if (f.kind != OutputField::Kind::input) continue;
-    try {
-      w.check_field(row.fields[f.index], json_fields_);
-    } catch (const io::UnwritableField& e) {
-      source.fail(row, f.index, e.what());
-    }
-  }
+  // Fields copied as they are (the same dialect, or into JSON) cannot fail.
+  if (!w.copies_verbatim(json_fields_)) check_copied_fields(source, row, w);
   // The time field: a time (an error at its field otherwise), converted with --time-unit-out.
   std::optional<std::string> time_text;
-  if (in_place_time_col_ != RowLayout::npos) {
-    if (in_place_time_col_ >= row.fields.size())
-      source.fail(row, in_place_time_col_, "missing field");
-    const std::string_view text = source.field_text(row, in_place_time_col_);
-    Timestamp t;
-    if (!parse_timestamp(text, t)) source.fail(row, in_place_time_col_, timestamp_error(text));
-    if (time_out_.active)
-      time_text =
-          convert_time_text(text, time_out_.from_units_per_second, time_out_.to_units_per_second);
-  }
+  if (in_place_time_col_ != RowLayout::npos) time_text = checked_time(source, row);
   w.begin_row();
   for (const OutputField& f : in_place_.fields) {
     switch (f.kind) {
@@ -203,6 +194,28 @@ void RowSink::write_in_place(const RowSource& source, const Row& row, io::Record
     }
   }
   w.end_row();
+}
+
+void RowSink::check_copied_fields(const RowSource& source, const Row& row,
+                                  const io::RecordWriter& w) const {
+  for (const OutputField& f : in_place_.fields) {
+    if (f.kind != OutputField::Kind::input) continue;
+    try {
+      w.check_field(row.fields[f.index], json_fields_);
+    } catch (const io::UnwritableField& e) {
+      source.fail(row, f.index, e.what());
+    }
+  }
+}
+
+std::optional<std::string> RowSink::checked_time(const RowSource& source, const Row& row) const {
+  if (in_place_time_col_ >= row.fields.size())
+    source.fail(row, in_place_time_col_, "missing field");
+  const std::string_view text = source.field_text(row, in_place_time_col_);
+  Timestamp t;
+  if (!parse_timestamp(text, t)) source.fail(row, in_place_time_col_, timestamp_error(text));
+  if (!time_out_.active) return std::nullopt;
+  return convert_time_text(text, time_out_.from_units_per_second, time_out_.to_units_per_second);
 }
 
 void RowSink::encode(const Pose& pose, std::string_view input, size_t line,

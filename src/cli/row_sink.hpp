@@ -17,6 +17,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -174,6 +175,12 @@ class RowSink {
  private:
   void write_in_place(const RowSource& source, const Row& row, io::RecordWriter& w,
                       size_t& gimbal_rows) const;
+  /// write_in_place's checks of a row before it is begun (no half row before an error): the
+  /// copied fields can be written in the output's dialect (UnwritableField: an error at its
+  /// field); the time field is a time, returned converted with --time-unit-out (else nullopt).
+  void check_copied_fields(const RowSource& source, const Row& row,
+                           const io::RecordWriter& w) const;
+  std::optional<std::string> checked_time(const RowSource& source, const Row& row) const;
   void write_time_pose(std::string_view time_text, bool json, const Pose& pose,
                        std::string_view input, size_t line, io::RecordWriter& w,
                        size_t& gimbal_rows) const;

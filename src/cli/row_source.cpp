@@ -329,6 +329,10 @@ void RowSource::resolve_layout(const Row& row) {
   if (reader_->json_objects() && spec_.rotation_columns.empty()) read_quaternion_by_key();
   check_quaternion_order(row);  // a --strict error leaves the source without layout
   has_layout_ = true;
+  fields_read_ = 0;
+  for (const std::vector<size_t>* cols : {&layout_.rotation_cols, &layout_.number_cols})
+    for (size_t col : *cols)
+      fields_read_ = std::max(fields_read_, col + 1);
   far_norm_hint_.clear();
   const std::vector<size_t>& cols = layout_.rotation_cols;
   if (from_arguments_ ||
@@ -448,11 +452,9 @@ void RowSource::decode(Row& row, BlockResult* block) const {
   // Not zero-filled: only the first rotation_cols.size() numbers are read, and they are set here.
   std::array<double, kMaxRowNumbers> in;
   const std::vector<size_t>& cols = layout_.rotation_cols;
-  for (size_t k = 0; k < cols.size(); ++k)
-    in[k] = number(row, cols[k]);
+  read_numbers(row, cols, in.data());
   row.number_count_ = layout_.number_cols.size();
-  for (size_t k = 0; k < row.number_count_; ++k)
-    row.numbers_[k] = number(row, layout_.number_cols[k]);
+  read_numbers(row, layout_.number_cols, row.numbers_.data());
   if (layout_.time_col != RowLayout::npos) row.time_text = unquote(row.fields[layout_.time_col]);
   if (cols.empty()) {
     row.pose = Pose{};
@@ -492,6 +494,20 @@ Timestamp RowSource::time(const Row& row) const {
 
 std::string_view RowSource::field_text(const Row& row, size_t col) const {
   return unquote(row.fields[col]);
+}
+
+void RowSource::read_numbers(const Row& row, const std::vector<size_t>& cols, double* out) const {
+  const bool in_range = row.fields.size() >= fields_read_;
+  for (size_t k = 0; k < cols.size(); ++k) {
+    if (in_range) {
+      // Not quoted: unquote would leave it as it is.
+      const std::string_view text = row.fields[cols[k]];
+      if ((text.empty() || text.front() != '"') && io::parse_double(text, out[k]) &&
+          std::isfinite(out[k]))
+        continue;
+    }
+    out[k] = number(row, cols[k]);
+  }
 }
 
 double RowSource::number(const Row& row, size_t col) const {

@@ -295,6 +295,10 @@ class RowSource {
   /// Field `col` as messages about the fields read name it: its header name (or JSON key), or
   /// its 1-based index.
   std::string header_label(size_t col) const;
+  /// Fields `cols` of a data row as finite numbers into `out` (decode's numbers): a field in
+  /// range that is a plain number is read here, every other (missing, quoted, empty, not a
+  /// finite number) by number(), which names the error.
+  void read_numbers(const Row& row, const std::vector<size_t>& cols, double* out) const;
 
   std::unique_ptr<io::RecordReader> reader_;
   CommonOptions o_;
@@ -306,6 +310,8 @@ class RowSource {
   bool unquote_numbers_ =
       true;  ///< numbers may be quoted (text input, or json_strings_are_numbers)
   RowLayout layout_;
+  /// 1 + the largest field index the layout reads (rotation and extra numbers; 0: none).
+  size_t fields_read_ = 0;
   std::vector<HeldLine> held_;
   /// Header detection: the last usage error of the options on a line after a header line.
   mutable std::string detection_error_;

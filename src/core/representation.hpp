@@ -111,7 +111,9 @@ struct Tolerance {
 };
 
 /// Reads `values` (as many as number_count, or 12/16 for an automatic transform) as `rep` into a
-/// pose (translation zero for rotation-only representations). On an error `out` is unspecified.
+/// pose (translation zero for rotation-only representations). On an error `out` is unspecified;
+/// otherwise it is finite (values that are not finite are an error, not_finite, and so is a
+/// passive pose whose inverse overflows, inverse_overflow).
 DecodeResult decode(const Representation& rep, std::span<const double> values, Pose& out,
                     const Tolerance& tol = {});
 

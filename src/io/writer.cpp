@@ -384,11 +384,6 @@ void RecordWriter::names_line(std::string_view prefix, const std::vector<std::st
   sink_.row_done();
 }
 
-bool RecordWriter::same_dialect() const {
-  return !is_json() && options_.format != OutputFormat::text && options_.input_delimiter != 0 &&
-         options_.input_delimiter == options_.delimiter;
-}
-
 void RecordWriter::header_line(std::string_view line) {
   if (is_json()) return;
   if (same_dialect() || options_.input_delimiter == 0) {
@@ -464,7 +459,7 @@ void RecordWriter::raw_field(std::string_view text, bool json_text) {
 }
 
 void RecordWriter::check_field(std::string_view text, bool json_text) const {
-  if (is_json() || (!json_text && same_dialect())) return;
+  if (copies_verbatim(json_text)) return;
   fmt::memory_buffer scratch;
   if (json_text && !text.empty() && text.front() == '"')
     append_text_field(scratch, json_string_value(text), options_.format, options_.delimiter);

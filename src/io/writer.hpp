@@ -156,6 +156,9 @@ class RecordWriter {
   /// Throws UnwritableField when raw_field(text, json_text) would: called for every field of a
   /// row before the row is begun, so that an error leaves no half row.
   void check_field(std::string_view text, bool json_text) const;
+  /// check_field(text, json_text) never throws: such fields are copied as they are (JSON output,
+  /// or delimited text into the same dialect).
+  bool copies_verbatim(bool json_text) const { return is_json() || (!json_text && same_dialect()); }
   void number_field(double x);
   void end_row();
   /// Closes the JSON array; call once at the end (also when no rows were written).
@@ -170,7 +173,10 @@ class RecordWriter {
   void separator();
   void pad_to_column(size_t start);
   /// The input's dialect is the output's: copied fields and header lines stay byte for byte.
-  bool same_dialect() const;
+  bool same_dialect() const {
+    return !is_json() && options_.format != OutputFormat::text && options_.input_delimiter != 0 &&
+           options_.input_delimiter == options_.delimiter;
+  }
 
   OutputSink& sink_;
   OutputOptions options_;

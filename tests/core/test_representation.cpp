@@ -1,6 +1,7 @@
 // Properties of the representation layer over every representation and modifier: round trips
 // at identity, near identity, random rotations, pi, near pi and gimbal lock; canonical outputs;
 // the source text's two world->camera Euler matrices reproduced with :passive; parse errors.
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -9,6 +10,7 @@
 #include <catch2/catch.hpp>
 
 #include "core/matrix.hpp"
+#include "core/pose.hpp"
 #include "core/quaternion.hpp"
 #include "core/representation.hpp"
 #include "core/rotvec.hpp"
@@ -319,6 +321,52 @@ TEST_CASE("encode reports a passive translation that overflows", "[representatio
   p.translation = Vec3(1e307, -1e307, 5);  // large but representable: finite
   CHECK(encode(rep("transform:passive"), p, out).finite);
   CHECK(encode(rep("quat:passive"), p, out).finite);  // no translation written
+}
+
+TEST_CASE("decode gives a finite pose or an error for any finite values", "[representation]") {
+  // run_rows trusts it: a row without a step is written as decoded, with no finiteness check.
+  const double extremes[] = {0.0, -0.0, 1e-308, 5e-324, 1.0, -1.0, 1e154, 1e200, -1e300, 1.7e308};
+  Pose yaw135;  // -R^T t overflows for t = (1.7e308, 1.7e308, z)
+  yaw135.rotation = Quat(0.3826834323650898, 0, 0, 0.9238795325112867);
+  Pose tilted;
+  tilted.rotation = Quat(0.5, 0.1, -0.7, 0.5).normalized();
+  int checked = 0;
+  for (const char* name :
+       {"quat", "quat:xyzw", "quat:jpl", "quat:passive", "pose", "pose:passive", "matrix",
+        "matrix:passive", "transform", "transform:3x4", "transform:passive", "rotvec", "rotvec:deg",
+        "axis-angle", "axis-angle:deg", "euler:ZYX", "euler:zxz:deg", "mrp"}) {
+    INFO(name);
+    const Representation r = rep(name);
+    const int n = r.kind == RepKind::transform && r.transform_rows == TransformRows::automatic
+                      ? 16
+                      : number_count(r);
+    // The translation's positions: where a translated identity's numbers differ.
+    std::vector<double> plain(n), moved(n);
+    Pose shifted;
+    shifted.translation = Vec3(1, 2, 3);
+    REQUIRE(encode(r, Pose{}, plain.data()).finite);
+    REQUIRE(encode(r, shifted, moved.data()).finite);
+    for (const Pose& base : {Pose{}, yaw135, tilted}) {
+      std::vector<double> numbers(n);
+      REQUIRE(encode(r, base, numbers.data()).finite);
+      for (int pos = 0; pos < n; ++pos)
+        for (double x : extremes)
+          for (bool whole_translation : {false, true}) {
+            std::vector<double> v = numbers;
+            v[pos] = x;
+            if (whole_translation)
+              for (int t = 0; t < n; ++t)
+                if (moved[t] != plain[t]) v[t] = x;
+            Pose out;
+            const DecodeResult d = decode(r, v, out);
+            if (is_error(d.status)) continue;
+            INFO("position " << pos << " value " << x << " translation " << whole_translation);
+            CHECK(all_finite(out));
+            ++checked;
+          }
+    }
+  }
+  CHECK(checked > 2000);  // most of them decode
 }
 
 TEST_CASE("roll-pitch-yaw and yaw-pitch-roll point at euler:xyz and euler:ZYX",
