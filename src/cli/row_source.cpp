@@ -454,7 +454,7 @@ void RowSource::decode(Row& row, BlockResult* block) const {
   const std::vector<size_t>& cols = layout_.rotation_cols;
   read_numbers(row, cols, in.data());
   row.number_count_ = layout_.number_cols.size();
-  read_numbers(row, layout_.number_cols, row.numbers_.data());
+  if (row.number_count_ > 0) read_numbers(row, layout_.number_cols, row.numbers_.data());
   if (layout_.time_col != RowLayout::npos) row.time_text = unquote(row.fields[layout_.time_col]);
   if (cols.empty()) {
     row.pose = Pose{};
@@ -497,16 +497,22 @@ std::string_view RowSource::field_text(const Row& row, size_t col) const {
 }
 
 void RowSource::read_numbers(const Row& row, const std::vector<size_t>& cols, double* out) const {
+  // Read once: parse_double could, as far as the compiler knows, change them.
+  const size_t* col = cols.data();
+  const size_t n = cols.size();
+  const std::string_view* fields = row.fields.data();
   const bool in_range = row.fields.size() >= fields_read_;
-  for (size_t k = 0; k < cols.size(); ++k) {
+  for (size_t k = 0; k < n; ++k) {
     if (in_range) {
       // Not quoted: unquote would leave it as it is.
-      const std::string_view text = row.fields[cols[k]];
-      if ((text.empty() || text.front() != '"') && io::parse_double(text, out[k]) &&
-          std::isfinite(out[k]))
+      const std::string_view text = fields[col[k]];
+      double x;
+      if ((text.empty() || text.front() != '"') && io::parse_double(text, x) && std::isfinite(x)) {
+        out[k] = x;
         continue;
+      }
     }
-    out[k] = number(row, cols[k]);
+    out[k] = number(row, col[k]);
   }
 }
 
