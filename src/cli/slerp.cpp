@@ -6,12 +6,14 @@
 #include <optional>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "cli/commands.hpp"
 #include "cli/literal.hpp"
 #include "cli/row_pipeline.hpp"
 #include "cli/row_sink.hpp"
 #include "cli/row_source.hpp"
+#include "cli/text.hpp"
 #include "cli/timestamp.hpp"
 #include "core/slerp.hpp"
 #include "core/timestamp.hpp"
@@ -247,7 +249,11 @@ class QuerySource {
  public:
   QuerySource(const SlerpOptions& o, const KeyframeInterpolator& interp,
               const KeyframeReader& keyframes, double units_per_second, Context& ctx)
-      : o_(o), interp_(interp), keyframes_(keyframes), units_per_second_(units_per_second) {
+      : o_(o),
+        interp_(interp),
+        keyframes_(keyframes),
+        units_per_second_(units_per_second),
+        diag_(ctx.diag) {
     if (!o.at.empty()) {
       RowSpec spec;
       spec.rotation = false;
@@ -350,10 +356,33 @@ class QuerySource {
   std::optional<QueryTime> next_at() {
     while (at_->next(row_)) {
       if (row_.kind != Row::Kind::data) continue;
-      if (!at_->has_layout()) at_->resolve_layout(row_);
+      if (!at_->has_layout()) {
+        at_->resolve_layout(row_);
+        warn_other_fields(row_);
+      }
       return at_query(row_);
     }
     return std::nullopt;
+  }
+
+  /// The --at file's first data row has fields after the query time (a label, or a whole
+  /// trajectory given for its times): they are not written, said once.
+  void warn_other_fields(const Row& row) const {
+    const size_t n = at_->layout().effective_count;
+    if (n <= 1) return;
+    std::string which = n == 2 ? "field 2" : fmt::format("fields 2-{}", n);
+    const std::vector<std::string>& names = at_->field_names();
+    if (names.size() >= n) {
+      std::vector<std::string_view> others;
+      for (size_t i = 1; i < n; ++i)
+        others.push_back(trim_blanks(names[i]));
+      which += fmt::format(" ({})", fmt::join(others, ","));
+    }
+    which += n == 2 ? " is" : " are";
+    const std::string what = fmt::format(
+        "the query time is the row's first field; {} not written (only the time passes through)",
+        which);
+    diag_.warn(fmt::format("{}:{}: {}", name_, row.line, what), what);
   }
 
   /// A computed time: -p decimals, but whole nanoseconds stay integers.
@@ -376,6 +405,7 @@ class QuerySource {
   const KeyframeInterpolator& interp_;
   const KeyframeReader& keyframes_;
   double units_per_second_;
+  Diagnostics& diag_;
   std::unique_ptr<RowSource> at_;
   Row row_;
   std::vector<Timestamp> list_;
@@ -581,7 +611,8 @@ Runner setup_slerp(CLI::App& app) {
       ->type_name("FILE");
   app.add_option("--at", o->at,
                  "Keyframes: query times from FILE, the first field of each row (it passes "
-                 "through to the output as written)")
+                 "through to the output as written; other fields are not written, with a "
+                 "warning)")
       ->type_name("FILE");
   app.add_option("--times", o->times, "Keyframes: query times in the keyframes' unit, e.g. 0.5,1.5")
       ->type_name("T[,T...]")
