@@ -68,6 +68,7 @@ Examples:
 RowSpec rotation_rows_spec(std::string columns, std::string columns_option) {
   RowSpec spec;
   spec.json_strings_are_numbers = true;
+  spec.rotation_columns = columns;  // what the user chose (the layout rule below reads it)
   spec.rotation_option = columns_option;
   if (columns_option == "--columns-b") spec.from_option = "--from-b";
   spec.layout_rule = [columns = std::move(columns), option = std::move(columns_option)](

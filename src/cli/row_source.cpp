@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <optional>
 #include <utility>
 
 #include <fmt/format.h>
@@ -137,7 +138,11 @@ std::string spelled(std::string_view order) {
 
 }  // namespace
 
-char quaternion_component(std::string_view name) {
+namespace {
+
+// A header name as quaternion_component reads it: blanks, leading '#' and a trailing unit off,
+// lower case.
+std::string component_text(std::string_view name) {
   name = trim_blanks(name);
   while (!name.empty() && name.front() == '#')
     name.remove_prefix(1);
@@ -149,10 +154,50 @@ char quaternion_component(std::string_view name) {
       if (at != std::string_view::npos) name = trim_blanks(name.substr(0, at));
     }
   }
-  if (name.empty()) return 0;
   std::string lower(name);
   std::transform(lower.begin(), lower.end(), lower.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return lower;
+}
+
+// The fields (w, x, y, z) that `names` name as the four components of one quaternion, each
+// once: among the names with a quaternion prefix (qw, q_RS_w) when those name all four, else
+// among all (bare letters too), else four fields in a row naming the four components when only
+// one such run exists (ahrs' "W;X;Y;Z" before three sensors' "X;Y;Z"). nullopt otherwise.
+std::optional<std::array<size_t, 4>> named_quaternion(const std::vector<std::string>& names) {
+  for (const bool prefixed_only : {true, false}) {
+    std::array<size_t, 4> field;
+    field.fill(RowLayout::npos);
+    bool once = true;
+    for (size_t i = 0; i < names.size(); ++i) {
+      const char c = quaternion_component(names[i]);
+      if (c == 0 || (prefixed_only && component_text(names[i]).size() == 1)) continue;
+      size_t& f = field[std::string_view("wxyz").find(c)];
+      once = once && f == RowLayout::npos;
+      f = i;
+    }
+    if (once && std::find(field.begin(), field.end(), RowLayout::npos) == field.end()) return field;
+  }
+  std::optional<std::array<size_t, 4>> run;
+  for (size_t i = 0; i + 4 <= names.size(); ++i) {
+    std::array<size_t, 4> field;
+    field.fill(RowLayout::npos);
+    for (size_t k = i; k < i + 4; ++k) {
+      const char c = quaternion_component(names[k]);
+      if (c != 0) field[std::string_view("wxyz").find(c)] = k;
+    }
+    if (std::find(field.begin(), field.end(), RowLayout::npos) != field.end()) continue;
+    if (run) return std::nullopt;  // two runs: neither is the quaternion
+    run = field;
+  }
+  return run;
+}
+
+}  // namespace
+
+char quaternion_component(std::string_view name) {
+  const std::string lower = component_text(name);
+  if (lower.empty()) return 0;
   const char c = lower.back();
   if (std::string_view("wxyz").find(c) == std::string_view::npos) return 0;
   std::string_view prefix(lower.data(), lower.size() - 1);
@@ -328,6 +373,7 @@ void RowSource::resolve_layout(const Row& row) {
   unquote_numbers_ = spec_.json_strings_are_numbers || !reader_->is_json();
   if (reader_->json_objects() && spec_.rotation_columns.empty()) read_quaternion_by_key();
   check_quaternion_order(row);  // a --strict error leaves the source without layout
+  check_quaternion_elsewhere(row);
   has_layout_ = true;
   fields_read_ = 0;
   for (const std::vector<size_t>* cols : {&layout_.rotation_cols, &layout_.number_cols})
@@ -351,6 +397,17 @@ void RowSource::resolve_layout(const Row& row) {
   far_norm_hint_ = fmt::format(
       "; far from 1, so fields {} are probably not a quaternion: pick its fields with {}",
       fmt::join(read, ","), spec_.rotation_option);
+}
+
+bool RowSource::columns_by_name(const std::vector<size_t>& cols) const {
+  const auto& names = reader_->field_names();
+  return std::all_of(cols.begin(), cols.end(), [&](size_t col) {
+    const std::string name = header_label(col);
+    return col < names.size() &&
+           std::all_of(name.begin(), name.end(),
+                       [](unsigned char c) { return std::isalnum(c) || c == '_'; }) &&
+           std::count(names.begin(), names.end(), names[col]) == 1;
+  });
 }
 
 std::string RowSource::header_label(size_t col) const {
@@ -395,15 +452,7 @@ void RowSource::check_quaternion_order(const Row& row) const {
   if (got == expected) return;
   // The fix: the other order of --from when the names are in it, and --columns in --from's order
   // (names when each names one field, else 1-based indices).
-  // --columns by names when each is a word that names one field, else by 1-based indices.
-  bool by_name = true;
-  for (size_t col : cols) {
-    const std::string name = header_label(col);
-    by_name = by_name && col < names.size() &&
-              std::all_of(name.begin(), name.end(),
-                          [](unsigned char c) { return std::isalnum(c) || c == '_'; }) &&
-              std::count(names.begin(), names.end(), names[col]) == 1;
-  }
+  const bool by_name = columns_by_name(cols);
   const auto spec_name = [&](size_t col) {
     return by_name ? header_label(col) : std::to_string(col + 1);
   };
@@ -431,6 +480,71 @@ void RowSource::check_quaternion_order(const Row& row) const {
                   spec_.from_option, to_string(from), spelled(expected), fix);
   // About the header, not a row: --skip-invalid would reject every row with it, so it ends the
   // run (io::InputError is not a row's error).
+  if (o_.strict)
+    throw io::InputError(fmt::format("{}:{}: {} (--strict)", reader_->input_name(), line, what));
+  ctx_.diag.warn(fmt::format("{}:{}: {}", reader_->input_name(), line, what), what);
+}
+
+void RowSource::check_quaternion_elsewhere(const Row& row) const {
+  const Representation& from = layout_.from;
+  const std::vector<size_t>& cols = layout_.rotation_cols;
+  if (!spec_.rotation_columns.empty() || from_arguments_ ||
+      (from.kind != RepKind::quat && from.kind != RepKind::pose) || cols.size() < 4)
+    return;
+  const auto& names = reader_->field_names();
+  const std::optional<std::array<size_t, 4>> named = named_quaternion(names);
+  if (!named) return;
+  const size_t first = cols.size() - 4;  // a pose: the quaternion after tx ty tz
+  std::array<size_t, 4> read{};
+  std::copy(cols.begin() + static_cast<std::ptrdiff_t>(first), cols.end(), read.begin());
+  std::array<size_t, 4> wanted = *named;
+  std::sort(read.begin(), read.end());
+  std::sort(wanted.begin(), wanted.end());
+  if (read == wanted) return;  // the fields read (in whatever order: check_quaternion_order)
+  // The named fields in --from's order, by name when each is a word naming one field.
+  const std::string_view order = from.scalar_last ? "xyzw" : "wxyz";
+  std::vector<size_t> named_cols;
+  for (char c : order)
+    named_cols.push_back((*named)[std::string_view("wxyz").find(c)]);
+  const bool by_name = columns_by_name(named_cols);
+  std::vector<std::string> labels;
+  for (size_t col : named_cols)
+    labels.push_back(header_label(col));
+  // 1-based, "5-8" when they follow each other.
+  const auto field_list = [](std::span<const size_t> list) {
+    bool run = true;
+    for (size_t k = 1; k < list.size(); ++k)
+      run = run && list[k] == list[k - 1] + 1;
+    if (run) return fmt::format("{}-{}", list.front() + 1, list.back() + 1);
+    std::vector<size_t> one_based;
+    for (size_t col : list)
+      one_based.push_back(col + 1);
+    return fmt::format("{}", fmt::join(one_based, ","));
+  };
+  const std::string fix =
+      by_name ? fmt::format("{}", fmt::join(labels, ",")) : field_list(named_cols);
+  const std::span<const size_t> read_cols = std::span<const size_t>(cols).subspan(first);
+  // JSON objects' fields by their keys, a header's by their 1-based indices.
+  const bool json = reader_->is_json();
+  std::string named_where, read_where;
+  if (json) {
+    std::vector<std::string> keys;
+    for (size_t col : read_cols)
+      keys.push_back(header_label(col));
+    read_where = fmt::format("keys {}", fmt::join(keys, ","));
+  } else {
+    named_where = fmt::format(" (fields {})", field_list(named_cols));
+    read_where = fmt::format("fields {}", field_list(read_cols));
+  }
+  const bool pose = from.kind == RepKind::pose;
+  const std::string what = fmt::format(
+      "the {} the quaternion fields {}{} but {} {} reads {}{} (without {}, the last {}): use {}",
+      json ? "JSON keys name" : "header names", fmt::join(labels, ","), named_where,
+      spec_.from_option, to_string(from), pose ? "its quaternion from " : "", read_where,
+      spec_.rotation_option, pose ? "7 fields are the pose" : "4",
+      pose ? fmt::format("{} with the translation's fields, then {}", spec_.rotation_option, fix)
+           : fmt::format("{} {}", spec_.rotation_option, fix));
+  const size_t line = json || names_line() == 0 ? row.line : names_line();
   if (o_.strict)
     throw io::InputError(fmt::format("{}:{}: {} (--strict)", reader_->input_name(), line, what));
   ctx_.diag.warn(fmt::format("{}:{}: {}", reader_->input_name(), line, what), what);

@@ -103,8 +103,10 @@ struct RowLayout {
 ///   automatic rows takes 16 or 12), default the last fields that are neither numbers nor the
 ///   time; with a time and no rotation_columns, exactly the fields after the time.
 struct RowSpec {
-  bool rotation = true;                       ///< false: no rotation; Row::pose is the identity
-  std::string rotation_columns;               ///< a --columns spec; empty: the default above
+  bool rotation = true;  ///< false: no rotation; Row::pose is the identity
+  /// A --columns spec; empty: the default above. With a layout_rule, which reads its own, the
+  /// spec the user gave (empty: none): JSON keys and header names then do not second-guess it.
+  std::string rotation_columns;
   std::string rotation_option = "--columns";  ///< the option named in messages
   std::string from_option = "--from";         ///< the rotation's representation option, in messages
 
@@ -288,6 +290,11 @@ class RowSource {
   /// --strict an io::InputError "<input>:<line>: ... (--strict)" at `row`'s line (about the
   /// header, not a row: it ends the run also with --skip-invalid).
   void check_quaternion_order(const Row& row) const;
+  /// The header's names (or JSON keys) name one quaternion's four components in fields other
+  /// than those a quat or pose --from reads by default (no --columns): the last fields, say a
+  /// bias or a magnetometer after the orientation. A warning naming the fields and the fix
+  /// (--columns qw,qx,qy,qz); with --strict an io::InputError as check_quaternion_order's.
+  void check_quaternion_elsewhere(const Row& row) const;
   /// JSON objects without --columns are read by key: when the keys of the quaternion fields of
   /// a quat or pose --from name four distinct components (qx qy qz qw), the layout reads each
   /// component from the field its key names, whatever order --from gives.
@@ -295,6 +302,9 @@ class RowSource {
   /// Field `col` as messages about the fields read name it: its header name (or JSON key), or
   /// its 1-based index.
   std::string header_label(size_t col) const;
+  /// A --columns spec for fields `cols` by their names: each is a word (letters, digits, '_')
+  /// that names one field only. Else a fix names them by 1-based indices.
+  bool columns_by_name(const std::vector<size_t>& cols) const;
   /// Fields `cols` of a data row as finite numbers into `out` (decode's numbers): a field in
   /// range that is a plain number is read here, every other (missing, quoted, empty, not a
   /// finite number) by number(), which names the error.
