@@ -308,14 +308,16 @@ class QuerySource {
   QueryTime at_query(const Row& row) const {
     const std::string_view raw = row.fields.empty() ? std::string_view() : row.fields[0];
     const std::string_view field = row.fields.empty() ? raw : at_->field_text(row, 0);
-    double x;
-    if (!io::parse_double(field, x) || !std::isfinite(x))
-      at_->fail(row, 0,
-                field.empty()
-                    ? std::string("empty field, expected a time")
-                    : fmt::format("time '{}' is not a finite number", io::printable(field)));
     Timestamp stamp;
-    if (!parse_timestamp(field, stamp)) at_->fail(row, 0, timestamp_error(field));
+    if (!parse_timestamp(field, stamp)) {  // read once; the reason only for a bad one
+      double x;
+      if (!io::parse_double(field, x) || !std::isfinite(x))
+        at_->fail(row, 0,
+                  field.empty()
+                      ? std::string("empty field, expected a time")
+                      : fmt::format("time '{}' is not a finite number", io::printable(field)));
+      at_->fail(row, 0, timestamp_error(field));
+    }
     const bool json = at_->is_json();
     return QueryTime{relative(stamp, field, row.line), json ? raw : field, json, row.line, stamp};
   }
