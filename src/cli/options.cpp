@@ -125,7 +125,9 @@ void add_sample_input_options(CLI::App& app, SampleOptions& o, const std::string
   add_time_unit_out_option(app, o.time_unit_out,
                            "The time of each row (with --rate: k/HZ, from seconds).");
   o.time_unit_option = unit;
-  app.add_option("--gyro-unit", o.gyro_unit, "Unit of the gyroscope rates: rad/s or deg/s")
+  app.add_option("--gyro-unit", o.gyro_unit,
+                 "Unit of the gyroscope rates: rad/s or deg/s (a header naming the other, "
+                 "\"gx (deg/s)\", warns)")
       ->capture_default_str()
       ->type_name("UNIT")
       ->check(CLI::IsMember({"rad/s", "deg/s"}));

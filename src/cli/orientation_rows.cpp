@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "cli/angle_unit.hpp"
 #include "cli/columns.hpp"
 #include "cli/parallel.hpp"
 #include "cli/plot_output.hpp"
@@ -151,8 +152,34 @@ SampleRun::SampleRun(const SampleOptions& o, const SampleSettings& s, RowSpec sp
             o.plot_euler),
       clock_(source_, ctx, s, max_gap_s),
       skip_invalid_(o.common.skip_invalid),
+      strict_(o.common.strict),
+      gyro_degrees_(s.correction.rad_s_per_unit != 1.0),
       rate_hz_(s.rate_hz) {
   sink_.set_time_output(s.time_out);
+}
+
+void SampleRun::check_gyro_unit(const Row& row) const {
+  const std::vector<std::size_t>& cols = source_.layout().number_cols;  // GX GY GZ first
+  const auto& names = source_.field_names();
+  const NamedUnit read = gyro_degrees_ ? NamedUnit::degrees : NamedUnit::radians;
+  std::vector<std::string> other;
+  for (std::size_t k = 0; k < 3 && k < cols.size(); ++k) {
+    const NamedUnit named =
+        cols[k] < names.size() ? rate_unit_of_name(names[cols[k]]) : NamedUnit::none;
+    if (named != NamedUnit::none && named != read)
+      other.push_back(std::string(trim_blanks(names[cols[k]])));
+  }
+  if (other.empty()) return;
+  const char* const unit = read == NamedUnit::degrees ? "rad/s" : "deg/s";
+  const std::string what = fmt::format(
+      "the {} the gyroscope's fields {} in {} but --gyro-unit is {}: use --gyro-unit {}",
+      source_.is_json() ? "JSON keys give" : "header gives", fmt::join(other, ","), unit,
+      read == NamedUnit::degrees ? "deg/s" : "rad/s", unit);
+  const std::size_t line =
+      source_.is_json() || source_.names_line() == 0 ? row.line : source_.names_line();
+  const std::string located = fmt::format("{}:{}: {}", source_.input_name(), line, what);
+  if (strict_) throw io::InputError(located + " (--strict)");
+  ctx_.diag.warn(located, what);
 }
 
 SampleRun::~SampleRun() = default;
@@ -181,6 +208,7 @@ int SampleRun::read_rows() {
       if (!source_.has_layout()) {
         // The first data row decides the fields; the held headers are written (names rewritten).
         source_.resolve_layout(row);
+        check_gyro_unit(row);
         rows_.write_headers();
       }
       data_row(row);

@@ -117,6 +117,10 @@ class SampleRun {
   virtual void data_row(Row& row) = 0;
   /// A bad row ends the stream: write what waits for the rows before it (the sink is open).
   virtual void before_error() {}
+  /// The header's names of the gyroscope's fields (the first three numbers) give the other
+  /// unit than --gyro-unit ("Gyroscope X (deg/s)" read as rad/s: every angle 57 times too
+  /// large): a warning naming them and the fix; with --strict an io::InputError.
+  void check_gyro_unit(const Row& row) const;
 
   Context& ctx_;
   RowSource source_;
@@ -127,6 +131,8 @@ class SampleRun {
 
  private:
   bool skip_invalid_;
+  bool strict_;
+  bool gyro_degrees_;  ///< --gyro-unit deg/s
   double rate_hz_;
   std::unique_ptr<RowPrefetch> prefetch_;  ///< declared last: stopped first
 };

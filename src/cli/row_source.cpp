@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "cli/angle_unit.hpp"
 #include "cli/columns.hpp"
 #include "cli/fields.hpp"
 #include "cli/parallel.hpp"
@@ -374,6 +375,7 @@ void RowSource::resolve_layout(const Row& row) {
   if (reader_->json_objects() && spec_.rotation_columns.empty()) read_quaternion_by_key();
   check_quaternion_order(row);  // a --strict error leaves the source without layout
   check_quaternion_elsewhere(row);
+  check_angle_unit(row);
   has_layout_ = true;
   fields_read_ = 0;
   for (const std::vector<size_t>* cols : {&layout_.rotation_cols, &layout_.number_cols})
@@ -545,6 +547,34 @@ void RowSource::check_quaternion_elsewhere(const Row& row) const {
       pose ? fmt::format("{} with the translation's fields, then {}", spec_.rotation_option, fix)
            : fmt::format("{} {}", spec_.rotation_option, fix));
   const size_t line = json || names_line() == 0 ? row.line : names_line();
+  if (o_.strict)
+    throw io::InputError(fmt::format("{}:{}: {} (--strict)", reader_->input_name(), line, what));
+  ctx_.diag.warn(fmt::format("{}:{}: {}", reader_->input_name(), line, what), what);
+}
+
+void RowSource::check_angle_unit(const Row& row) const {
+  const Representation& from = layout_.from;
+  if (!from.has_angles() || layout_.rotation_cols.empty()) return;
+  // The fields that hold angles: axis-angle's fourth, every field of the others.
+  std::vector<size_t> angle_cols = layout_.rotation_cols;
+  if (from.kind == RepKind::axis_angle) angle_cols = {layout_.rotation_cols.back()};
+  const auto& names = reader_->field_names();
+  const NamedUnit read = from.degrees ? NamedUnit::degrees : NamedUnit::radians;
+  std::vector<std::string> other;  // the names that give the other unit
+  for (size_t col : angle_cols) {
+    const NamedUnit named = col < names.size() ? angle_unit_of_name(names[col]) : NamedUnit::none;
+    if (named != NamedUnit::none && named != read) other.push_back(header_label(col));
+  }
+  if (other.empty()) return;
+  Representation fixed = from;
+  fixed.degrees = !from.degrees;
+  const std::string what =
+      fmt::format("the {} {} in {} but {} {} reads {}: use {} {}{}",
+                  reader_->is_json() ? "JSON keys give" : "header gives", fmt::join(other, ","),
+                  unit_word(read == NamedUnit::degrees ? NamedUnit::radians : NamedUnit::degrees),
+                  spec_.from_option, to_string(from), unit_word(read), spec_.from_option,
+                  to_string(fixed), fixed.degrees ? "" : ":rad");
+  const size_t line = reader_->is_json() || names_line() == 0 ? row.line : names_line();
   if (o_.strict)
     throw io::InputError(fmt::format("{}:{}: {} (--strict)", reader_->input_name(), line, what));
   ctx_.diag.warn(fmt::format("{}:{}: {}", reader_->input_name(), line, what), what);

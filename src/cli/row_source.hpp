@@ -295,6 +295,11 @@ class RowSource {
   /// bias or a magnetometer after the orientation. A warning naming the fields and the fix
   /// (--columns qw,qx,qy,qz); with --strict an io::InputError as check_quaternion_order's.
   void check_quaternion_elsewhere(const Row& row) const;
+  /// The header's names (or JSON keys) of the angles of an euler, rotvec or axis-angle --from
+  /// give the other unit than it reads ("yaw [deg]" read in radians): a warning naming the
+  /// fields and the fix (--from euler:ZYX:deg); with --strict an io::InputError as
+  /// check_quaternion_order's.
+  void check_angle_unit(const Row& row) const;
   /// JSON objects without --columns are read by key: when the keys of the quaternion fields of
   /// a quat or pose --from name four distinct components (qx qy qz qw), the layout reads each
   /// component from the field its key names, whatever order --from gives.
