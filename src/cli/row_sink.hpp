@@ -119,9 +119,9 @@ class RowSink {
   /// field is not a time is an error there; with --time-unit-out it is converted.
   void set_in_place(InPlaceLayout layout, size_t time_col = RowLayout::npos);
   /// Writes a decoded row in place: its fields per set_in_place, the rotation `row.pose` (finite:
-  /// run_rows checks it) with --to. Throws io::ParseError at the row (input `source`'s name, the
-  /// rotation's first field) for an encoding that is not finite, or gimbal lock with --strict;
-  /// counts gimbal lock.
+  /// as decoded, or a step's result that run_rows checks) with --to. Throws io::ParseError at the
+  /// row (input `source`'s name, the rotation's first field) for an encoding that is not finite, or
+  /// gimbal lock with --strict; counts gimbal lock.
   void write_in_place(const RowSource& source, const Row& row);
   /// The same into `w` on a worker thread: gimbal lock is counted in `block`. Thread-safe:
   /// changes no member.
