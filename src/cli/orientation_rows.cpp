@@ -152,7 +152,6 @@ SampleRun::SampleRun(const SampleOptions& o, const SampleSettings& s, RowSpec sp
             o.plot_euler),
       clock_(source_, ctx, s, max_gap_s),
       skip_invalid_(o.common.skip_invalid),
-      strict_(o.common.strict),
       gyro_degrees_(s.correction.rad_s_per_unit != 1.0),
       rate_hz_(s.rate_hz) {
   sink_.set_time_output(s.time_out);
@@ -175,11 +174,7 @@ void SampleRun::check_gyro_unit(const Row& row) const {
       "the {} the gyroscope's fields {} in {} but --gyro-unit is {}: use --gyro-unit {}",
       source_.is_json() ? "JSON keys give" : "header gives", fmt::join(other, ","), unit,
       read == NamedUnit::degrees ? "deg/s" : "rad/s", unit);
-  const std::size_t line =
-      source_.is_json() || source_.names_line() == 0 ? row.line : source_.names_line();
-  const std::string located = fmt::format("{}:{}: {}", source_.input_name(), line, what);
-  if (strict_) throw io::InputError(located + " (--strict)");
-  ctx_.diag.warn(located, what);
+  source_.header_warning(row, what);
 }
 
 SampleRun::~SampleRun() = default;

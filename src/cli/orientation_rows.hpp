@@ -119,7 +119,7 @@ class SampleRun {
   virtual void before_error() {}
   /// The header's names of the gyroscope's fields (the first three numbers) give the other
   /// unit than --gyro-unit ("Gyroscope X (deg/s)" read as rad/s: every angle 57 times too
-  /// large): a warning naming them and the fix; with --strict an io::InputError.
+  /// large): a warning naming them and the fix (RowSource::header_warning).
   void check_gyro_unit(const Row& row) const;
 
   Context& ctx_;
@@ -131,7 +131,6 @@ class SampleRun {
 
  private:
   bool skip_invalid_;
-  bool strict_;
   bool gyro_degrees_;  ///< --gyro-unit deg/s
   double rate_hz_;
   std::unique_ptr<RowPrefetch> prefetch_;  ///< declared last: stopped first

@@ -194,6 +194,51 @@ std::optional<std::array<size_t, 4>> named_quaternion(const std::vector<std::str
   return run;
 }
 
+// The (row, column) a header name gives a matrix entry, 1-based or 0-based as written: letters
+// ("r", "R", "m", "T", "rot"), an optional '_', then two digits, each optionally after '_'
+// ("r11", "R_12", "m00", "T14", "r_1_2"); a leading '#' and a trailing unit are ignored.
+// nullopt for any other name.
+std::optional<std::pair<int, int>> matrix_entry(std::string_view name) {
+  const std::string text = component_text(name);
+  size_t i = 0;
+  while (i < text.size() && std::isalpha(static_cast<unsigned char>(text[i])))
+    ++i;
+  if (i == 0) return std::nullopt;
+  int digits[2];
+  for (int& d : digits) {
+    if (i < text.size() && text[i] == '_') ++i;
+    if (i >= text.size() || !std::isdigit(static_cast<unsigned char>(text[i]))) return std::nullopt;
+    d = text[i++] - '0';
+  }
+  if (i != text.size()) return std::nullopt;
+  return std::pair{digits[0], digits[1]};
+}
+
+// The (row, column), 0-based, of the k-th number a matrix or transform `rep` reads (`count`
+// numbers: 9, 12 or 16).
+std::pair<int, int> matrix_position(const Representation& rep, size_t count, size_t k) {
+  const int n = static_cast<int>(k);
+  if (rep.kind == RepKind::matrix)
+    return rep.column_major ? std::pair{n % 3, n / 3} : std::pair{n / 3, n % 3};
+  const int rows = count == 12 ? 3 : 4;
+  return rep.column_major ? std::pair{n % rows, n / rows} : std::pair{n / 4, n % 4};
+}
+
+// Whether the entries `named` (as matrix_entry gives them, one per number read, in reading
+// order) are where `rep` reads them: every name's (row, column), less the smallest index
+// written (0 or 1), is matrix_position's.
+bool entries_fit(const std::vector<std::pair<int, int>>& named, const Representation& rep) {
+  int base = 9;
+  for (const auto& [r, c] : named)
+    base = std::min({base, r, c});
+  if (base > 1) return false;
+  for (size_t k = 0; k < named.size(); ++k)
+    if (std::pair{named[k].first - base, named[k].second - base} !=
+        matrix_position(rep, named.size(), k))
+      return false;
+  return true;
+}
+
 }  // namespace
 
 char quaternion_component(std::string_view name) {
@@ -376,6 +421,7 @@ void RowSource::resolve_layout(const Row& row) {
   check_quaternion_order(row);  // a --strict error leaves the source without layout
   check_quaternion_elsewhere(row);
   check_angle_unit(row);
+  check_matrix_order(row);
   has_layout_ = true;
   fields_read_ = 0;
   for (const std::vector<size_t>* cols : {&layout_.rotation_cols, &layout_.number_cols})
@@ -475,11 +521,14 @@ void RowSource::check_quaternion_order(const Row& row) const {
                         spec_.rotation_option, fmt::join(in_order, ","))
           : fmt::format("use {} {}", spec_.rotation_option, fmt::join(in_order, ","));
   const bool json = reader_->is_json();
-  const size_t line = json || names_line() == 0 ? row.line : names_line();
-  std::string what =
-      fmt::format("the {} the quaternion fields {} ({}) but {} {} reads them {}: {}",
-                  json ? "JSON keys name" : "header names", fmt::join(read, ","), spelled(got),
-                  spec_.from_option, to_string(from), spelled(expected), fix);
+  header_warning(
+      row, fmt::format("the {} the quaternion fields {} ({}) but {} {} reads them {}: {}",
+                       json ? "JSON keys name" : "header names", fmt::join(read, ","), spelled(got),
+                       spec_.from_option, to_string(from), spelled(expected), fix));
+}
+
+void RowSource::header_warning(const Row& row, const std::string& what) const {
+  const size_t line = reader_->is_json() || names_line() == 0 ? row.line : names_line();
   // About the header, not a row: --skip-invalid would reject every row with it, so it ends the
   // run (io::InputError is not a row's error).
   if (o_.strict)
@@ -546,10 +595,7 @@ void RowSource::check_quaternion_elsewhere(const Row& row) const {
       spec_.rotation_option, pose ? "7 fields are the pose" : "4",
       pose ? fmt::format("{} with the translation's fields, then {}", spec_.rotation_option, fix)
            : fmt::format("{} {}", spec_.rotation_option, fix));
-  const size_t line = json || names_line() == 0 ? row.line : names_line();
-  if (o_.strict)
-    throw io::InputError(fmt::format("{}:{}: {} (--strict)", reader_->input_name(), line, what));
-  ctx_.diag.warn(fmt::format("{}:{}: {}", reader_->input_name(), line, what), what);
+  header_warning(row, what);
 }
 
 void RowSource::check_angle_unit(const Row& row) const {
@@ -574,10 +620,33 @@ void RowSource::check_angle_unit(const Row& row) const {
                   unit_word(read == NamedUnit::degrees ? NamedUnit::radians : NamedUnit::degrees),
                   spec_.from_option, to_string(from), unit_word(read), spec_.from_option,
                   to_string(fixed), fixed.degrees ? "" : ":rad");
-  const size_t line = reader_->is_json() || names_line() == 0 ? row.line : names_line();
-  if (o_.strict)
-    throw io::InputError(fmt::format("{}:{}: {} (--strict)", reader_->input_name(), line, what));
-  ctx_.diag.warn(fmt::format("{}:{}: {}", reader_->input_name(), line, what), what);
+  header_warning(row, what);
+}
+
+void RowSource::check_matrix_order(const Row& row) const {
+  const Representation& from = layout_.from;
+  const std::vector<size_t>& cols = layout_.rotation_cols;
+  if ((from.kind != RepKind::matrix && from.kind != RepKind::transform) || cols.empty()) return;
+  const auto& names = reader_->field_names();
+  std::vector<std::pair<int, int>> named;
+  std::vector<std::string> labels;
+  for (size_t col : cols) {
+    const auto entry = col < names.size() ? matrix_entry(names[col]) : std::nullopt;
+    if (!entry) return;  // not every field named as an entry
+    named.push_back(*entry);
+    labels.push_back(header_label(col));
+  }
+  Representation other = from;
+  other.column_major = !from.column_major;
+  if (entries_fit(named, from) || !entries_fit(named, other)) return;
+  const std::string order = from.column_major ? "row-major" : "column-major";
+  const std::string what = fmt::format(
+      "the {} the {} fields {} in {} order but {} {} reads them {}: use {} {}",
+      reader_->is_json() ? "JSON keys name" : "header names",
+      from.kind == RepKind::matrix ? "matrix" : "transform", fmt::join(labels, ","), order,
+      spec_.from_option, to_string(from), from.column_major ? "column-major" : "row-major",
+      spec_.from_option, to_string(other));
+  header_warning(row, what);
 }
 
 void RowSource::check_field_count(const Row& row) const {

@@ -229,6 +229,11 @@ class RowSource {
   /// not a number", "'nan' is not a finite number", "missing field: the row has 3 fields").
   /// Reads row.fields: usable before decode, after resolve_layout.
   double number(const Row& row, size_t col) const;
+  /// What a check of the header (this class's, or integrate's and fuse's gyroscope unit) found
+  /// about the input's names, not about a row: a warning "<input>:<line>: <what>" at the names
+  /// line (JSON: `row`'s line); with --strict an io::InputError "<input>:<line>: <what>
+  /// (--strict)", which ends the run also with --skip-invalid.
+  void header_warning(const Row& row, const std::string& what) const;
   /// An io::ParseError at `row`'s line and field `col` (RowLayout::npos: the whole row).
   [[noreturn]] void fail(const Row& row, size_t col, const std::string& what) const;
 
@@ -300,6 +305,11 @@ class RowSource {
   /// fields and the fix (--from euler:ZYX:deg); with --strict an io::InputError as
   /// check_quaternion_order's.
   void check_angle_unit(const Row& row) const;
+  /// The header's names (or JSON keys) of the fields a matrix or transform --from reads name
+  /// its entries (r11, R_12, m00, T14) in the other storage order (rotkit's matrix:col output,
+  /// r11,r21,r31,..., read by --from matrix: every rotation inverted): a warning naming the fix
+  /// (--from matrix:col); with --strict an io::InputError as check_quaternion_order's.
+  void check_matrix_order(const Row& row) const;
   /// JSON objects without --columns are read by key: when the keys of the quaternion fields of
   /// a quat or pose --from name four distinct components (qx qy qz qw), the layout reads each
   /// component from the field its key names, whatever order --from gives.
