@@ -239,6 +239,16 @@ bool entries_fit(const std::vector<std::pair<int, int>>& named, const Representa
   return true;
 }
 
+// The axis a header name gives an angle as roll (x), pitch (y) or yaw (z), with any case,
+// '#' and unit ("Roll [deg]", "yaw_rad" is not: a unit after '_' is part of the word); -1 else.
+int roll_pitch_yaw_axis(std::string_view name) {
+  std::string text = component_text(name);
+  if (text == "roll") return 0;
+  if (text == "pitch") return 1;
+  if (text == "yaw") return 2;
+  return -1;
+}
+
 }  // namespace
 
 char quaternion_component(std::string_view name) {
@@ -422,6 +432,7 @@ void RowSource::resolve_layout(const Row& row) {
   check_quaternion_elsewhere(row);
   check_angle_unit(row);
   check_matrix_order(row);
+  check_euler_names(row);
   has_layout_ = true;
   fields_read_ = 0;
   for (const std::vector<size_t>* cols : {&layout_.rotation_cols, &layout_.number_cols})
@@ -525,6 +536,48 @@ void RowSource::check_quaternion_order(const Row& row) const {
       row, fmt::format("the {} the quaternion fields {} ({}) but {} {} reads them {}: {}",
                        json ? "JSON keys name" : "header names", fmt::join(read, ","), spelled(got),
                        spec_.from_option, to_string(from), spelled(expected), fix));
+}
+
+void RowSource::check_euler_names(const Row& row) const {
+  const Representation& from = layout_.from;
+  const std::vector<size_t>& cols = layout_.rotation_cols;
+  if (from.kind != RepKind::euler || from.euler.proper() || cols.size() != 3) return;
+  const auto& names = reader_->field_names();
+  std::array<int, 3> named{};  // the axis each field's name gives
+  std::vector<std::string> labels;
+  for (size_t k = 0; k < 3; ++k) {
+    named[k] = cols[k] < names.size() ? roll_pitch_yaw_axis(names[cols[k]]) : -1;
+    if (named[k] < 0) return;
+    labels.push_back(header_label(cols[k]));
+  }
+  if (named == from.euler.axes) return;
+  std::array<int, 3> sorted = named;
+  std::sort(sorted.begin(), sorted.end());
+  if (sorted != std::array<int, 3>{0, 1, 2}) return;  // not roll, pitch and yaw once each
+  // --columns: the named fields in the order of --from's axes (about x: roll, y: pitch, z: yaw).
+  std::vector<std::string> in_order;
+  for (int axis : from.euler.axes)
+    in_order.push_back(header_label(
+        cols[static_cast<size_t>(std::find(named.begin(), named.end(), axis) - named.begin())]));
+  std::string fix = fmt::format("use {} {}", spec_.rotation_option, fmt::join(in_order, ","));
+  // The same rotations with the fields in the names' order: the reversed sequence, intrinsic
+  // for extrinsic (euler:ZYX of yaw,pitch,roll is euler:xyz of roll,pitch,yaw).
+  const std::array<int, 3> reversed{from.euler.axes[2], from.euler.axes[1], from.euler.axes[0]};
+  if (named == reversed) {
+    Representation other = from;
+    other.euler.axes = reversed;
+    other.euler.intrinsic = !from.euler.intrinsic;
+    fix += fmt::format(", or {} {} (the same rotations)", spec_.from_option, to_string(other));
+  }
+  const char* const axis_name[] = {"X", "Y", "Z"};
+  std::vector<std::string> read;
+  for (int axis : from.euler.axes)
+    read.push_back(axis_name[axis]);
+  header_warning(row, fmt::format("the {} the angles {} but {} {} reads them as the angles about "
+                                  "{} (roll about X, pitch about Y, yaw about Z): {}",
+                                  reader_->is_json() ? "JSON keys name" : "header names",
+                                  fmt::join(labels, ","), spec_.from_option, to_string(from),
+                                  fmt::join(read, ","), fix));
 }
 
 void RowSource::header_warning(const Row& row, const std::string& what) const {
