@@ -541,8 +541,28 @@ void RowSource::check_quaternion_order(const Row& row) const {
 void RowSource::check_euler_names(const Row& row) const {
   const Representation& from = layout_.from;
   const std::vector<size_t>& cols = layout_.rotation_cols;
-  if (from.kind != RepKind::euler || from.euler.proper() || cols.size() != 3) return;
+  if (from.kind != RepKind::euler || cols.size() != 3) return;
   const auto& names = reader_->field_names();
+  // The names rotkit writes for euler:SEQ: the sequence's letters numbered 1 to 3 ("Z1,Y2,X3"
+  // for ZYX, "z1,x2,z3" for zxz).
+  std::string seq;
+  for (size_t k = 0; k < 3 && cols[k] < names.size(); ++k) {
+    const std::string_view name = trim_blanks(names[cols[k]]);
+    if (name.size() == 2 && name[1] == static_cast<char>('1' + k)) seq += name[0];
+  }
+  const std::optional<EulerSequence> written =
+      seq.size() == 3 ? parse_euler_sequence(seq) : std::nullopt;
+  if (written && !(*written == from.euler)) {
+    Representation other = from;
+    other.euler = *written;
+    header_warning(row, fmt::format("the {} the angles {}1,{}2,{}3 (rotkit's names for euler:{}) "
+                                    "but {} {} reads another sequence: use {} {}",
+                                    reader_->is_json() ? "JSON keys name" : "header names", seq[0],
+                                    seq[1], seq[2], written->name(), spec_.from_option,
+                                    to_string(from), spec_.from_option, to_string(other)));
+    return;
+  }
+  if (from.euler.proper()) return;
   std::array<int, 3> named{};  // the axis each field's name gives
   std::vector<std::string> labels;
   for (size_t k = 0; k < 3; ++k) {

@@ -310,10 +310,11 @@ class RowSource {
   /// r11,r21,r31,..., read by --from matrix: every rotation inverted): a warning naming the fix
   /// (--from matrix:col); with --strict an io::InputError as check_quaternion_order's.
   void check_matrix_order(const Row& row) const;
-  /// The header's names (or JSON keys) of the three angles of a Tait-Bryan --from are roll,
-  /// pitch and yaw (the angles about x, y and z) in another order than its axes (roll,pitch,yaw
-  /// read by euler:ZYX, whose first angle is about Z): a warning naming the fix (--columns
-  /// yaw,pitch,roll, or the equivalent euler:xyz); with --strict an io::InputError.
+  /// The header's names (or JSON keys) of the three angles of an euler --from are rotkit's for
+  /// another sequence (Z1,Y2,X3 read by euler:XYZ: use --from euler:ZYX), or, for a Tait-Bryan
+  /// one, roll, pitch and yaw (the angles about x, y and z) in another order than its axes
+  /// (roll,pitch,yaw read by euler:ZYX, whose first angle is about Z: --columns yaw,pitch,roll,
+  /// or the equivalent euler:xyz): a warning naming the fix; with --strict an io::InputError.
   void check_euler_names(const Row& row) const;
   /// JSON objects without --columns are read by key: when the keys of the quaternion fields of
   /// a quat or pose --from name four distinct components (qx qy qz qw), the layout reads each
