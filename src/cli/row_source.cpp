@@ -543,23 +543,20 @@ void RowSource::check_euler_names(const Row& row) const {
   const std::vector<size_t>& cols = layout_.rotation_cols;
   if (from.kind != RepKind::euler || cols.size() != 3) return;
   const auto& names = reader_->field_names();
-  // The names rotkit writes for euler:SEQ: the sequence's letters numbered 1 to 3 ("Z1,Y2,X3"
-  // for ZYX, "z1,x2,z3" for zxz).
-  std::string seq;
-  for (size_t k = 0; k < 3 && cols[k] < names.size(); ++k) {
-    const std::string_view name = trim_blanks(names[cols[k]]);
-    if (name.size() == 2 && name[1] == static_cast<char>('1' + k)) seq += name[0];
-  }
-  const std::optional<EulerSequence> written =
-      seq.size() == 3 ? parse_euler_sequence(seq) : std::nullopt;
-  if (written && !(*written == from.euler)) {
-    Representation other = from;
-    other.euler = *written;
-    header_warning(row, fmt::format("the {} the angles {}1,{}2,{}3 (rotkit's names for euler:{}) "
-                                    "but {} {} reads another sequence: use {} {}",
-                                    reader_->is_json() ? "JSON keys name" : "header names", seq[0],
-                                    seq[1], seq[2], written->name(), spec_.from_option,
-                                    to_string(from), spec_.from_option, to_string(other)));
+  // The names rotkit writes for another sequence's angles (field_names: "Z1,Y2,X3" for ZYX,
+  // "z1,x2,z3" for zxz).
+  std::vector<std::string> read_names;
+  for (size_t col : cols)
+    read_names.emplace_back(col < names.size() ? trim_blanks(names[col]) : std::string_view());
+  for (const EulerSequence& seq : all_euler_sequences()) {
+    Representation written = from;
+    written.euler = seq;
+    if (seq == from.euler || rotkit::field_names(written) != read_names) continue;
+    header_warning(row, fmt::format("the {} the angles {} (rotkit's names for euler:{}) but {} {} "
+                                    "reads another sequence: use {} {}",
+                                    reader_->is_json() ? "JSON keys name" : "header names",
+                                    fmt::join(read_names, ","), seq.name(), spec_.from_option,
+                                    to_string(from), spec_.from_option, to_string(written)));
     return;
   }
   if (from.euler.proper()) return;
