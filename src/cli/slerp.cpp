@@ -249,11 +249,7 @@ class QuerySource {
  public:
   QuerySource(const SlerpOptions& o, const KeyframeInterpolator& interp,
               const KeyframeReader& keyframes, double units_per_second, Context& ctx)
-      : o_(o),
-        interp_(interp),
-        keyframes_(keyframes),
-        units_per_second_(units_per_second),
-        diag_(ctx.diag) {
+      : o_(o), interp_(interp), keyframes_(keyframes), units_per_second_(units_per_second) {
     if (!o.at.empty()) {
       RowSpec spec;
       spec.rotation = false;
@@ -384,7 +380,7 @@ class QuerySource {
     const std::string what = fmt::format(
         "the query time is the row's first field; {} not written (only the time passes through)",
         which);
-    diag_.warn(fmt::format("{}:{}: {}", name_, row.line, what), what);
+    at_->context().diag.warn(fmt::format("{}:{}: {}", name_, row.line, what), what);
   }
 
   /// A computed time: -p decimals, but whole nanoseconds stay integers.
@@ -407,7 +403,6 @@ class QuerySource {
   const KeyframeInterpolator& interp_;
   const KeyframeReader& keyframes_;
   double units_per_second_;
-  Diagnostics& diag_;
   std::unique_ptr<RowSource> at_;
   Row row_;
   std::vector<Timestamp> list_;
