@@ -142,7 +142,7 @@ class RotationRows {
   Timestamp time() const { return source_.time(row_); }
   /// The output name of the first field (empty when the input has no header that fits).
   std::string time_name() const {
-    return names_fit() && !source_.field_names().empty() ? source_.field_names()[0] : "";
+    return names_fit() && !source_.field_names().empty() ? source_.field_title(0) : "";
   }
   bool names_fit() const { return source_.layout().names_fit; }
 

@@ -34,7 +34,7 @@ OrientationRows::OrientationRows(const RowSource& source, RowSink& sink, Context
 void OrientationRows::write_headers() {
   std::vector<std::string> names;
   if (source_.layout().names_fit) {
-    names.push_back(timed_ ? sink_.time_name(source_.field_names()[source_.layout().time_col])
+    names.push_back(timed_ ? sink_.time_name(source_.field_title(source_.layout().time_col))
                            : std::string("t"));
     for (auto& n : field_names(to_))
       names.push_back(std::move(n));

@@ -837,6 +837,10 @@ const std::vector<std::string>& RowSource::field_names() const {
   return reader_->field_names();
 }
 
+std::string RowSource::field_title(size_t col) const {
+  return std::string(reader_->field_title(col));
+}
+
 size_t RowSource::names_line() const {
   return reader_->names_line();
 }

@@ -245,6 +245,9 @@ class RowSource {
   bool is_json() const;
   /// The header's field names (or the keys of JSON objects); known after the first data row.
   const std::vector<std::string>& field_names() const;
+  /// Field `col`'s name for a header that names the output's fields: its name, or where the
+  /// names line leaves it empty that of a header line above it (io::RecordReader::field_title).
+  std::string field_title(size_t col) const;
 
   /// A held header line or comment (see next()), in input order.
   struct HeldLine {

@@ -159,7 +159,7 @@ class KeyframeReader {
   std::vector<std::string> output_names(const Representation& to) const {
     std::vector<std::string> names;
     if (!source_.layout().names_fit) return names;
-    names.push_back(source_.field_names()[source_.layout().time_col]);
+    names.push_back(source_.field_title(source_.layout().time_col));
     for (auto& n : field_names(to))
       names.push_back(std::move(n));
     return names;

@@ -565,8 +565,10 @@ void ErrorRows::open() {
   sink_.open(*ref_.source);
   const std::vector<std::string>& names = ref_.source->field_names();
   if (timed_)
-    sink_.write_headers(*ref_.source, {names.empty() ? "" : sink_.time_name(names[0]), error_name_},
-                        HeaderLines::names_only);
+    sink_.write_headers(
+        *ref_.source,
+        {names.empty() ? "" : sink_.time_name(ref_.source->field_title(0)), error_name_},
+        HeaderLines::names_only);
   else
     sink_.write_headers(*ref_.source, {error_name_}, HeaderLines::names_only);
 }

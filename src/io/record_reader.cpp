@@ -316,6 +316,7 @@ bool RecordReader::passes_data_row_test(std::string_view line, size_t no) {
   if (data_row_test_(candidate)) return true;
   format_ = format;
   names_.clear();
+  titles_above_.clear();
   names_line_ = 0;
   names_prefix_.clear();
   return false;
@@ -360,45 +361,75 @@ void RecordReader::begin_json(std::string_view line, size_t no) {
     h.kind = Record::Kind::comment;  // blank lines before JSON
 }
 
+std::vector<std::string> RecordReader::header_fields(std::string_view text,
+                                                    std::string* prefix) const {
+  std::string_view t = text;
+  const size_t lead = t.size() - t.substr(t.find_first_not_of(" \t")).size();
+  t.remove_prefix(lead);
+  std::string pre(text.substr(0, lead));
+  if (!t.empty() && t.front() == '#') {
+    t.remove_prefix(1);
+    pre += '#';
+    while (!t.empty() && t.front() == ' ') {
+      pre += ' ';
+      t.remove_prefix(1);
+    }
+  }
+  if (prefix) *prefix = std::move(pre);
+  std::vector<std::string_view> parts;
+  split(t, parts);
+  std::vector<std::string> names;
+  for (auto p : parts) {
+    p = trim(p);
+    if (p.size() >= 2 && p.front() == '"' && p.back() == '"') {  // "k""q" is k"q
+      std::string name;
+      const std::string_view inner = p.substr(1, p.size() - 2);
+      for (size_t i = 0; i < inner.size(); ++i) {
+        name.push_back(inner[i]);
+        if (inner[i] == '"' && i + 1 < inner.size() && inner[i + 1] == '"') ++i;
+      }
+      names.push_back(std::move(name));
+      continue;
+    }
+    names.emplace_back(p);
+  }
+  while (!names.empty() && names.back().empty())
+    names.pop_back();
+  return names;
+}
+
 void RecordReader::take_field_names() {
   names_.clear();
+  titles_above_.clear();
   names_line_ = 0;
   names_prefix_.clear();
-  for (auto it = held_.rbegin(); it != held_.rend(); ++it) {
-    if (is_blank(it->text)) continue;
-    std::string_view t = it->text;
-    const size_t lead = t.size() - t.substr(t.find_first_not_of(" \t")).size();
-    t.remove_prefix(lead);
-    names_prefix_ = std::string(it->text.substr(0, lead));
-    if (!t.empty() && t.front() == '#') {
-      t.remove_prefix(1);
-      names_prefix_ += '#';
-      while (!t.empty() && t.front() == ' ') {
-        names_prefix_ += ' ';
-        t.remove_prefix(1);
-      }
+  auto it = held_.rbegin();
+  while (it != held_.rend() && is_blank(it->text))
+    ++it;
+  if (it == held_.rend()) return;
+  names_ = header_fields(it->text, &names_prefix_);
+  names_line_ = it->line;
+  // A grouped header ("Time (s);Vicon Orientation;;;" over ";W;X;Y;Z"): a field the names line
+  // leaves empty is titled by the nearest header line above it that names it. Lines starting
+  // with '#' above the names are comments ("# ground truth trajectory"), not titles.
+  titles_above_.resize(names_.size());
+  for (++it; it != held_.rend(); ++it) {
+    const std::string_view t = trim(it->text);
+    if (it->kind != Record::Kind::header || t.empty() || t.front() == '#') continue;
+    const std::vector<std::string> above = header_fields(it->text, nullptr);
+    for (size_t i = 0; i < above.size(); ++i) {
+      if (i >= titles_above_.size()) titles_above_.resize(i + 1);
+      if ((i >= names_.size() || names_[i].empty()) && titles_above_[i].empty())
+        titles_above_[i] = above[i];
     }
-    std::vector<std::string_view> parts;
-    split(t, parts);
-    for (auto p : parts) {
-      p = trim(p);
-      if (p.size() >= 2 && p.front() == '"' && p.back() == '"') {  // "k""q" is k"q
-        std::string name;
-        const std::string_view inner = p.substr(1, p.size() - 2);
-        for (size_t i = 0; i < inner.size(); ++i) {
-          name.push_back(inner[i]);
-          if (inner[i] == '"' && i + 1 < inner.size() && inner[i + 1] == '"') ++i;
-        }
-        names_.push_back(std::move(name));
-        continue;
-      }
-      names_.emplace_back(p);
-    }
-    while (!names_.empty() && names_.back().empty())
-      names_.pop_back();
-    names_line_ = it->line;
-    return;
   }
+}
+
+std::string_view RecordReader::field_title(size_t col) const {
+  const std::vector<std::string>& names = field_names();
+  if (col < names.size() && !names[col].empty()) return names[col];
+  if (!is_json() && col < titles_above_.size()) return titles_above_[col];
+  return {};
 }
 
 void RecordReader::classify_line(std::string_view line, size_t no, Record& rec) const {

@@ -73,6 +73,10 @@ class RecordReader {
   /// (a leading '#' and surrounding spaces removed, trailing empty names dropped). Known once the
   /// first data row was read (headers are held back until then).
   const std::vector<std::string>& field_names() const { return is_json() ? json_.names() : names_; }
+  /// The title of field `col` (0-based): its name, or where the names line leaves it empty the
+  /// same field of the nearest header line above that names it (a grouped header: "Time (s)" of
+  /// "Time (s);Vicon Orientation;;;" over ";W;X;Y;Z"); empty when none does.
+  std::string_view field_title(size_t col) const;
   /// Line number of the last header line (0: none) and its prefix ("#", "# " or "").
   size_t names_line() const { return names_line_; }
   const std::string& names_prefix() const { return names_prefix_; }
@@ -99,8 +103,11 @@ class RecordReader {
   void detect_json(std::string_view line);
   /// JSON detected at `line`: it starts the document (or is the first JSON Lines row).
   void begin_json(std::string_view line, size_t line_no);
-  /// Field names from the last non-blank header line.
+  /// Field names from the last non-blank header line (and titles_above_ from those above it).
   void take_field_names();
+  /// The names of the fields of header line `text` (quotes, surrounding spaces and a leading '#'
+  /// removed, trailing empty names dropped); `prefix` (when given) is set to what precedes them.
+  std::vector<std::string> header_fields(std::string_view text, std::string* prefix) const;
   bool pop_held(Record& record);
   bool next_json(Record& record);
   void parse_json_row(std::string_view text, size_t line, Record& record);
@@ -125,6 +132,7 @@ class RecordReader {
   std::vector<std::string> names_;  // text input: the fields of the last header line
   size_t names_line_ = 0;
   std::string names_prefix_;
+  std::vector<std::string> titles_above_;  // field_title's names from header lines above names_
 
   struct Held {
     Record::Kind kind;

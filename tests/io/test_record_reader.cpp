@@ -162,6 +162,39 @@ TEST_CASE("fields are untrimmed and empty fields are kept", "[record_reader]") {
   CHECK(h.names == V{"", "qw"});
 }
 
+/// field_title(0..n-1) of `text` after reading it all.
+V titles_of(const std::string& text, size_t n) {
+  RecordReader r(string_source(text), "in.txt");
+  Record rec;
+  while (r.next(rec)) {
+  }
+  V out;
+  for (size_t i = 0; i < n; ++i)
+    out.emplace_back(r.field_title(i));
+  return out;
+}
+
+TEST_CASE("field titles of a grouped header", "[record_reader]") {
+  // The ahrs package's repoIMU.csv: a group line over the names line, the time named only above.
+  const std::string ahrs =
+      "Time (s);Vicon Orientation;;;;IMU Gyroscope;;;\n"
+      ";W;X;Y;Z;X;Y;Z;\n"
+      "0.08;1;0;0;0;0.1;0.2;0.3;\n";
+  CHECK(titles_of(ahrs, 9) == V{"Time (s)", "W", "X", "Y", "Z", "X", "Y", "Z", ""});
+  // The names stay the names line's: --columns and the header checks read those.
+  CHECK(read_text(ahrs).names == V{"", "W", "X", "Y", "Z", "X", "Y", "Z"});
+  // A quoted name unquoted; the nearest line above that names the field.
+  CHECK(titles_of("\"t [s]\",a,b\n,qw,\n0,1,2\n", 3) == V{"t [s]", "qw", "b"});
+  CHECK(titles_of("t,a,b\nx,,\n,qw,\n0,1,2\n", 3) == V{"x", "qw", "b"});
+  // A names line that names every field: the lines above change nothing.
+  CHECK(titles_of("title,,\nt,qw,qx\n0,1,0\n", 3) == V{"t", "qw", "qx"});
+  // Comments above are not header lines (TUM's "# ground truth trajectory").
+  CHECK(titles_of("# a comment\n,qw\n0,1\n", 2) == V{"", "qw"});
+  // No header: no titles. JSON objects: their keys.
+  CHECK(titles_of("0,1\n", 2) == V{"", ""});
+  CHECK(titles_of("{\"t\": 0, \"qw\": 1}\n", 2) == V{"t", "qw"});
+}
+
 TEST_CASE("semicolon-, tab- and whitespace-separated input", "[record_reader]") {
   struct Case {
     std::string text;
