@@ -49,6 +49,8 @@ std::string label_of(const LayoutInput& in, size_t col) {
   return std::to_string(col + 1);
 }
 
+std::string columns_hint(const RowSpec& spec, const LayoutInput& in, int count);
+
 // The extra numbers' fields of the default rules.
 void resolve_numbers(const RowSpec& spec, const LayoutInput& in, RowLayout& layout) {
   try {
@@ -77,8 +79,9 @@ void resolve_rotation(const RowSpec& spec, const LayoutInput& in, RowLayout& lay
     const size_t after = in.effective_count > t + 1 ? in.effective_count - t - 1 : 0;
     if (std::find(counts.begin(), counts.end(), static_cast<int>(after)) == counts.end())
       throw io::ParseError(in.input, in.line, "",
-                           fmt::format("expected a time and {} numbers for {}, got {} fields",
-                                       counts.back(), to_string(in.from), in.effective_count));
+                           fmt::format("expected a time and {} numbers for {}, got {} fields{}",
+                                       counts.back(), to_string(in.from), in.effective_count,
+                                       columns_hint(spec, in, counts.back())));
     for (size_t i = t + 1; i < in.effective_count; ++i)
       layout.rotation_cols.push_back(i);
     return;
@@ -109,8 +112,9 @@ void resolve_rotation(const RowSpec& spec, const LayoutInput& in, RowLayout& lay
   if (layout.rotation_cols.empty())
     throw io::ParseError(
         in.input, in.line, "",
-        fmt::format("expected {} numbers for {}, got {}", counts.back(), to_string(in.from),
-                    in.effective_count - layout.number_cols.size()));
+        fmt::format("expected {} numbers for {}, got {}{}", counts.back(), to_string(in.from),
+                    in.effective_count - layout.number_cols.size(),
+                    columns_hint(spec, in, counts.back())));
 }
 
 // A quaternion prefix (quaternion_component): one of its parts is q, quat, quaternion or
@@ -192,6 +196,32 @@ std::optional<std::array<size_t, 4>> named_quaternion(const std::vector<std::str
     run = field;
   }
   return run;
+}
+
+// What an error about the count of a row's fields adds when the header names them: the
+// quaternion the names give (for --from quat or pose) and the option that picks the fields.
+std::string columns_hint(const RowSpec& spec, const LayoutInput& in, int count) {
+  // Too few fields: nothing to pick from.
+  if (in.names.empty() || !spec.rotation_columns.empty() ||
+      in.effective_count <= static_cast<size_t>(count))
+    return "";
+  std::string quaternion;
+  const std::optional<std::array<size_t, 4>> named =
+      in.from.kind == RepKind::quat || in.from.kind == RepKind::pose ? named_quaternion(in.names)
+                                                                     : std::nullopt;
+  if (named) {
+    const std::array<size_t, 4>& f = *named;
+    const bool run = f[1] == f[0] + 1 && f[2] == f[1] + 1 && f[3] == f[2] + 1;
+    const std::string fields = run ? fmt::format("{}-{}", f[0] + 1, f[3] + 1)
+                                   : fmt::format("{},{},{},{}", f[0] + 1, f[1] + 1, f[2] + 1,
+                                                 f[3] + 1);
+    quaternion = fmt::format(" (the {} a quaternion's w,x,y,z in fields {}: {},{},{},{})",
+                             in.json_objects ? "keys name" : "header names", fields,
+                             in.names[f[0]], in.names[f[1]], in.names[f[2]], in.names[f[3]]);
+  }
+  return fmt::format("{}; pick the {} fields of {} with {} (1-based indices, ranges or {})",
+                     quaternion, count, to_string(in.from), spec.rotation_option,
+                     in.json_objects ? "keys" : "header names");
 }
 
 // The (row, column) a header name gives a matrix entry, 1-based or 0-based as written: letters
