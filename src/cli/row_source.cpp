@@ -212,12 +212,12 @@ std::string columns_hint(const RowSpec& spec, const LayoutInput& in, int count) 
   if (named) {
     const std::array<size_t, 4>& f = *named;
     const bool run = f[1] == f[0] + 1 && f[2] == f[1] + 1 && f[3] == f[2] + 1;
-    const std::string fields = run ? fmt::format("{}-{}", f[0] + 1, f[3] + 1)
-                                   : fmt::format("{},{},{},{}", f[0] + 1, f[1] + 1, f[2] + 1,
-                                                 f[3] + 1);
+    const std::string fields =
+        run ? fmt::format("{}-{}", f[0] + 1, f[3] + 1)
+            : fmt::format("{},{},{},{}", f[0] + 1, f[1] + 1, f[2] + 1, f[3] + 1);
     quaternion = fmt::format(" (the {} a quaternion's w,x,y,z in fields {}: {},{},{},{})",
-                             in.json_objects ? "keys name" : "header names", fields,
-                             in.names[f[0]], in.names[f[1]], in.names[f[2]], in.names[f[3]]);
+                             in.json_objects ? "keys name" : "header names", fields, in.names[f[0]],
+                             in.names[f[1]], in.names[f[2]], in.names[f[3]]);
   }
   return fmt::format("{}; pick the {} fields of {} with {} (1-based indices, ranges or {})",
                      quaternion, count, to_string(in.from), spec.rotation_option,
