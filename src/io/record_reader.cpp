@@ -362,7 +362,7 @@ void RecordReader::begin_json(std::string_view line, size_t no) {
 }
 
 std::vector<std::string> RecordReader::header_fields(std::string_view text,
-                                                    std::string* prefix) const {
+                                                     std::string* prefix) const {
   std::string_view t = text;
   const size_t lead = t.size() - t.substr(t.find_first_not_of(" \t")).size();
   t.remove_prefix(lead);
