@@ -84,7 +84,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
           }
         }
       });
-  (void)reader.field_names();
+  // A field's title is its name where the names line gives one (a header line above otherwise).
+  const std::vector<std::string>& names = reader.field_names();
+  for (size_t i = 0; i < names.size() + 2; ++i) {
+    const std::string_view title = reader.field_title(i);
+    if (i < names.size() && !names[i].empty()) FUZZ_CHECK(title == names[i]);
+    if (reader.is_json()) FUZZ_CHECK(i < names.size() || title.empty());
+  }
   if (is_text_format(format) && !counted_header_limit) {
     const size_t lines = count_lines(text);
     FUZZ_CHECK(records + errors == lines, "%zu records + %zu errors for %zu lines", records, errors,
