@@ -47,17 +47,21 @@ void add_input_options(CLI::App& app, CommonOptions& o) {
       ->type_name("LIST");
 }
 
+void add_precision_option(CLI::App& app, int& precision) {
+  app.add_option("-p,--precision", precision,
+                 "Print N decimals (default: the shortest text that reads back to the same "
+                 "double)")
+      ->type_name("N")
+      ->check(CLI::Range(0, 17));
+}
+
 void add_output_options(CLI::App& app, CommonOptions& o) {
   app.add_option("-F,--format", o.format,
                  "Output format: csv, tsv, ssv (space-separated), json, jsonl, text (aligned in "
                  "columns 24 wide); "
                  "default: the input's format and delimiter (csv for values on the command line)")
       ->type_name("FMT");
-  app.add_option("-p,--precision", o.precision,
-                 "Print N decimals (default: the shortest text that reads back to the same "
-                 "double)")
-      ->type_name("N")
-      ->check(CLI::Range(0, 17));
+  add_precision_option(app, o.precision);
   app.add_flag("--no-header", o.no_header,
                "Write no header lines (the input's header is still read, so --columns can name "
                "its fields): for output split into blocks, e.g. by GNU parallel --pipe --header 1");

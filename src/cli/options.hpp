@@ -22,6 +22,8 @@ void add_representation_options(CLI::App& app, CommonOptions& o, const std::stri
 void add_input_options(CLI::App& app, CommonOptions& o);
 /// --format, --precision, --no-header, --line-buffered, --threads.
 void add_output_options(CLI::App& app, CommonOptions& o);
+/// -p/--precision N (0 to 17 decimals; -1, the default: the shortest text that reads back).
+void add_precision_option(CLI::App& app, int& precision);
 /// --quiet, --strict, --skip-invalid.
 void add_check_options(CLI::App& app, CommonOptions& o);
 

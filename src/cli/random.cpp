@@ -99,11 +99,7 @@ Runner setup_random(CLI::App& app) {
                  "columns 24 wide)")
       ->capture_default_str()
       ->type_name("FMT");
-  app.add_option("-p,--precision", o->precision,
-                 "Print N decimals (default: the shortest text that reads back to the same "
-                 "double)")
-      ->type_name("N")
-      ->check(CLI::Range(0, 17));
+  add_precision_option(app, o->precision);
   app.add_flag("--header", o->header, "Start csv, tsv and ssv output with a line of field names");
   app.add_flag("--no-header", o->no_header, "No header line, not even text's");
   app.add_flag("--line-buffered", o->line_buffered,

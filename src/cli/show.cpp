@@ -181,11 +181,7 @@ Runner setup_show(CLI::App& app) {
       ->capture_default_str()
       ->type_name("FMT")
       ->check(CLI::IsMember({"text", "json"}));
-  app.add_option("-p,--precision", o->precision,
-                 "Print N decimals (default: the shortest text that reads back to the same "
-                 "double)")
-      ->type_name("N")
-      ->check(CLI::Range(0, 17));
+  add_precision_option(app, o->precision);
   app.add_flag("-q,--quiet", o->quiet, "No warnings on stderr");
   app.add_flag("--strict", o->strict, "A quaternion or matrix that needs normalizing is an error");
   app.add_option("ROT", o->values,
