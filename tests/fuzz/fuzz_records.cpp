@@ -60,8 +60,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
                    "blank data row at line %zu", rec.line);
         FUZZ_CHECK(!rec.fields.empty());
         if (reader.format() == InputFormat::whitespace) {
+          // Spaces split fields but inside a quoted field ("a b" as ssv output writes it).
           for (auto f : rec.fields)
-            FUZZ_CHECK(!f.empty() && f.find_first_of(" \t") == std::string_view::npos);
+            FUZZ_CHECK(!f.empty() &&
+                       (f.front() == '"' || f.find_first_of(" \t") == std::string_view::npos));
         } else {
           // Splitting loses no byte: the fields joined by the delimiter are the row.
           std::string joined;
