@@ -64,6 +64,7 @@ int run(const ConvertOptions& o, Context& ctx) {
     double units_per_second = 1.0;
     parse_time_unit(o.time_unit.empty() ? "s" : o.time_unit, units_per_second);
     run.time_out = resolve_time_output(o.time_unit_out, units_per_second);
+    spec.time_units_per_second = units_per_second;
   }
   return run_rows(std::move(input), common, from, to, std::move(spec), ctx, nullptr, run);
 }

@@ -65,8 +65,11 @@ Examples:
 
 /// The layout of one input of diff: the rotation by its --columns option (default: the last
 /// fields), and the first field as the time when it is not a rotation field.
-RowSpec rotation_rows_spec(std::string columns, std::string columns_option) {
+RowSpec rotation_rows_spec(std::string columns, std::string columns_option,
+                           double time_units_per_second) {
   RowSpec spec;
+  spec.time_units_per_second = time_units_per_second;
+  if (columns_option == "--columns-b") spec.time_unit_option = "--time-unit-b";
   spec.json_strings_are_numbers = true;
   spec.rotation_columns = columns;  // what the user chose (the layout rule below reads it)
   spec.rotation_option = columns_option;
@@ -98,10 +101,14 @@ RowSpec rotation_rows_spec(std::string columns, std::string columns_option) {
 /// time. Headers before the first data row are held; comments go to `on_comment`.
 class RotationRows {
  public:
+  /// `time_units_per_second`: the unit of the times --by-time reads (0: none read).
   RotationRows(RowInput input, const CommonOptions& o, const Representation& from,
-               std::string columns, std::string columns_option, Context& ctx)
+               std::string columns, std::string columns_option, double time_units_per_second,
+               Context& ctx)
       : source_(std::move(input), o, from,
-                rotation_rows_spec(std::move(columns), std::move(columns_option)), ctx) {}
+                rotation_rows_spec(std::move(columns), std::move(columns_option),
+                                   time_units_per_second),
+                ctx) {}
 
   /// Called with the text of each comment line after the first data row.
   std::function<void(std::string_view)> on_comment;
@@ -398,10 +405,16 @@ int run(const DiffOptions& o, Context& ctx) {
   const Representation from_b = resolve_representation(o.from_b.empty() ? o.common.from : o.from_b,
                                                        o.common.degrees, "--from-b");
   configure_output(o.common, ctx);
+  // The times' units, for the header checks (a unit that is not one: Diff's usage error).
+  double ups_a = 0.0, ups_b = 0.0;
+  if (o.by_time) {
+    parse_time_unit(o.time_unit, ups_a);
+    parse_time_unit(o.time_unit_b.empty() ? o.time_unit : o.time_unit_b, ups_b);
+  }
   RotationRows a(open_row_input(o.files[0], ctx), o.common, from_a, o.common.columns, "--columns",
-                 ctx);
+                 ups_a, ctx);
   RotationRows b(open_row_input(o.files[1], ctx), o.common, from_b, o.columns_b, "--columns-b",
-                 ctx);
+                 ups_b, ctx);
   Diff diff(o, ctx, a, b);
   return diff.run();
 }

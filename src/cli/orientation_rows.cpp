@@ -132,7 +132,7 @@ double SampleClock::accept(const Row& row) {
   } else if (rate_hz_ <= 0.0) {
     axis_.set_origin(stamp_);
     first_time_text_.assign(time_text_);
-    if (!time_unit_given_ && looks_like_finer_unit(stamp_))
+    if (!time_unit_given_ && !source_.time_unit_warned() && looks_like_finer_unit(stamp_))
       ctx_.diag.note(finer_unit_note(source_.input_name(), row.line, time_text_));
   }
   prev_t_s_ = t_s_;
@@ -142,11 +142,21 @@ double SampleClock::accept(const Row& row) {
   return dt_s;
 }
 
+namespace {
+
+// `spec` with the unit its time field (if any) is read in, for the header's check.
+RowSpec timed_in(RowSpec spec, double units_per_second) {
+  if (spec.time) spec.time_units_per_second = units_per_second;
+  return spec;
+}
+
+}  // namespace
+
 SampleRun::SampleRun(const SampleOptions& o, const SampleSettings& s, RowSpec spec, Context& ctx,
                      double max_gap_s)
     : ctx_(ctx),
-      source_(open_row_input(o.common.input, ctx), o.common, Representation{}, std::move(spec),
-              ctx),
+      source_(open_row_input(o.common.input, ctx), o.common, Representation{},
+              timed_in(std::move(spec), s.units_per_second), ctx),
       sink_(o.common, s.to, ctx),
       rows_(source_, sink_, ctx, s.to, s.rate_hz <= 0.0, s.time_out.active, o.plot_path,
             o.plot_euler),

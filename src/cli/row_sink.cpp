@@ -279,18 +279,8 @@ void RowSink::write_time_pose(std::string_view time_text, bool json, const Pose&
   w.end_row();
 }
 
-std::string RowSink::time_name(std::string_view name) {
+std::string RowSink::time_name(std::string_view name) const {
   if (!time_out_.active) return std::string(name);
-  const double named = time_unit_of_name(name);
-  if (named != 0.0 && named != time_out_.from_units_per_second && !warned_time_name_) {
-    warned_time_name_ = true;
-    const std::string what = fmt::format(
-        "header '{}' names the unit {}, but the times are read as {}; give --time-unit {}",
-        io::printable(name), time_unit_name(named), time_unit_name(time_out_.from_units_per_second),
-        time_unit_name(named));
-    if (o_.strict) throw io::ParseError(input_name_, 0, "", what);
-    ctx_.diag.note(fmt::format("{}: {}", input_name_, what));
-  }
   return rename_time_unit(name, time_out_.to_units_per_second);
 }
 

@@ -144,11 +144,10 @@ class RowSink {
   void set_time_output(const TimeOutput& time_out) { time_out_ = time_out; }
   const TimeOutput& time_output() const { return time_out_; }
   /// The output's name of a time field named `name`: with --time-unit-out its unit renamed
-  /// (rename_time_unit: "#time(ns)" to "#time(s)"), after a warning when the name gives another
-  /// unit than the input's (--time-unit): "<input>: header 'time(ns)' names the unit ns, but the
-  /// times are read as s; give --time-unit ns" (with --strict: io::ParseError). Unchanged without
-  /// --time-unit-out.
-  std::string time_name(std::string_view name);
+  /// (rename_time_unit: "#time(ns)" to "#time(s)"); unchanged without it. (A name that gives
+  /// another unit than the one the times are read in is the source's warning:
+  /// RowSource::check_time_unit.)
+  std::string time_name(std::string_view name) const;
   void number_field(double x);
   /// The fields of the last encode().
   void rotation_fields();
@@ -199,8 +198,7 @@ class RowSink {
   InPlaceLayout in_place_;
   TimeOutput time_out_;
   size_t in_place_time_col_ = RowLayout::npos;  ///< set_in_place: the time field
-  bool warned_time_name_ = false;
-  bool in_place_rotation_ = false;  ///< in_place_ has the rotation's fields
+  bool in_place_rotation_ = false;              ///< in_place_ has the rotation's fields
   std::array<double, kMaxRowNumbers> encoded_{};
   int encoded_count_ = 0;
   size_t gimbal_rows_ = 0;

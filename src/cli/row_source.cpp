@@ -463,6 +463,7 @@ void RowSource::resolve_layout(const Row& row) {
   check_angle_unit(row);
   check_matrix_order(row);
   check_euler_names(row);
+  time_unit_warned_ = check_time_unit(row);
   has_layout_ = true;
   fields_read_ = 0;
   for (const std::vector<size_t>* cols : {&layout_.rotation_cols, &layout_.number_cols})
@@ -634,6 +635,20 @@ void RowSource::header_warning(const Row& row, const std::string& what) const {
   if (o_.strict)
     throw io::InputError(fmt::format("{}:{}: {} (--strict)", reader_->input_name(), line, what));
   ctx_.diag.warn(fmt::format("{}:{}: {}", reader_->input_name(), line, what), what);
+}
+
+bool RowSource::check_time_unit(const Row& row) const {
+  const double read = spec_.time_units_per_second;
+  if (read <= 0.0 || layout_.time_col == RowLayout::npos || from_arguments_) return false;
+  const std::string title = field_title(layout_.time_col);
+  const double named = time_unit_of_name(title);
+  if (named == 0.0 || named == read) return false;
+  header_warning(
+      row, fmt::format("the {} the time field {} in {} but {} is {}: use {} {}",
+                       reader_->is_json() ? "JSON key gives" : "header gives", trim_blanks(title),
+                       time_unit_name(named), spec_.time_unit_option, time_unit_name(read),
+                       spec_.time_unit_option, time_unit_name(named)));
+  return true;
 }
 
 void RowSource::check_quaternion_elsewhere(const Row& row) const {

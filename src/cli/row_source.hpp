@@ -113,6 +113,10 @@ struct RowSpec {
   bool time = false;                          ///< a time field (Row::time_text, time())
   std::string time_column;                    ///< empty: the first field
   std::string time_option = "--time-column";  ///< the option named in messages
+  /// The unit the time is read in (units per second: 1 for s to 1e9 for ns), for the warning
+  /// about a header that names another (check_time_unit); 0: no unit, no check.
+  double time_units_per_second = 0.0;
+  std::string time_unit_option = "--time-unit";  ///< the option that gives it, in messages
 
   int number_count = 0;                     ///< extra numbers read besides the rotation
   std::string number_columns;               ///< a --columns spec of them (see above)
@@ -243,6 +247,9 @@ class RowSource {
   bool from_arguments() const { return from_arguments_; }
   /// The input is JSON or JSON Lines: raw fields are JSON text.
   bool is_json() const;
+  /// The header named the time field's unit, another than the one it is read in, and the
+  /// source warned (check_time_unit): a guess of the unit from the times would say it again.
+  bool time_unit_warned() const { return time_unit_warned_; }
   /// The header's field names (or the keys of JSON objects); known after the first data row.
   const std::vector<std::string>& field_names() const;
   /// Field `col`'s name for a header that names the output's fields: its name, or where the
@@ -319,6 +326,11 @@ class RowSource {
   /// (roll,pitch,yaw read by euler:ZYX, whose first angle is about Z: --columns yaw,pitch,roll,
   /// or the equivalent euler:xyz): a warning naming the fix; with --strict an io::InputError.
   void check_euler_names(const Row& row) const;
+  /// The header's title of the time field names a unit (time_unit_of_name: "#timestamp [ns]",
+  /// "Time (s)") other than the one the time is read in (RowSpec::time_units_per_second): a
+  /// warning naming the fix (use --time-unit ns); with --strict an io::InputError. Returns
+  /// whether it warned.
+  bool check_time_unit(const Row& row) const;
   /// JSON objects without --columns are read by key: when the keys of the quaternion fields of
   /// a quat or pose --from name four distinct components (qx qy qz qw), the layout reads each
   /// component from the field its key names, whatever order --from gives.
@@ -352,6 +364,7 @@ class RowSource {
   /// The quaternion norm warning's addition for a norm more than kFarNorm off 1 (set by
   /// resolve_layout; empty for values on the command line, which choose no fields).
   std::string far_norm_hint_;
+  bool time_unit_warned_ = false;  ///< time_unit_warned()
 };
 
 /// A quaternion norm further than this from 1 says the fields read are probably not a

@@ -171,6 +171,7 @@ class KeyframeReader {
     spec.rotation_columns = o.common.columns;
     spec.time = true;
     spec.time_column = o.time_column;
+    spec.time_units_per_second = units_per_second_of(o);
     spec.json_strings_are_numbers = true;
     return spec;
   }
@@ -186,7 +187,8 @@ class KeyframeReader {
     if (first) {
       axis_.set_origin(stamp_);
       first_text_.assign(time_text);
-      if (o_.rate_hz > 0.0 && !time_unit_given(o_) && looks_like_finer_unit(stamp_))
+      if (o_.rate_hz > 0.0 && !time_unit_given(o_) && !source_.time_unit_warned() &&
+          looks_like_finer_unit(stamp_))
         ctx_.diag.note(finer_unit_note(source_.input_name(), row.line, io::printable(time_text)));
     }
     const std::optional<double> time_s = axis_.relative(stamp_);
@@ -254,6 +256,7 @@ class QuerySource {
       RowSpec spec;
       spec.rotation = false;
       spec.time = true;
+      spec.time_units_per_second = units_per_second;  // the keyframes' unit
       spec.same_field_count = false;
       // The query file is read with the default options (--columns, --header-lines and the
       // others describe the keyframes), but for how its rows are read block-parallel.

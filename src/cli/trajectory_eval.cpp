@@ -172,11 +172,14 @@ Representation trajectory_rep(const TrajectoryOptions& o, bool est) {
 /// REF's or EST's row source, its poses read as `rep`, its messages to `ctx`.
 std::unique_ptr<RowSource> open_trajectory_source(const TrajectoryOptions& o, bool est,
                                                   const Representation& rep, Context& ctx) {
-  return std::make_unique<RowSource>(
-      open_row_input(o.files[est ? 1 : 0], ctx), o.common, rep,
+  RowSpec spec =
       trajectory_spec(est ? o.columns_b : o.common.columns, est ? "--columns-b" : "--columns",
-                      !o.by_index),
-      ctx);
+                      !o.by_index);
+  const std::string& unit = est && !o.time_unit_b.empty() ? o.time_unit_b : o.time_unit;
+  if (spec.time && parse_time_unit(unit, spec.time_units_per_second))
+    spec.time_unit_option = est ? "--time-unit-b" : "--time-unit";
+  return std::make_unique<RowSource>(open_row_input(o.files[est ? 1 : 0], ctx), o.common, rep,
+                                     std::move(spec), ctx);
 }
 
 /// `t` (in `from` units per second) in REF's unit, for REF's time line.

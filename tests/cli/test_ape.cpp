@@ -497,8 +497,8 @@ TEST_CASE("ape streams its rows: those before a late error are written, the erro
     CHECK(whole.out.empty());
     CHECK(row_count(streamed.out) > 150);  // the pairs before the bad row were written
   }
-  // --strict: a header time name whose unit is not --time-unit's fails where reading whole
-  // fails, after both inputs (EST's bad row first) and their messages, with no row written.
+  // --strict: a header time name whose unit is not --time-unit's fails at REF's header, before
+  // EST's bad row, streamed as read whole, with no row written.
   std::string named = "#t[ns] tx ty tz qx qy qz qw\n", unit_est;
   for (int k = 0; k < 500; ++k) {
     named += tum_row(1000 + 0.03 * k, k, 0, 0);
@@ -511,7 +511,8 @@ TEST_CASE("ape streams its rows: those before a late error are written, the erro
     CHECK(streamed.status == 1);
     CHECK(streamed.err == whole.err);
     CHECK(streamed.out.empty());
-    CHECK(error_message(streamed).find(e == ns ? "header 't[ns]'" : "unit_est.txt:401:4") !=
+    CHECK(error_message(streamed).find("ns.txt:1: the header gives the time field t[ns] in ns "
+                                       "but --time-unit is s: use --time-unit ns") !=
           std::string::npos);
   }
   // --by-index: the row counts are known at the end, after the rows of the shorter input.
