@@ -172,9 +172,8 @@ Representation trajectory_rep(const TrajectoryOptions& o, bool est) {
 /// REF's or EST's row source, its poses read as `rep`, its messages to `ctx`.
 std::unique_ptr<RowSource> open_trajectory_source(const TrajectoryOptions& o, bool est,
                                                   const Representation& rep, Context& ctx) {
-  RowSpec spec =
-      trajectory_spec(est ? o.columns_b : o.common.columns, est ? "--columns-b" : "--columns",
-                      !o.by_index);
+  RowSpec spec = trajectory_spec(est ? o.columns_b : o.common.columns,
+                                 est ? "--columns-b" : "--columns", !o.by_index);
   const std::string& unit = est && !o.time_unit_b.empty() ? o.time_unit_b : o.time_unit;
   if (spec.time && parse_time_unit(unit, spec.time_units_per_second))
     spec.time_unit_option = est ? "--time-unit-b" : "--time-unit";
