@@ -76,8 +76,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       },
       [&](const ParseError& e) {
         FUZZ_CHECK(!e.located().empty());
-        if (std::string_view(e.what()).starts_with("no numeric data")) {
-          counted_header_limit = true;  // reported before the line is consumed
+        const std::string_view what = e.what();
+        if (what.starts_with("no numeric data") || what.starts_with("no data rows")) {
+          // Too many header lines (10000, or more than 3 at the end of the input): reported
+          // for the input, not for a line of it.
+          counted_header_limit = true;
         } else {
           ++errors;
           if (is_text_format(format) && e.line() != 0) {
