@@ -234,8 +234,41 @@ class Diff {
         throw io::ParseError(b_.name(), b_.line(), "",
                              fmt::format("row {} has no match: {} ended after {} row{}", b_.rows(),
                                          a_.name(), a_.rows(), a_.rows() == 1 ? "" : "s"));
+      if (check_row_times_) check_row_times();
       emit(angle_between(a_.rotation(), b_.rotation()));
     }
+  }
+
+  /// Rows compared in order are the same instants when both inputs have a time: one warning
+  /// (an error with --strict) at the first row whose times differ by more than half of A's step
+  /// since its previous row (an estimate that starts a sample late, another rate with the same
+  /// row count). The first fields are not both times (an id): no check.
+  void check_row_times() {
+    Timestamp ta, tb;
+    if (!a_.has_time_field() || !b_.has_time_field() || !parse_timestamp(a_.time_unquoted(), ta) ||
+        !parse_timestamp(b_.time_unquoted(), tb)) {
+      check_row_times_ = false;
+      return;
+    }
+    if (!row_origin_) row_origin_ = ta;
+    const std::optional<double> a_s = seconds_since(ta, *row_origin_, 1.0);
+    const std::optional<double> b_s = seconds_since(tb, *row_origin_, 1.0);
+    if (!a_s || !b_s) {
+      check_row_times_ = false;
+      return;
+    }
+    const double step = *a_s - previous_a_;
+    previous_a_ = *a_s;
+    if (a_.rows() < 2 || !(std::abs(*b_s - *a_s) > 0.5 * std::abs(step))) return;
+    check_row_times_ = false;
+    const std::string what = fmt::format(
+        "row {}: time {} is not {}'s {}, whose rows are {} apart: the rows are compared in order "
+        "(--by-time matches B to A's times, in the units --time-unit and --time-unit-b give)",
+        b_.rows(), io::printable(b_.time_unquoted()), a_.name(), io::printable(a_.time_unquoted()),
+        fmt::format("{:.6g}", std::abs(step)));
+    if (o_.common.strict)
+      throw io::ParseError(b_.name(), b_.line(), b_.source().field_label(0), what + " (--strict)");
+    ctx_.diag.warn(fmt::format("{}:{}: {}", b_.name(), b_.line(), what), what);
   }
 
   /// A time relative to A's first time, in A's unit (`t` in A's unit).
@@ -389,6 +422,10 @@ class Diff {
   // --by-time: the units per second of A's and B's times, the times relative to A's first time
   // in A's unit, and B's rows around A's time (line1_: the line of the last one).
   double ups_a_ = 1.0, ups_b_ = 1.0;
+  // check_row_times: on until it warns or finds a first field that is not a time.
+  bool check_row_times_ = true;
+  std::optional<Timestamp> row_origin_;  // A's first time
+  double previous_a_ = 0.0;              // A's previous time since row_origin_, in its unit
   TimeAxis axis_;
   bool b_done_ = false;
   StreamingInterpolator b_interp_;
