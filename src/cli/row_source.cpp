@@ -32,6 +32,8 @@ const char* repeated_warning(DecodeStatus c) {
       return "matrix is not orthonormal (projected to the nearest rotation)";
     case DecodeStatus::axis_normalized:
       return "axis length is not 1 (normalized)";
+    case DecodeStatus::angle_beyond_turn:
+      return "angle read in radians is more than a turn (degrees?)";
     default:
       return "invalid rotation";
   }

@@ -16,6 +16,7 @@ namespace rotkit {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr double kTurn = 2.0 * std::numbers::pi;  // a full turn, in radians
 
 // Concatenation without `"literal" + std::string`, which trips a false -Wrestrict in g++ 12.
 std::string cat(std::initializer_list<std::string_view> parts) {
@@ -414,6 +415,12 @@ std::string describe(const DecodeResult& r, const Representation& rep, bool corr
     case DecodeStatus::axis_normalized:
       return cat(
           {"axis length ", num(r.detail), corrected ? " is not 1 (normalized)" : " is not 1"});
+    case DecodeStatus::angle_beyond_turn: {
+      Representation degrees = rep;
+      degrees.degrees = true;
+      return cat({"angle ", num(r.detail), " read in radians is more than a turn: degrees? (",
+                  to_string(degrees), ")"});
+    }
     case DecodeStatus::wrong_count:
       return cat({"expected ", std::to_string(number_count(rep)), " numbers for ", to_string(rep),
                   ", got ", num(r.detail)});
@@ -484,8 +491,9 @@ DecodeResult decode(const Representation& rep, std::span<const double> v, Pose& 
     }
     case RepKind::rotvec: {
       const Vec3 r = Vec3(v[0], v[1], v[2]) * angle_scale;
-      if (!std::isfinite(r.stableNorm()))
-        return {DecodeStatus::not_finite, 0.0};  // angle overflows
+      const double angle = r.stableNorm();
+      if (!std::isfinite(angle)) return {DecodeStatus::not_finite, 0.0};  // angle overflows
+      if (!rep.degrees && angle > kTurn) res = {DecodeStatus::angle_beyond_turn, angle};
       out.rotation = quat_from_rotvec(r);
       break;
     }
@@ -498,11 +506,19 @@ DecodeResult decode(const Representation& rep, std::span<const double> v, Pose& 
         out.rotation = Quat::Identity();
         break;
       }
-      if (std::abs(n - 1.0) > tol.quat_norm) res = {DecodeStatus::axis_normalized, n};
+      if (std::abs(n - 1.0) > tol.quat_norm)
+        res = {DecodeStatus::axis_normalized, n};
+      else if (!rep.degrees && std::abs(angle) > kTurn)
+        res = {DecodeStatus::angle_beyond_turn, angle};
       out.rotation = quat_from_axis_angle(axis, angle);
       break;
     }
     case RepKind::euler:
+      for (int i = 0; i < 3 && !rep.degrees; ++i)
+        if (std::abs(v[i]) > kTurn) {
+          res = {DecodeStatus::angle_beyond_turn, v[i]};
+          break;
+        }
       out.rotation = quat_from_euler(rep.euler, Vec3(v[0], v[1], v[2]) * angle_scale);
       break;
     case RepKind::mrp:

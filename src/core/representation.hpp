@@ -80,6 +80,9 @@ enum class DecodeStatus {
   quat_normalized,   ///< warning: |q| was off by more than 1e-6 (detail: |q|)
   matrix_projected,  ///< warning: not orthonormal within 1e-6 (detail: max |R^T R - I|)
   axis_normalized,   ///< warning: axis-angle axis not of unit length (detail: |axis|)
+  /// warning: an angle read in radians (euler, rotvec's norm, axis-angle's angle) is more than a
+  /// turn, |a| > 2 pi: degrees read as radians? (detail: the angle). The rotation is decoded.
+  angle_beyond_turn,
   wrong_count,       ///< error (detail: numbers given)
   not_finite,        ///< error: NaN or infinity
   zero_quaternion,   ///< error

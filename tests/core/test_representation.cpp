@@ -256,6 +256,51 @@ TEST_CASE("describe: a warning with or without the correction decode made", "[re
   CHECK(describe(dz, rep("quat"), false) == describe(dz, rep("quat")));
 }
 
+TEST_CASE("an angle read in radians beyond a turn decodes with a warning: degrees?",
+          "[representation]") {
+  const double turn = 2 * kPi;
+  struct Case {
+    const char* rep;
+    std::vector<double> v;
+    DecodeStatus status;
+    double detail;
+  };
+  const double just_over = std::nextafter(turn, 4.0 * kPi);
+  for (const Case& c : {
+           Case{"euler:ZYX", {90, 0, 0}, DecodeStatus::angle_beyond_turn, 90},
+           Case{"euler:ZYX", {0, 0.5, -7}, DecodeStatus::angle_beyond_turn, -7},
+           Case{"euler:zxz", {1, just_over, 0}, DecodeStatus::angle_beyond_turn, just_over},
+           Case{"euler:ZYX", {turn, -turn, 3}, DecodeStatus::ok, 0},  // a turn exactly
+           Case{"euler:ZYX:deg", {720, 90, 0}, DecodeStatus::ok, 0},  // degrees: no check
+           Case{"rotvec", {0, 6, 3}, DecodeStatus::angle_beyond_turn, std::hypot(6.0, 3.0)},
+           Case{"rotvec", {6, 0, 0}, DecodeStatus::ok, 0},
+           Case{"rotvec:deg", {0, 0, 400}, DecodeStatus::ok, 0},
+           Case{"axis-angle", {0, 0, 1, -7}, DecodeStatus::angle_beyond_turn, -7},
+           Case{"axis-angle", {0, 0, 2, 7}, DecodeStatus::axis_normalized, 2},  // that first
+           Case{"axis-angle:deg", {0, 1, 0, 540}, DecodeStatus::ok, 0},
+       }) {
+    INFO(c.rep << " " << c.v[0] << " " << c.v[1] << " " << c.v[2]);
+    Pose p;
+    const DecodeResult d = decode(rep(c.rep), c.v, p);
+    CHECK(d.status == c.status);
+    if (c.status != DecodeStatus::ok) CHECK(d.detail == Approx(c.detail).epsilon(1e-15));
+    // The rotation is decoded as it would be without the check.
+    Pose q;
+    const Representation r = rep(c.rep);
+    if (r.kind == RepKind::euler) {
+      const double scale = r.degrees ? kPi / 180 : 1.0;
+      q.rotation = quat_from_euler(r.euler, Vec3(c.v[0], c.v[1], c.v[2]) * scale);
+      CHECK(angle_between(p.rotation, q.rotation) == 0.0);
+    }
+  }
+  Pose p;
+  const double v[3] = {90, 0, 0};
+  const DecodeResult d = decode(rep("euler:ZYX"), v, p);
+  CHECK(describe(d, rep("euler:ZYX")) ==
+        "angle 90 read in radians is more than a turn: degrees? (euler:ZYX:deg)");
+  CHECK(!is_error(d.status));
+}
+
 TEST_CASE("input validation", "[representation]") {
   Pose p;
   const double zero[4] = {0, 0, 0, 0};
