@@ -256,7 +256,6 @@ class QuerySource {
       RowSpec spec;
       spec.rotation = false;
       spec.time = true;
-      spec.time_units_per_second = units_per_second;  // the keyframes' unit
       spec.same_field_count = false;
       // The query file is read with the default options (--columns, --header-lines and the
       // others describe the keyframes), but for how its rows are read block-parallel.
