@@ -45,7 +45,8 @@ RotationLiteral parse_rotation_literal(std::string_view text, const Representati
   if (!parse_number_list(numbers, values, bad))
     throw UsageError(fmt::format("{}: '{}' is not a number in '{}'", what, io::printable(bad),
                                  io::printable(text, 80)));
-  const DecodeResult r = decode(lit.rep, values, lit.pose);
+  DecodeResult r = decode(lit.rep, values, lit.pose);
+  if (r.status == DecodeStatus::ok) r = check_turns(lit.rep, values);
   if (r.status != DecodeStatus::ok) {
     const std::string msg = fmt::format("{}: {}", what, describe_check(r, lit.rep, strict));
     if (is_error(r.status) || strict) throw UsageError(msg);

@@ -459,6 +459,7 @@ bool RowSource::is_data_row(const io::Record& rec) const {
 void RowSource::resolve_layout(const Row& row) {
   layout_ = layout_of(*row.record_);
   unquote_numbers_ = spec_.json_strings_are_numbers || !reader_->is_json();
+  check_turns_ = layout_.from.has_angles() && !layout_.from.degrees;
   if (reader_->json_objects() && spec_.rotation_columns.empty()) read_quaternion_by_key();
   check_quaternion_order(row);  // a --strict error leaves the source without layout
   check_quaternion_elsewhere(row);
@@ -790,9 +791,13 @@ void RowSource::decode(Row& row, BlockResult* block) const {
     row.pose = Pose{};
     return;
   }
-  const DecodeResult d =
-      rotkit::decode(layout_.from, std::span<const double>(in.data(), cols.size()), row.pose);
-  if (d.status == DecodeStatus::ok) return;
+  const std::span<const double> values(in.data(), cols.size());
+  DecodeResult d = rotkit::decode(layout_.from, values, row.pose);
+  if (d.status == DecodeStatus::ok) {
+    if (!check_turns_) return;
+    d = check_turns(layout_.from, values);
+    if (d.status == DecodeStatus::ok) return;
+  }
   const std::string& input = reader_->input_name();
   std::string what = describe_check(d, layout_.from, o_.strict);
   const bool far = d.status == DecodeStatus::quat_normalized && !far_norm_hint_.empty() &&

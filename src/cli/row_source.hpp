@@ -365,6 +365,7 @@ class RowSource {
   /// resolve_layout; empty for values on the command line, which choose no fields).
   std::string far_norm_hint_;
   bool time_unit_warned_ = false;  ///< time_unit_warned()
+  bool check_turns_ = false;       ///< --from reads angles in radians: decode's check_turns
 };
 
 /// A quaternion norm further than this from 1 says the fields read are probably not a

@@ -491,9 +491,8 @@ DecodeResult decode(const Representation& rep, std::span<const double> v, Pose& 
     }
     case RepKind::rotvec: {
       const Vec3 r = Vec3(v[0], v[1], v[2]) * angle_scale;
-      const double angle = r.stableNorm();
-      if (!std::isfinite(angle)) return {DecodeStatus::not_finite, 0.0};  // angle overflows
-      if (!rep.degrees && angle > kTurn) res = {DecodeStatus::angle_beyond_turn, angle};
+      if (!std::isfinite(r.stableNorm()))
+        return {DecodeStatus::not_finite, 0.0};  // angle overflows
       out.rotation = quat_from_rotvec(r);
       break;
     }
@@ -506,19 +505,11 @@ DecodeResult decode(const Representation& rep, std::span<const double> v, Pose& 
         out.rotation = Quat::Identity();
         break;
       }
-      if (std::abs(n - 1.0) > tol.quat_norm)
-        res = {DecodeStatus::axis_normalized, n};
-      else if (!rep.degrees && std::abs(angle) > kTurn)
-        res = {DecodeStatus::angle_beyond_turn, angle};
+      if (std::abs(n - 1.0) > tol.quat_norm) res = {DecodeStatus::axis_normalized, n};
       out.rotation = quat_from_axis_angle(axis, angle);
       break;
     }
     case RepKind::euler:
-      for (int i = 0; i < 3 && !rep.degrees; ++i)
-        if (std::abs(v[i]) > kTurn) {
-          res = {DecodeStatus::angle_beyond_turn, v[i]};
-          break;
-        }
       out.rotation = quat_from_euler(rep.euler, Vec3(v[0], v[1], v[2]) * angle_scale);
       break;
     case RepKind::mrp:
@@ -531,6 +522,26 @@ DecodeResult decode(const Representation& rep, std::span<const double> v, Pose& 
     if (!out.translation.allFinite()) return {DecodeStatus::inverse_overflow, 0.0};
   }
   return res;
+}
+
+DecodeResult check_turns(const Representation& rep, std::span<const double> v) {
+  if (rep.degrees || static_cast<int>(v.size()) != number_count(rep)) return {};
+  switch (rep.kind) {
+    case RepKind::euler:
+      for (int i = 0; i < 3; ++i)
+        if (std::abs(v[i]) > kTurn) return {DecodeStatus::angle_beyond_turn, v[i]};
+      return {};
+    case RepKind::rotvec: {
+      const double angle = Vec3(v[0], v[1], v[2]).stableNorm();
+      if (angle > kTurn) return {DecodeStatus::angle_beyond_turn, angle};
+      return {};
+    }
+    case RepKind::axis_angle:
+      if (std::abs(v[3]) > kTurn) return {DecodeStatus::angle_beyond_turn, v[3]};
+      return {};
+    default:
+      return {};
+  }
 }
 
 EncodeResult encode(const Representation& rep, const Pose& pose_in, double* out) {

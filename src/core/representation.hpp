@@ -80,8 +80,9 @@ enum class DecodeStatus {
   quat_normalized,   ///< warning: |q| was off by more than 1e-6 (detail: |q|)
   matrix_projected,  ///< warning: not orthonormal within 1e-6 (detail: max |R^T R - I|)
   axis_normalized,   ///< warning: axis-angle axis not of unit length (detail: |axis|)
-  /// warning: an angle read in radians (euler, rotvec's norm, axis-angle's angle) is more than a
-  /// turn, |a| > 2 pi: degrees read as radians? (detail: the angle). The rotation is decoded.
+  /// warning of check_turns (not of decode): an angle read in radians (euler, rotvec's norm,
+  /// axis-angle's angle) is more than a turn, |a| > 2 pi: degrees read as radians? (detail: the
+  /// angle). The rotation is what decode makes of it.
   angle_beyond_turn,
   wrong_count,       ///< error (detail: numbers given)
   not_finite,        ///< error: NaN or infinity
@@ -119,6 +120,13 @@ struct Tolerance {
 /// passive pose whose inverse overflows, inverse_overflow).
 DecodeResult decode(const Representation& rep, std::span<const double> values, Pose& out,
                     const Tolerance& tol = {});
+
+/// The plausibility check of values a user gave, apart from decode (which checks validity):
+/// angle_beyond_turn when `rep` reads angles in radians (euler, rotvec, axis-angle) and one is
+/// more than a turn (an Euler angle, the first such; a rotation vector's norm; an axis-angle's
+/// angle), ok otherwise (also for a count that is not number_count: decode's error).
+/// Precondition: `values` finite (as decode checks).
+DecodeResult check_turns(const Representation& rep, std::span<const double> values);
 
 struct EncodeResult {
   int count = 0;             ///< numbers written

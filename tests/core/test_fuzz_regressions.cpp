@@ -61,8 +61,7 @@ TEST_CASE("fuzz regression: axis-angle with a huge or tiny axis normalizes", "[f
 TEST_CASE("fuzz regression: rotation vectors and MRPs beyond 1e154", "[fuzz]") {
   Pose p;
   auto r = decode_values("rotvec", {1e200, 0, 0}, p);
-  CHECK(r.status == DecodeStatus::angle_beyond_turn);  // a rotation, with the warning
-  CHECK(r.detail == 1e200);
+  CHECK(r.status == DecodeStatus::ok);
   check_unit(p);
   // The angle itself overflows: an error, not a NaN rotation.
   r = decode_values("rotvec", {1.5e308, 1.5e308, 0}, p);

@@ -156,31 +156,11 @@ Representation rep_of(const std::string& text) {
   return *p.rep;
 }
 
-/// Whether an angle of `values` read as `rep` in radians is more than a turn (decode's warning):
-/// an Euler angle, a rotation vector's norm, an axis-angle's angle.
-bool beyond_turn(const Representation& rep, const std::vector<double>& values) {
-  const double turn = 2.0 * std::numbers::pi;
-  if (rep.degrees) return false;
-  switch (rep.kind) {
-    case RepKind::euler:
-      return std::abs(values[0]) > turn || std::abs(values[1]) > turn || std::abs(values[2]) > turn;
-    case RepKind::rotvec:
-      return std::hypot(values[0], values[1], values[2]) > turn;
-    case RepKind::axis_angle:
-      return std::abs(values[3]) > turn;
-    default:
-      return false;
-  }
-}
-
 Pose decode_ok(const std::string& rep_text, const std::vector<double>& values) {
   Pose p;
-  const Representation rep = rep_of(rep_text);
-  const auto res = decode(rep, values, p);
+  const auto res = decode(rep_of(rep_text), values, p);
   INFO(rep_text);
-  // The reference's angles beyond a turn decode with the warning, to the same rotation.
-  CHECK(res.status ==
-        (beyond_turn(rep, values) ? DecodeStatus::angle_beyond_turn : DecodeStatus::ok));
+  CHECK(res.status == DecodeStatus::ok);
   return p;
 }
 

@@ -256,7 +256,7 @@ TEST_CASE("describe: a warning with or without the correction decode made", "[re
   CHECK(describe(dz, rep("quat"), false) == describe(dz, rep("quat")));
 }
 
-TEST_CASE("an angle read in radians beyond a turn decodes with a warning: degrees?",
+TEST_CASE("check_turns: an angle read in radians beyond a turn warns, degrees?",
           "[representation]") {
   const double turn = 2 * kPi;
   struct Case {
@@ -276,26 +276,20 @@ TEST_CASE("an angle read in radians beyond a turn decodes with a warning: degree
            Case{"rotvec", {6, 0, 0}, DecodeStatus::ok, 0},
            Case{"rotvec:deg", {0, 0, 400}, DecodeStatus::ok, 0},
            Case{"axis-angle", {0, 0, 1, -7}, DecodeStatus::angle_beyond_turn, -7},
-           Case{"axis-angle", {0, 0, 2, 7}, DecodeStatus::axis_normalized, 2},  // that first
            Case{"axis-angle:deg", {0, 1, 0, 540}, DecodeStatus::ok, 0},
+           Case{"quat", {90, 0, 0, 0}, DecodeStatus::ok, 0},  // no angles
+           Case{"euler:ZYX", {90, 0}, DecodeStatus::ok, 0},   // the count: decode's error
        }) {
-    INFO(c.rep << " " << c.v[0] << " " << c.v[1] << " " << c.v[2]);
-    Pose p;
-    const DecodeResult d = decode(rep(c.rep), c.v, p);
+    INFO(c.rep << " " << c.v[0] << " " << c.v[1]);
+    const DecodeResult d = check_turns(rep(c.rep), c.v);
     CHECK(d.status == c.status);
     if (c.status != DecodeStatus::ok) CHECK(d.detail == Approx(c.detail).epsilon(1e-15));
-    // The rotation is decoded as it would be without the check.
-    Pose q;
-    const Representation r = rep(c.rep);
-    if (r.kind == RepKind::euler) {
-      const double scale = r.degrees ? kPi / 180 : 1.0;
-      q.rotation = quat_from_euler(r.euler, Vec3(c.v[0], c.v[1], c.v[2]) * scale);
-      CHECK(angle_between(p.rotation, q.rotation) == 0.0);
-    }
   }
+  // decode itself does not make the check: the rotation of 90 rad, as read.
   Pose p;
   const double v[3] = {90, 0, 0};
-  const DecodeResult d = decode(rep("euler:ZYX"), v, p);
+  CHECK(decode(rep("euler:ZYX"), v, p).status == DecodeStatus::ok);
+  const DecodeResult d = check_turns(rep("euler:ZYX"), v);
   CHECK(describe(d, rep("euler:ZYX")) ==
         "angle 90 read in radians is more than a turn: degrees? (euler:ZYX:deg)");
   CHECK(!is_error(d.status));
