@@ -63,6 +63,18 @@ Examples:
   rotkit diff --degrees --from quat:xyzw --columns 5-8 --columns-b 5-8 --plot angle.svg --summary trajectory_tum.txt estimate_tum.txt
   rotkit integrate --time-unit ns -i gyro_log.csv | rotkit diff --by-time --time-unit ns --time-unit-b s --from-b quat:xyzw - trajectory_tum.txt)";
 
+/// A's (`b` false) or B's time unit for --by-time, in units per second: --time-unit, or for B
+/// --time-unit-b when given. Throws UsageError for a unit that is not s, ms, us or ns.
+double diff_time_unit(const DiffOptions& o, bool b) {
+  const bool own = b && !o.time_unit_b.empty();
+  const std::string& unit = own ? o.time_unit_b : o.time_unit;
+  double units_per_second = 1.0;
+  if (!parse_time_unit(unit, units_per_second))
+    throw UsageError(fmt::format("{}: unknown unit '{}' (s, ms, us, ns)",
+                                 b ? "--time-unit-b" : "--time-unit", unit));
+  return units_per_second;
+}
+
 /// The layout of one input of diff: the rotation by its --columns option (default: the last
 /// fields), and the first field as the time when it is not a rotation field.
 RowSpec rotation_rows_spec(std::string columns, std::string columns_option,
@@ -164,11 +176,8 @@ class Diff {
  public:
   Diff(const DiffOptions& o, Context& ctx, RotationRows& a, RotationRows& b)
       : o_(o), ctx_(ctx), a_(a), b_(b), sink_(o.common, Representation{}, ctx) {
-    if (!parse_time_unit(o.time_unit, ups_a_))
-      throw UsageError(fmt::format("--time-unit: unknown unit '{}' (s, ms, us, ns)", o.time_unit));
-    const std::string& unit_b = o.time_unit_b.empty() ? o.time_unit : o.time_unit_b;
-    if (!parse_time_unit(unit_b, ups_b_))
-      throw UsageError(fmt::format("--time-unit-b: unknown unit '{}' (s, ms, us, ns)", unit_b));
+    ups_a_ = diff_time_unit(o, false);
+    ups_b_ = diff_time_unit(o, true);
     sink_.set_time_output(resolve_time_output(o.time_unit_out, ups_a_));
     scale_ = o.common.degrees ? 180.0 / std::numbers::pi : 1.0;
     unit_ = o.common.degrees ? "deg" : "rad";
@@ -442,12 +451,9 @@ int run(const DiffOptions& o, Context& ctx) {
   const Representation from_b = resolve_representation(o.from_b.empty() ? o.common.from : o.from_b,
                                                        o.common.degrees, "--from-b");
   configure_output(o.common, ctx);
-  // The times' units, for the header checks (a unit that is not one: Diff's usage error).
-  double ups_a = 0.0, ups_b = 0.0;
-  if (o.by_time) {
-    parse_time_unit(o.time_unit, ups_a);
-    parse_time_unit(o.time_unit_b.empty() ? o.time_unit : o.time_unit_b, ups_b);
-  }
+  // The times' units, for the header checks: only --by-time reads the times.
+  const double ups_a = o.by_time ? diff_time_unit(o, false) : 0.0;
+  const double ups_b = o.by_time ? diff_time_unit(o, true) : 0.0;
   RotationRows a(open_row_input(o.files[0], ctx), o.common, from_a, o.common.columns, "--columns",
                  ups_a, ctx);
   RotationRows b(open_row_input(o.files[1], ctx), o.common, from_b, o.columns_b, "--columns-b",

@@ -200,6 +200,18 @@ std::optional<std::array<size_t, 4>> named_quaternion(const std::vector<std::str
   return run;
 }
 
+// Fields by their 1-based indices: "5-8" when they follow each other, else "5,7,6,8".
+std::string one_based_fields(std::span<const size_t> cols) {
+  bool run = true;
+  for (size_t k = 1; k < cols.size(); ++k)
+    run = run && cols[k] == cols[k - 1] + 1;
+  if (run && !cols.empty()) return fmt::format("{}-{}", cols.front() + 1, cols.back() + 1);
+  std::vector<size_t> one_based;
+  for (size_t col : cols)
+    one_based.push_back(col + 1);
+  return fmt::format("{}", fmt::join(one_based, ","));
+}
+
 // What an error about the count of a row's fields adds when the header names them: the
 // quaternion the names give (for --from quat or pose) and the option that picks the fields.
 std::string columns_hint(const RowSpec& spec, const LayoutInput& in, int count) {
@@ -213,13 +225,9 @@ std::string columns_hint(const RowSpec& spec, const LayoutInput& in, int count) 
                                                                      : std::nullopt;
   if (named) {
     const std::array<size_t, 4>& f = *named;
-    const bool run = f[1] == f[0] + 1 && f[2] == f[1] + 1 && f[3] == f[2] + 1;
-    const std::string fields =
-        run ? fmt::format("{}-{}", f[0] + 1, f[3] + 1)
-            : fmt::format("{},{},{},{}", f[0] + 1, f[1] + 1, f[2] + 1, f[3] + 1);
     quaternion = fmt::format(" (the {} a quaternion's w,x,y,z in fields {}: {},{},{},{})",
-                             in.json_objects ? "keys name" : "header names", fields, in.names[f[0]],
-                             in.names[f[1]], in.names[f[2]], in.names[f[3]]);
+                             in.json_objects ? "keys name" : "header names", one_based_fields(f),
+                             in.names[f[0]], in.names[f[1]], in.names[f[2]], in.names[f[3]]);
   }
   return fmt::format("{}; pick the {} fields of {} with {} (1-based indices, ranges or {})",
                      quaternion, count, to_string(in.from), spec.rotation_option,
@@ -679,19 +687,8 @@ void RowSource::check_quaternion_elsewhere(const Row& row) const {
   std::vector<std::string> labels;
   for (size_t col : named_cols)
     labels.push_back(header_label(col));
-  // 1-based, "5-8" when they follow each other.
-  const auto field_list = [](std::span<const size_t> list) {
-    bool run = true;
-    for (size_t k = 1; k < list.size(); ++k)
-      run = run && list[k] == list[k - 1] + 1;
-    if (run) return fmt::format("{}-{}", list.front() + 1, list.back() + 1);
-    std::vector<size_t> one_based;
-    for (size_t col : list)
-      one_based.push_back(col + 1);
-    return fmt::format("{}", fmt::join(one_based, ","));
-  };
   const std::string fix =
-      by_name ? fmt::format("{}", fmt::join(labels, ",")) : field_list(named_cols);
+      by_name ? fmt::format("{}", fmt::join(labels, ",")) : one_based_fields(named_cols);
   const std::span<const size_t> read_cols = std::span<const size_t>(cols).subspan(first);
   // JSON objects' fields by their keys, a header's by their 1-based indices.
   const bool json = reader_->is_json();
@@ -702,8 +699,8 @@ void RowSource::check_quaternion_elsewhere(const Row& row) const {
       keys.push_back(header_label(col));
     read_where = fmt::format("keys {}", fmt::join(keys, ","));
   } else {
-    named_where = fmt::format(" (fields {})", field_list(named_cols));
-    read_where = fmt::format("fields {}", field_list(read_cols));
+    named_where = fmt::format(" (fields {})", one_based_fields(named_cols));
+    read_where = fmt::format("fields {}", one_based_fields(read_cols));
   }
   const bool pose = from.kind == RepKind::pose;
   const std::string what = fmt::format(

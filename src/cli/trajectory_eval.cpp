@@ -169,14 +169,26 @@ Representation trajectory_rep(const TrajectoryOptions& o, bool est) {
                                 o.common.degrees, est ? "--from-b" : "--from");
 }
 
+/// REF's (`est` false) or EST's time unit, in units per second: --time-unit, or for EST
+/// --time-unit-b when given. Throws UsageError for a unit that is not s, ms, us or ns.
+double trajectory_time_unit(const TrajectoryOptions& o, bool est) {
+  const std::string& unit = est && !o.time_unit_b.empty() ? o.time_unit_b : o.time_unit;
+  double units_per_second = 1.0;
+  if (!parse_time_unit(unit, units_per_second))
+    throw UsageError(fmt::format("{}: unknown unit '{}' (s, ms, us, ns)",
+                                 est ? "--time-unit-b" : "--time-unit", unit));
+  return units_per_second;
+}
+
 /// REF's or EST's row source, its poses read as `rep`, its messages to `ctx`.
 std::unique_ptr<RowSource> open_trajectory_source(const TrajectoryOptions& o, bool est,
                                                   const Representation& rep, Context& ctx) {
   RowSpec spec = trajectory_spec(est ? o.columns_b : o.common.columns,
                                  est ? "--columns-b" : "--columns", !o.by_index);
-  const std::string& unit = est && !o.time_unit_b.empty() ? o.time_unit_b : o.time_unit;
-  if (spec.time && parse_time_unit(unit, spec.time_units_per_second))
+  if (spec.time) {
+    spec.time_units_per_second = trajectory_time_unit(o, est);
     spec.time_unit_option = est ? "--time-unit-b" : "--time-unit";
+  }
   return std::make_unique<RowSource>(open_row_input(o.files[est ? 1 : 0], ctx), o.common, rep,
                                      std::move(spec), ctx);
 }
@@ -338,11 +350,8 @@ Context& open_trajectories(const TrajectoryOptions& o, Context& ctx, Trajectory&
                            Trajectory& est, bool record_est) {
   const Representation from_ref = trajectory_rep(o, false);
   const Representation from_est = trajectory_rep(o, true);
-  if (!parse_time_unit(o.time_unit, ref.units_per_second))
-    throw UsageError(fmt::format("--time-unit: unknown unit '{}' (s, ms, us, ns)", o.time_unit));
-  const std::string& unit_b = o.time_unit_b.empty() ? o.time_unit : o.time_unit_b;
-  if (!parse_time_unit(unit_b, est.units_per_second))
-    throw UsageError(fmt::format("--time-unit-b: unknown unit '{}' (s, ms, us, ns)", unit_b));
+  ref.units_per_second = trajectory_time_unit(o, false);
+  est.units_per_second = trajectory_time_unit(o, true);
   Context* est_ctx = &ctx;
   if (record_est) {
     est.own_diag = std::make_unique<Diagnostics>(Diagnostics::recorder());
