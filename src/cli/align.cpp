@@ -138,7 +138,7 @@ int run_vectors(const AlignOptions& o, Context& ctx) {
   CommonOptions common = o.t.common;
   common.input = !o.t.files.empty() ? o.t.files[0] : (o.input.empty() ? "-" : o.input);
   if (!(o.to_option && o.to_option->count() > 0)) common.to = "quat";
-  const Representation to = resolve_representation(common.to, common.degrees, "--to");
+  const Representation to = resolve_output_representation(common.to, common.degrees);
   configure_output(common, ctx);
   const Representation from = resolve_representation("quat", false, "--from");
   RowSource source(open_row_input(common.input, ctx), common, from,
@@ -201,7 +201,7 @@ int run(const AlignOptions& o, Context& ctx) {
     throw UsageError("align: --scale and --yaw-only exclude each other (posyaw has no scale)");
   TrajectoryOptions t = o.t;
   t.align = o.yaw_only ? "posyaw" : o.scale ? "sim3" : "se3";
-  const Representation to = resolve_representation(t.common.to, t.common.degrees, "--to");
+  const Representation to = resolve_output_representation(t.common.to, t.common.degrees);
   configure_output(t.common, ctx);
   Trajectory ref, est;
   ref.keep_stamps = est.keep_stamps = false;  // no pairs by time: 16 bytes a row less

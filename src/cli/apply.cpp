@@ -41,7 +41,7 @@ Examples:
   rotkit apply -p 6 --columns 2-5 --vector-columns 6-8 -i imu.csv)";
 
 int run(const ApplyOptions& o, const std::vector<std::string>& values, Context& ctx) {
-  const Representation to = resolve_representation(o.common.to, o.common.degrees, "--to");
+  const Representation to = resolve_output_representation(o.common.to, o.common.degrees);
   const Representation from = resolve_representation(o.common.from, o.common.degrees, "--from");
   ctx.diag.set_quiet(o.common.quiet);
   configure_output(o.common, ctx);

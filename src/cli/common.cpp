@@ -26,7 +26,8 @@ const char* const kRepresentationHelp =
                       intrinsic (rotating axes), lowercase = extrinsic (static axes); all 24:
                       XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ and the same in
                       lowercase; transforms3d's sxyz (static) and rzyx (rotating) work too.
-                      euler:ZYX is yaw, pitch, roll.
+                      euler:ZYX is yaw, pitch, roll. One or two axes (euler:z:deg=90, euler:ZY,
+                      as scipy's from_euler('z')) are read, never written (--to needs three).
   mrp                 modified Rodrigues parameters
 Modifiers: :deg / :rad  angles of euler, rotvec and axis-angle (--degrees sets both sides)
            :passive (or :inv)  the numbers describe the frame (coordinate) transformation,
@@ -51,6 +52,18 @@ Representation resolve_representation(const std::string& text, bool degrees,
   if (!parsed.rep) throw UsageError(fmt::format("{}: {}", option, parsed.error));
   Representation rep = *parsed.rep;
   if (degrees && !parsed.angle_unit_written) rep.degrees = true;
+  return rep;
+}
+
+Representation resolve_output_representation(const std::string& text, bool degrees,
+                                             const std::string& option) {
+  Representation rep = resolve_representation(text, degrees, option);
+  if (!rep.can_encode())
+    throw UsageError(fmt::format(
+        "{}: '{}' has {}: an output needs three (e.g. euler:{}); one or two, as scipy's "
+        "from_euler('{}'), are read only",
+        option, text, rep.euler.count == 1 ? "one axis" : "two axes",
+        rep.euler.intrinsic ? "ZYX" : "zyx", rep.euler.name()));
   return rep;
 }
 
@@ -87,7 +100,8 @@ InOut resolve_in_out(const CommonOptions& o, bool to_given, Context& ctx) {
   InOut r;
   r.from = resolve_representation(o.from, o.degrees, "--from");
   r.to_given = to_given;
-  r.to = to_given ? resolve_representation(o.to, o.degrees, "--to") : r.from;
+  r.to = to_given ? resolve_output_representation(o.to, o.degrees)
+                  : (r.from.can_encode() ? r.from : Representation{});
   ctx.diag.set_quiet(o.quiet);
   configure_output(o, ctx);
   return r;

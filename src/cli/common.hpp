@@ -48,15 +48,20 @@ void reject_input_with_arguments(const CommonOptions& o, const std::string& comm
 Representation resolve_representation(const std::string& text, bool degrees,
                                       const std::string& option);
 
+/// resolve_representation for a representation written (--to): also rejects one that is read
+/// only, an Euler sequence of one or two axes. Throws UsageError.
+Representation resolve_output_representation(const std::string& text, bool degrees,
+                                             const std::string& option = "--to");
+
 /// The output of a subcommand whose --to defaults to its input's representation (inverse,
 /// compose), so that a pose in gives a pose out: `from` (--from), or a pose in `from`'s
 /// quaternion order when `from` has no translation but a rotation given on the command line (a
 /// pose= or transform= literal, --left, --right) has one.
 Representation default_output(const Representation& from, bool literal_translation);
 
-/// --from and --to of such a subcommand: `to` is --to when given (`to_given`), else --from's
-/// (default_output may still make it a pose). Applies --quiet and the output options
-/// (configure_output). Throws UsageError.
+/// --from and --to of such a subcommand: `to` is --to when given (`to_given`), else --from's, or
+/// quat when --from is read only (euler:z; default_output may still make either a pose). Applies
+/// --quiet and the output options (configure_output). Throws UsageError.
 struct Context;
 struct InOut {
   Representation from, to;

@@ -29,7 +29,7 @@ Examples:
   rotkit convert --time-unit ns --time-unit-out s --from pose --to pose:xyzw -F ssv -i trajectory.csv)";
 
 int run(const ConvertOptions& o, Context& ctx) {
-  const Representation to = resolve_representation(o.common.to, o.common.degrees, "--to");
+  const Representation to = resolve_output_representation(o.common.to, o.common.degrees);
   Representation from = resolve_representation(o.common.from, o.common.degrees, "--from");
   configure_output(o.common, ctx);
   ctx.diag.set_quiet(o.common.quiet);

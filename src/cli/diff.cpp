@@ -100,9 +100,10 @@ RowSpec rotation_rows_spec(std::string columns, std::string columns_option,
       throw UsageError(fmt::format("{} ({})", e.what(), in.input));
     }
     if (layout.rotation_cols.empty())
-      throw io::ParseError(in.input, in.line, "",
-                           fmt::format("expected {} numbers for {}, got {}", counts.back(),
-                                       to_string(in.from), in.effective_count));
+      throw io::ParseError(
+          in.input, in.line, "",
+          fmt::format("expected {} number{} for {}, got {}", counts.back(),
+                      counts.back() == 1 ? "" : "s", to_string(in.from), in.effective_count));
     const auto& cols = layout.rotation_cols;
     if (std::find(cols.begin(), cols.end(), 0) == cols.end()) layout.time_col = 0;
   };

@@ -31,7 +31,7 @@ Examples:
   rotkit mean --from pose:xyzw --columns 2-8 --to pose -i trajectory_tum.txt)";
 
 int run(const MeanOptions& o, Context& ctx) {
-  const Representation to = resolve_representation(o.common.to, o.common.degrees, "--to");
+  const Representation to = resolve_output_representation(o.common.to, o.common.degrees);
   const Representation from = resolve_representation(o.common.from, o.common.degrees, "--from");
   ctx.diag.set_quiet(o.common.quiet);
   RowSpec spec;

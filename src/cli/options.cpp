@@ -184,7 +184,7 @@ void resolve_bias(const std::string& bias, SampleSettings& s) {
 
 void resolve_sample_settings(const SampleOptions& o, Context& ctx, SampleSettings& s) {
   ctx.diag.set_quiet(o.common.quiet);
-  s.to = resolve_representation(o.common.to, o.common.degrees, "--to");
+  s.to = resolve_output_representation(o.common.to, o.common.degrees);
   if (!parse_time_unit(o.time_unit, s.units_per_second))
     throw UsageError(fmt::format("--time-unit: unknown unit '{}' (s, ms, us, ns)", o.time_unit));
   s.time_unit_given = o.time_unit_option && o.time_unit_option->count() > 0;

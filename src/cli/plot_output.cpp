@@ -145,9 +145,10 @@ PlotEuler parse_plot_euler(const std::string& text) {
     seq.remove_suffix(4);
   }
   const std::optional<EulerSequence> parsed = parse_euler_sequence(seq);
-  if (!parsed)
+  if (!parsed || parsed->count != 3)
     throw UsageError(fmt::format(
-        "--plot-euler: '{}' is not an Euler sequence (ZYX, XYZ, zyx, ZXZ, ...; :rad for radians)",
+        "--plot-euler: '{}' is not an Euler sequence of three axes (ZYX, XYZ, zyx, ZXZ, ...; :rad "
+        "for radians)",
         io::printable(text)));
   e.seq = *parsed;
   return e;

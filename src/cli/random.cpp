@@ -56,7 +56,7 @@ int run(const RandomOptions& o, Context& ctx) {
   const std::uint64_t count = parse_whole(o.count, "N");
   const bool seed_given = !o.seed.empty();
   const std::uint64_t seed_value = seed_given ? parse_whole(o.seed, "--seed") : 0;
-  const Representation to = resolve_representation(o.to, o.degrees, "--to");
+  const Representation to = resolve_output_representation(o.to, o.degrees);
   io::OutputOptions out_options;
   out_options.precision = o.precision;
   if (!io::parse_output_format(o.format, out_options.format))

@@ -23,6 +23,14 @@ namespace rotkit::cli {
 
 namespace {
 
+// "1 number", "4 numbers", "16 or 12 numbers".
+std::string numbers_phrase(const std::string& count) {
+  return count + (count == "1" ? " number" : " numbers");
+}
+std::string numbers_phrase(size_t count) {
+  return numbers_phrase(std::to_string(count));
+}
+
 // A warning of the core without its row's detail: the text of the summary of repeats.
 const char* repeated_warning(DecodeStatus c) {
   switch (c) {
@@ -68,7 +76,7 @@ void resolve_numbers(const RowSpec& spec, const LayoutInput& in, RowLayout& layo
   if (layout.number_cols.empty())
     throw io::ParseError(
         in.input, in.line, "",
-        fmt::format("expected {} numbers, got {}", spec.number_count, in.effective_count));
+        fmt::format("expected {}, got {}", numbers_phrase(spec.number_count), in.effective_count));
 }
 
 // The rotation's fields of the default rules, with the time (when any) and the numbers known.
@@ -81,9 +89,9 @@ void resolve_rotation(const RowSpec& spec, const LayoutInput& in, RowLayout& lay
     const size_t after = in.effective_count > t + 1 ? in.effective_count - t - 1 : 0;
     if (std::find(counts.begin(), counts.end(), static_cast<int>(after)) == counts.end())
       throw io::ParseError(in.input, in.line, "",
-                           fmt::format("expected a time and {} numbers for {}, got {} fields{}",
-                                       counts.back(), to_string(in.from), in.effective_count,
-                                       columns_hint(spec, in, counts.back())));
+                           fmt::format("expected a time and {} for {}, got {} fields{}",
+                                       numbers_phrase(counts.back()), to_string(in.from),
+                                       in.effective_count, columns_hint(spec, in, counts.back())));
     for (size_t i = t + 1; i < in.effective_count; ++i)
       layout.rotation_cols.push_back(i);
     return;
@@ -114,8 +122,8 @@ void resolve_rotation(const RowSpec& spec, const LayoutInput& in, RowLayout& lay
   if (layout.rotation_cols.empty())
     throw io::ParseError(
         in.input, in.line, "",
-        fmt::format("expected {} numbers for {}, got {}{}", counts.back(), to_string(in.from),
-                    in.effective_count - layout.number_cols.size(),
+        fmt::format("expected {} for {}, got {}{}", numbers_phrase(counts.back()),
+                    to_string(in.from), in.effective_count - layout.number_cols.size(),
                     columns_hint(spec, in, counts.back())));
 }
 
@@ -426,11 +434,12 @@ void RowSource::check_argument_count(const RowLayout& layout) const {
   const std::string count = fmt::format("{}", fmt::join(rotation_counts(layout_.from), " or "));
   std::string wanted;
   if (rotation > 0 && numbers > 0)
-    wanted = fmt::format("{} numbers for {} and {} more", count, to_string(layout_.from), numbers);
+    wanted = fmt::format("{} for {} and {} more", numbers_phrase(count), to_string(layout_.from),
+                         numbers);
   else if (rotation > 0)
-    wanted = fmt::format("{} numbers for {}", count, to_string(layout_.from));
+    wanted = fmt::format("{} for {}", numbers_phrase(count), to_string(layout_.from));
   else
-    wanted = fmt::format("{} numbers", numbers);
+    wanted = numbers_phrase(numbers);
   throw io::ParseError(
       reader_->input_name(), layout.first_line, "",
       fmt::format("expected {}, got {} (values on the command line are exactly "
@@ -583,8 +592,12 @@ void RowSource::check_quaternion_order(const Row& row) const {
 void RowSource::check_euler_names(const Row& row) const {
   const Representation& from = layout_.from;
   const std::vector<size_t>& cols = layout_.rotation_cols;
-  if (from.kind != RepKind::euler || cols.size() != 3) return;
+  if (from.kind != RepKind::euler || cols.size() != static_cast<size_t>(from.euler.count)) return;
   const auto& names = reader_->field_names();
+  if (from.euler.count < 3) {
+    check_short_euler_names(row);
+    return;
+  }
   // The names rotkit writes for another sequence's angles (field_names: "Z1,Y2,X3" for ZYX,
   // "z1,x2,z3" for zxz).
   std::vector<std::string> read_names;
@@ -637,6 +650,42 @@ void RowSource::check_euler_names(const Row& row) const {
                                   reader_->is_json() ? "JSON keys name" : "header names",
                                   fmt::join(labels, ","), spec_.from_option, to_string(from),
                                   fmt::join(read, ","), fix));
+}
+
+void RowSource::check_short_euler_names(const Row& row) const {
+  // euler:z over a field named roll: each field named roll, pitch or yaw must be the angle about
+  // the axis --from gives it (roll about x, pitch about y, yaw about z).
+  const Representation& from = layout_.from;
+  const std::vector<size_t>& cols = layout_.rotation_cols;
+  const auto& names = reader_->field_names();
+  std::vector<std::string> labels;
+  std::string named_seq;  // the sequence the names give, in --from's case
+  bool differs = false;
+  for (size_t k = 0; k < cols.size(); ++k) {
+    const int axis = cols[k] < names.size() ? roll_pitch_yaw_axis(names[cols[k]]) : -1;
+    if (axis < 0) return;
+    labels.push_back(header_label(cols[k]));
+    named_seq += static_cast<char>((from.euler.intrinsic ? 'X' : 'x') + axis);
+    differs = differs || axis != from.euler.axes[k];
+  }
+  if (!differs) return;
+  std::vector<std::string> read;
+  for (size_t k = 0; k < cols.size(); ++k)
+    read.emplace_back(1, static_cast<char>('X' + from.euler.axes[k]));
+  std::string fix;
+  if (auto seq = parse_euler_sequence(named_seq)) {
+    Representation other = from;
+    other.euler = *seq;
+    fix = fmt::format(": use {} {}", spec_.from_option, to_string(other));
+  }
+  const bool one = cols.size() == 1;
+  header_warning(
+      row, fmt::format("the {} {} {} but {} {} reads {} about {} (roll about X, pitch "
+                       "about Y, yaw about Z){}",
+                       reader_->is_json() ? "JSON keys name" : "header names",
+                       one ? "the angle" : "the angles", fmt::join(labels, ","), spec_.from_option,
+                       to_string(from), one ? "it as the angle" : "them as the angles",
+                       fmt::join(read, ","), fix));
 }
 
 void RowSource::header_warning(const Row& row, const std::string& what) const {

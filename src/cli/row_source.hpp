@@ -326,6 +326,9 @@ class RowSource {
   /// (roll,pitch,yaw read by euler:ZYX, whose first angle is about Z: --columns yaw,pitch,roll,
   /// or the equivalent euler:xyz): a warning naming the fix; with --strict an io::InputError.
   void check_euler_names(const Row& row) const;
+  /// check_euler_names for a sequence of one or two axes: a field named roll, pitch or yaw read as
+  /// the angle about another axis (a yaw column read by euler:x).
+  void check_short_euler_names(const Row& row) const;
   /// The header's title of the time field names a unit (time_unit_of_name: "#timestamp [ns]",
   /// "Time (s)") other than the one the time is read in (RowSpec::time_units_per_second): a
   /// warning naming the fix (use --time-unit ns); with --strict an io::InputError. Returns

@@ -574,7 +574,7 @@ int run_pair(const SlerpOptions& o, const Representation& from, const Representa
 }
 
 int run(const SlerpOptions& o, Context& ctx) {
-  const Representation to = resolve_representation(o.common.to, o.common.degrees, "--to");
+  const Representation to = resolve_output_representation(o.common.to, o.common.degrees);
   const Representation from = resolve_representation(o.common.from, o.common.degrees, "--from");
   ctx.diag.set_quiet(o.common.quiet);
   configure_output(o.common, ctx);

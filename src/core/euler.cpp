@@ -58,8 +58,8 @@ double wrap_pi(double a) {
 }  // namespace
 
 std::string EulerSequence::name() const {
-  std::string s(3, ' ');
-  for (int i = 0; i < 3; ++i)
+  std::string s(count, ' ');
+  for (int i = 0; i < count; ++i)
     s[i] = static_cast<char>((intrinsic ? 'X' : 'x') + axes[i]);
   return s;
 }
@@ -71,7 +71,7 @@ std::optional<EulerSequence> parse_euler_sequence(std::string_view text) {
     for (int i = 1; i < 4; ++i)
       if (!std::islower(static_cast<unsigned char>(text[i]))) return std::nullopt;
     text.remove_prefix(1);
-  } else if (text.size() == 3) {
+  } else if (text.size() >= 1 && text.size() <= 3) {
     const bool upper = std::isupper(static_cast<unsigned char>(text[0]));
     for (char c : text)
       if (static_cast<bool>(std::isupper(static_cast<unsigned char>(c))) != upper)
@@ -82,10 +82,14 @@ std::optional<EulerSequence> parse_euler_sequence(std::string_view text) {
   }
   EulerSequence seq;
   seq.intrinsic = intrinsic;
-  for (int i = 0; i < 3; ++i) {
+  seq.count = static_cast<int>(text.size());
+  for (int i = 0; i < seq.count; ++i) {
     seq.axes[i] = axis_index(text[i]);
     if (seq.axes[i] < 0) return std::nullopt;
   }
+  // A shorter sequence is completed with the axes it does not end with (their angles are 0).
+  if (seq.count == 1) seq.axes[1] = (seq.axes[0] + 1) % 3;
+  if (seq.count <= 2) seq.axes[2] = 3 - seq.axes[0] - seq.axes[1];
   if (seq.axes[0] == seq.axes[1] || seq.axes[1] == seq.axes[2]) return std::nullopt;
   return seq;
 }

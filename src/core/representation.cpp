@@ -257,8 +257,8 @@ RepresentationParse parse_representation(std::string_view text) {
     const auto seq = parse_euler_sequence(parts[1]);
     if (!seq) {
       result.error = cat({"'", parts[1],
-                          "' is not an Euler axis sequence: three of x, y, z with no two "
-                          "consecutive equal, all uppercase (intrinsic) or all lowercase "
+                          "' is not an Euler axis sequence: one to three of x, y, z with no "
+                          "two consecutive equal, all uppercase (intrinsic) or all lowercase "
                           "(extrinsic), or transforms3d's sxyz / rzyx",
                           suggestion(text)});
       return result;
@@ -326,8 +326,9 @@ int number_count(const Representation& rep) {
       return rep.transform_rows == TransformRows::three ? 12 : 16;
     case RepKind::pose:
       return 7;
-    case RepKind::rotvec:
     case RepKind::euler:
+      return rep.euler.count;
+    case RepKind::rotvec:
     case RepKind::mrp:
       return 3;
   }
@@ -371,7 +372,7 @@ std::vector<std::string> field_names(const Representation& rep) {
       break;
     case RepKind::euler: {
       const std::string seq = rep.euler.name();
-      for (int i = 0; i < 3; ++i)
+      for (int i = 0; i < rep.euler.count; ++i)
         names.push_back(std::string{seq[i], static_cast<char>('1' + i)});
       break;
     }
@@ -422,7 +423,8 @@ std::string describe(const DecodeResult& r, const Representation& rep, bool corr
                   to_string(degrees), ")"});
     }
     case DecodeStatus::wrong_count:
-      return cat({"expected ", std::to_string(number_count(rep)), " numbers for ", to_string(rep),
+      return cat({"expected ", std::to_string(number_count(rep)),
+                  number_count(rep) == 1 ? " number for " : " numbers for ", to_string(rep),
                   ", got ", num(r.detail)});
     case DecodeStatus::not_finite:
       return "non-finite value (NaN or infinity)";
@@ -509,9 +511,13 @@ DecodeResult decode(const Representation& rep, std::span<const double> v, Pose& 
       out.rotation = quat_from_axis_angle(axis, angle);
       break;
     }
-    case RepKind::euler:
-      out.rotation = quat_from_euler(rep.euler, Vec3(v[0], v[1], v[2]) * angle_scale);
+    case RepKind::euler: {
+      Vec3 angles = Vec3::Zero();  // a sequence of fewer axes: the missing angles are 0
+      for (int i = 0; i < rep.euler.count; ++i)
+        angles[i] = v[i];
+      out.rotation = quat_from_euler(rep.euler, angles * angle_scale);
       break;
+    }
     case RepKind::mrp:
       out.rotation = quat_from_mrp(Vec3(v[0], v[1], v[2]));
       break;
@@ -528,7 +534,7 @@ DecodeResult check_turns(const Representation& rep, std::span<const double> v) {
   if (rep.degrees || static_cast<int>(v.size()) != number_count(rep)) return {};
   switch (rep.kind) {
     case RepKind::euler:
-      for (int i = 0; i < 3; ++i)
+      for (int i = 0; i < rep.euler.count; ++i)
         if (std::abs(v[i]) > kTurn) return {DecodeStatus::angle_beyond_turn, v[i]};
       return {};
     case RepKind::rotvec: {

@@ -8,7 +8,8 @@
 ///   pose[:xyzw]               tx ty tz qw qx qy qz (xyzw: the TUM order tx ty tz qx qy qz qw)
 ///   rotvec                    rotation vector theta * axis
 ///   axis-angle                ax ay az theta
-///   euler:SEQ                 three angles for the axis sequence SEQ (see euler.hpp)
+///   euler:SEQ                 an angle per axis of the sequence SEQ: three (see euler.hpp);
+///                             one or two (euler:z, euler:ZY) are read, not written
 ///   mrp                       modified Rodrigues parameters
 /// Modifiers on any name: deg / rad (angles of euler, rotvec, axis-angle), passive / inv (the
 /// numbers describe the frame transformation: the inverse of the active rotation).
@@ -43,6 +44,9 @@ struct Representation {
   bool has_angles() const {
     return kind == RepKind::euler || kind == RepKind::rotvec || kind == RepKind::axis_angle;
   }
+  /// False for an Euler sequence of one or two axes ("euler:z"): read only, as scipy's
+  /// from_euler("z"); every other representation is written too.
+  bool can_encode() const { return kind != RepKind::euler || euler.count == 3; }
 };
 
 struct RepresentationParse {
@@ -138,6 +142,7 @@ struct EncodeResult {
 
 /// Writes `pose` as `rep` into out (room for 16), canonical: quaternion w >= 0 (canonical()),
 /// rotation-vector and axis-angle angle in [0, pi], Euler angles in their standard ranges.
+/// Precondition: rep.can_encode().
 EncodeResult encode(const Representation& rep, const Pose& pose, double* out);
 
 }  // namespace rotkit

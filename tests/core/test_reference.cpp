@@ -352,6 +352,45 @@ TEST_CASE("reference from_euler: quat_from_euler", "[reference]") {
   }
 }
 
+TEST_CASE("reference from_euler: sequences of one or two axes", "[reference]") {
+  const json& cases = reference("from_euler.json").at("short_cases");
+  CHECK(cases.size() == 18 * 5 + 2);
+  for (const auto& c : cases) {
+    const std::string sn = c.at("seq");
+    const bool deg = c.at("degrees");
+    const std::vector<double> ang = c.at("angles").get<std::vector<double>>();
+    INFO(sn << " " << c.at("angles").dump() << (deg ? " deg" : " rad"));
+    const EulerSequence seq = seq_of(sn);
+    REQUIRE(seq.count == static_cast<int>(sn.size()));
+    REQUIRE(ang.size() == sn.size());
+    CHECK(seq.name() == sn);
+    const Quat q = quat_wxyz(c.at("quat_wxyz"));
+    const Mat3 R = mat_of(c.at("matrix"));
+    // The representation layer: euler:SEQ[:deg] takes exactly that many numbers.
+    const Representation rep = rep_of("euler:" + sn + (deg ? ":deg" : ""));
+    CHECK(number_count(rep) == seq.count);
+    CHECK_FALSE(rep.can_encode());
+    CHECK(field_names(rep).size() == sn.size());
+    const Pose p = decode_ok(to_string(rep), ang);
+    const double ea = angle_between(p.rotation, q);
+    max_errors().note("from_euler short angle", ea, sn);
+    CHECK(ea <= kQuatAngleTol);
+    CHECK(quat_component_error(p.rotation, q) <= kQuatComponentTol);
+    CHECK(max_abs(matrix_from_quat(p.rotation), R) <= 2 * kMatrixTol);
+    // Three numbers are not a value of a shorter sequence.
+    Pose unused;
+    const double three[3] = {0.1, 0.2, 0.3};
+    CHECK(decode(rep, three, unused).status == DecodeStatus::wrong_count);
+    // The same rotation as the three-axis sequence it is completed to, its missing angles 0.
+    EulerSequence full = seq;
+    full.count = 3;
+    Vec3 padded = Vec3::Zero();
+    for (size_t i = 0; i < ang.size(); ++i)
+      padded[static_cast<Eigen::Index>(i)] = deg ? ang[i] * kDeg : ang[i];
+    CHECK(quat_from_euler(full, padded).coeffs() == p.rotation.coeffs());
+  }
+}
+
 TEST_CASE("reference transforms3d: sxyz / rzyx spellings", "[reference]") {
   std::set<std::string> seen;
   for (const auto& c : reference("transforms3d.json").at("cases")) {

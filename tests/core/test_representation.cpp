@@ -2,9 +2,11 @@
 // at identity, near identity, random rotations, pi, near pi and gimbal lock; canonical outputs;
 // the source text's two world->camera Euler matrices reproduced with :passive; parse errors.
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <catch2/catch.hpp>
@@ -279,8 +281,11 @@ TEST_CASE("check_turns: an angle read in radians beyond a turn warns, degrees?",
            Case{"axis-angle:deg", {0, 1, 0, 540}, DecodeStatus::ok, 0},
            Case{"quat", {90, 0, 0, 0}, DecodeStatus::ok, 0},  // no angles
            Case{"euler:ZYX", {90, 0}, DecodeStatus::ok, 0},   // the count: decode's error
+           Case{"euler:z", {7}, DecodeStatus::angle_beyond_turn, 7},
+           Case{"euler:ZY", {1, -7}, DecodeStatus::angle_beyond_turn, -7},
+           Case{"euler:ZY:deg", {400, 0}, DecodeStatus::ok, 0},
        }) {
-    INFO(c.rep << " " << c.v[0] << " " << c.v[1]);
+    INFO(c.rep << " " << c.v[0]);
     const DecodeResult d = check_turns(rep(c.rep), c.v);
     CHECK(d.status == c.status);
     if (c.status != DecodeStatus::ok) CHECK(d.detail == Approx(c.detail).epsilon(1e-15));
@@ -443,6 +448,59 @@ TEST_CASE("roll-pitch-yaw and yaw-pitch-roll point at euler:xyz and euler:ZYX",
   REQUIRE(decode(rep("euler:ZYX"), std::span<const double>(b, 3), zyx).status == DecodeStatus::ok);
   CHECK(angle_between(xyz.rotation, ros) < 1e-15);
   CHECK(angle_between(zyx.rotation, ros) < 1e-15);
+}
+
+TEST_CASE("Euler sequences of one or two axes: read only, scipy's from_euler('z')",
+          "[representation]") {
+  for (const char* text : {"x", "Y", "z", "xy", "ZX", "yz", "YX"}) {
+    INFO(text);
+    const auto seq = parse_euler_sequence(text);
+    REQUIRE(seq);
+    CHECK(seq->count == static_cast<int>(std::string_view(text).size()));
+    CHECK(seq->name() == text);
+    CHECK(seq->intrinsic == (std::isupper(static_cast<unsigned char>(text[0])) != 0));
+    // Completed to a valid three-axis sequence that starts with the named axes.
+    CHECK(seq->axes[0] != seq->axes[1]);
+    CHECK(seq->axes[1] != seq->axes[2]);
+  }
+  for (const char* bad : {"", "zz", "Zy", "xyzx", "w", "s", "sz", "XX"}) {
+    INFO(bad);
+    CHECK_FALSE(parse_euler_sequence(bad));
+  }
+  CHECK(parse_euler_sequence("ZYX")->count == 3);
+  CHECK(parse_euler_sequence("rzyx")->count == 3);
+  // Only three-axis sequences are listed (completions, show, the header checks).
+  for (const auto& seq : all_euler_sequences())
+    CHECK(seq.count == 3);
+
+  const Representation yaw = rep("euler:z:deg");
+  CHECK(number_count(yaw) == 1);
+  CHECK(field_names(yaw) == std::vector<std::string>{"z1"});
+  CHECK(field_names(rep("euler:ZY")) == std::vector<std::string>{"Z1", "Y2"});
+  CHECK(to_string(yaw) == "euler:z:deg");
+  CHECK_FALSE(yaw.can_encode());
+  CHECK(rep("euler:ZYX").can_encode());
+  CHECK(rep("quat").can_encode());
+  // 90 degrees about z, as from_euler("z", 90, degrees=True): the elementary quaternion.
+  Pose p;
+  const double ninety[1] = {90};
+  REQUIRE(decode(yaw, ninety, p).status == DecodeStatus::ok);
+  CHECK(p.rotation.coeffs() == Quat(std::cos(kPi / 4), 0, 0, std::sin(kPi / 4)).coeffs());
+  // Two axes: intrinsic ZY (a, b) is Rz(a) Ry(b); extrinsic zy (a, b) is Ry(b) Rz(a).
+  const double ab[2] = {0.5, -0.25};
+  const Quat rz = quat_from_axis_angle(Vec3::UnitZ(), 0.5);
+  const Quat ry = quat_from_axis_angle(Vec3::UnitY(), -0.25);
+  REQUIRE(decode(rep("euler:ZY"), ab, p).status == DecodeStatus::ok);
+  CHECK(angle_between(p.rotation, rz * ry) < 1e-15);
+  REQUIRE(decode(rep("euler:zy"), ab, p).status == DecodeStatus::ok);
+  CHECK(angle_between(p.rotation, ry * rz) < 1e-15);
+  const double three[3] = {1, 2, 3};
+  const DecodeResult wrong = decode(yaw, three, p);
+  CHECK(wrong.status == DecodeStatus::wrong_count);
+  CHECK(describe(wrong, yaw) == "expected 1 number for euler:z:deg, got 3");
+  const auto parsed = parse_representation("euler:zz");
+  CHECK_FALSE(parsed.rep);
+  CHECK_THAT(parsed.error, Catch::Contains("one to three of x, y, z"));
 }
 
 TEST_CASE("nearest_spelling: the nearest candidate within max(floor, |text|/3) edits",

@@ -5,7 +5,8 @@ Run with Debian's interpreter (scipy 1.10.1, transforms3d 0.4, numpy 1.24):
 
     /usr/bin/python3 tests/reference/gen_reference.py
 
-Writes rotations.json, from_euler.json, transforms3d.json and operations.json next to this
+Writes rotations.json, from_euler.json (with short_cases: sequences of one or two axes),
+transforms3d.json and operations.json next to this
 script, then loads them back and sanity-checks them. Deterministic: fixed seeds, floats printed
 with repr (json), so re-running gives identical bytes.
 
@@ -215,6 +216,29 @@ def build_from_euler():
     return cases
 
 
+def build_from_euler_short():
+    """scipy's from_euler with one or two axes ("z", "ZY"): every such sequence, both cases."""
+    rng = np.random.default_rng(1002)
+    cases = []
+
+    def add(seq, ang, degrees=False):
+        # One axis: a scalar angle (a list of one would be a stack of one rotation).
+        rot = R.from_euler(seq, ang[0] if len(seq) == 1 else ang, degrees=degrees)
+        cases.append({"seq": seq, "angles": fl(ang), "degrees": degrees,
+                      "quat_wxyz": quat_wxyz(rot), "matrix": fl(rot.as_matrix())})
+
+    singles = ["X", "Y", "Z"]
+    pairs = [a + b for a in "XYZ" for b in "XYZ" if a != b]
+    for seq in singles + pairs + [s.lower() for s in singles + pairs]:
+        for _ in range(3):
+            add(seq, [rng.uniform(-math.pi, math.pi) for _ in seq])
+        add(seq, [4.0, -6.5][:len(seq)])  # outside [-pi, pi]
+        add(seq, [90.0, -30.0][:len(seq)], degrees=True)
+    add("z", [math.pi])  # exactly pi: w == 0
+    add("Z", [1e-9])
+    return cases
+
+
 # ----------------------------------------------------------------------------- transforms3d.json
 def build_transforms3d():
     rng = np.random.default_rng(2002)
@@ -394,7 +418,8 @@ def verify():
             assert middle_singular_distance(seq, ang[1]) < 1e-7, (c["name"], seq, ang)
     with open(os.path.join(HERE, "from_euler.json")) as f:
         fe = json.load(f)
-    for c in fe["cases"]:
+    assert len(fe["short_cases"]) == 18 * 5 + 2
+    for c in fe["cases"] + fe["short_cases"]:
         check_quat(c["quat_wxyz"])
         check_matrix(c["matrix"], c["quat_wxyz"])
         ang = np.radians(c["angles"]) if c["degrees"] else np.asarray(c["angles"])
@@ -462,8 +487,9 @@ def verify():
         T1 = np.asarray(c["T1"]).reshape(4, 4)
         T2 = np.asarray(c["T2"]).reshape(4, 4)
         assert np.abs(T1 @ T2 - np.asarray(c["product"]).reshape(4, 4)).max() < 1e-14
-    print("verified: %d rotations (%d euler entries), %d from_euler, %d transforms3d, "
-          "operations %s" % (len(rot["cases"]), n_euler, len(fe["cases"]), len(t3["cases"]),
+    print("verified: %d rotations (%d euler entries), %d + %d from_euler, %d transforms3d, "
+          "operations %s" % (len(rot["cases"]), n_euler, len(fe["cases"]),
+                             len(fe["short_cases"]), len(t3["cases"]),
                              {k: len(v) for k, v in ops.items() if isinstance(v, list)}))
 
 
@@ -471,7 +497,8 @@ def main():
     if "--verify-only" not in sys.argv:
         h = header()
         write_json("rotations.json", h, {"cases": build_rotations()})
-        write_json("from_euler.json", h, {"cases": build_from_euler()})
+        write_json("from_euler.json", h, {"cases": build_from_euler(),
+                                          "short_cases": build_from_euler_short()})
         h3 = dict(h, transforms3d=transforms3d.__version__,
                   mapping="sXYZ -> scipy lowercase (extrinsic), rXYZ -> scipy uppercase "
                           "(intrinsic), same letters, angles in the given order")
