@@ -19,6 +19,7 @@
 #include "cli/parallel.hpp"
 #include "cli/plot_output.hpp"
 #include "cli/timestamp.hpp"
+#include "core/plane_projection.hpp"
 #include "core/slerp.hpp"
 #include "core/statistics.hpp"
 #include "io/errors.hpp"
@@ -90,6 +91,12 @@ void add_trajectory_options(CLI::App& app, TrajectoryOptions& o, bool evaluation
       ->type_name("N")
       ->check(CLI::PositiveNumber);
   if (evaluation) {
+    app.add_option("--project-to-plane", o.project_to_plane,
+                   "Project REF and EST into the plane xy, xz or yz after the alignment, as "
+                   "evo's --project_to_plane: positions lose the coordinate along the normal, "
+                   "rotations all but their angle about it")
+        ->type_name("PLANE")
+        ->check(CLI::IsMember({"xy", "xz", "yz"}));
     app.add_option("-r,--relation", o.relation,
                    "Error of a pair: trans (|t|), rot (|R - I|_F), full (|E - I|_F), angle "
                    "(|Log R|, rad or --degrees)")
@@ -499,6 +506,9 @@ void print_alignment(const TrajectoryOptions& o, Context& ctx, const Similarity&
   ctx.diag.line(fmt::format("rotkit:   t = {} {} {}", s.translation.x(), s.translation.y(),
                             s.translation.z()));
   ctx.diag.line(fmt::format("rotkit:   s = {}", s.scale));
+  if (!o.project_to_plane.empty())
+    ctx.diag.line(fmt::format("rotkit: REF and EST projected to the {} plane after the alignment",
+                              o.project_to_plane));
 }
 
 namespace {
@@ -548,7 +558,16 @@ std::vector<AssociatedPair> associate(const TrajectoryOptions& o, Context& ctx,
 
 }  // namespace
 
-Association associate_and_align(const TrajectoryOptions& o, Context& ctx, const Trajectory& ref,
+Pose projected(const TrajectoryOptions& o, const Pose& pose) {
+  if (o.project_to_plane.empty()) return pose;
+  const std::optional<ProjectionPlane> plane = parse_projection_plane(o.project_to_plane);
+  if (!plane)
+    throw UsageError(fmt::format("--project-to-plane: '{}' is not xy, xz or yz",
+                                 io::printable(o.project_to_plane)));
+  return project_to_plane(pose, *plane);
+}
+
+Association associate_and_align(const TrajectoryOptions& o, Context& ctx, Trajectory& ref,
                                 Trajectory& est) {
   Association a;
   a.pairs = associate(o, ctx, ref, est);
@@ -557,6 +576,11 @@ Association associate_and_align(const TrajectoryOptions& o, Context& ctx, const 
   if (o.align != "none")
     for (Pose& pose : est.poses)
       pose = apply_similarity(a.alignment, pose);
+  // After the alignment, as evo: the metric (and rpe's pairs) on the projected poses.
+  if (!o.project_to_plane.empty())
+    for (std::vector<Pose>* poses : {&ref.poses, &est.poses})
+      for (Pose& pose : *poses)
+        pose = projected(o, pose);
   if (o.verbose) print_alignment(o, ctx, a.alignment, a.pairs.size(), ref.size(), est.size());
   return a;
 }

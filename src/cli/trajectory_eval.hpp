@@ -42,6 +42,9 @@ struct TrajectoryOptions {
   bool by_index = false;          ///< rows paired in order, no time field
   std::string align = "none";
   std::size_t n_to_align = 0;  ///< 0: every pair
+  /// --project-to-plane: xy, xz or yz (core/plane_projection.hpp), after the alignment; empty:
+  /// none.
+  std::string project_to_plane;
   std::string relation = "trans";
   bool summary = false;
   bool verbose = false;
@@ -172,11 +175,16 @@ std::optional<std::size_t> count_data_rows(const TrajectoryOptions& o, Context& 
 void read_trajectories(const TrajectoryOptions& o, Context& ctx, Trajectory& ref, Trajectory& est);
 
 /// Associates REF and EST (--max-dt, --offset) and aligns EST's poses in place (--align,
-/// --n-to-align), printing the alignment with --verbose. Throws io::ParseError when no pair matches
-/// (naming the times each input spans, and a unit mix-up when the first times suggest one), for too
-/// few pairs or a degenerate point set.
-Association associate_and_align(const TrajectoryOptions& o, Context& ctx, const Trajectory& ref,
+/// --n-to-align), printing the alignment with --verbose; then, with --project-to-plane, projects
+/// the poses of both in place (projected). Throws io::ParseError when no pair matches (naming the
+/// times each input spans, and a unit mix-up when the first times suggest one), for too few pairs
+/// or a degenerate point set.
+Association associate_and_align(const TrajectoryOptions& o, Context& ctx, Trajectory& ref,
                                 Trajectory& est);
+
+/// `pose` projected into --project-to-plane's plane, after the alignment, as evo projects both
+/// trajectories; `pose` itself without the option.
+Pose projected(const TrajectoryOptions& o, const Pose& pose);
 
 /// The error for no matched pair: io::ParseError naming the times each input spans
 /// (first_time, last_time), in its unit, and a unit mix-up when the first times suggest one.

@@ -111,7 +111,7 @@ class PairStream {
     if (output_failure_) return;
     try {
       if (!rows_) rows_.emplace(o_, sink_ctx_, ref_, !o_.by_index, error_name_);
-      rows_->write(ref_time_field, error_of_(world_T_ref, aligned));
+      rows_->write(ref_time_field, error_of_(projected(o_, world_T_ref), projected(o_, aligned)));
     } catch (const io::ParseError&) {
       // The output's own error (--strict: a time name's unit against --time-unit): thrown where
       // reading whole throws it, after both inputs and the notes; no row after it is written.

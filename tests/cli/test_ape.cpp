@@ -57,21 +57,19 @@ double number(const std::string& text) {
   return x;
 }
 
-/// Agreement to 1e-12 relative, or 1e-14 absolute for errors near zero (--align origin makes the
+/// Agreement to 1e-12 relative, or `absolute` for errors near zero (--align origin makes the
 /// first pair's error zero up to rounding).
-bool close(double got, double expected) {
-  return std::abs(got - expected) <= 1e-12 * std::abs(expected) + 1e-14;
+bool close(double got, double expected, double absolute = 1e-14) {
+  return std::abs(got - expected) <= 1e-12 * std::abs(expected) + absolute;
 }
 
 std::string tum_row(double t, double x, double y, double z) {
   return fmt::format("{} {} {} {} 0 0 0 1\n", t, x, y, z);
 }
 
-}  // namespace
-
-TEST_CASE("ape, rpe: every reference case, per pair and summarized", "[ape][reference]") {
-  const nlohmann::json& doc = rotkit::testing::reference("ape_reference.json");
-  REQUIRE(doc["cases"].size() >= 20);
+/// Runs every case of a reference file in ape_reference.json's layout: the rows (REF's time byte
+/// for byte, the error to 1e-12 relative or `absolute`) and, with --summary, the statistics.
+void check_reference_cases(const nlohmann::json& doc, double absolute = 1e-14) {
   for (const nlohmann::json& c : doc["cases"]) {
     const std::vector<std::string> args = c["args"].get<std::vector<std::string>>();
     INFO(fmt::format("rotkit {}", fmt::join(args, " ")));
@@ -83,7 +81,7 @@ TEST_CASE("ape, rpe: every reference case, per pair and summarized", "[ape][refe
     for (std::size_t k = 0; k < got.size(); ++k) {
       REQUIRE(got[k].size() == 2);
       CHECK(got[k][0] == expected[k][0].get<std::string>());  // REF's time, byte for byte
-      CHECK(close(number(got[k][1]), expected[k][1].get<double>()));
+      CHECK(close(number(got[k][1]), expected[k][1].get<double>(), absolute));
     }
     std::vector<std::string> summary_args = args;
     summary_args.insert(summary_args.begin() + 1, "--summary");
@@ -98,8 +96,25 @@ TEST_CASE("ape, rpe: every reference case, per pair and summarized", "[ape][refe
     CHECK(s[0][0] == std::to_string(e["count"].get<int>()));
     const char* keys[] = {"rmse", "mean", "median", "std", "min", "max", "sse"};
     for (int i = 0; i < 7; ++i)
-      CHECK(close(number(s[0][i + 1]), e[keys[i]].get<double>()));
+      CHECK(close(number(s[0][i + 1]), e[keys[i]].get<double>(), absolute));
   }
+}
+
+}  // namespace
+
+TEST_CASE("ape, rpe: every reference case, per pair and summarized", "[ape][reference]") {
+  const nlohmann::json& doc = rotkit::testing::reference("ape_reference.json");
+  REQUIRE(doc["cases"].size() >= 20);
+  check_reference_cases(doc);
+}
+
+TEST_CASE("ape, rpe --project-to-plane: evo's own figures (gen_projection_reference.py)",
+          "[ape][reference]") {
+  const nlohmann::json& doc = rotkit::testing::reference("projection_reference.json");
+  REQUIRE(doc["cases"].size() == 8);
+  // evo's angles come from rotation matrices (so3_log), rotkit's from quaternions: small angles
+  // in degrees differ by up to 2.8e-14 (5e-16 rad).
+  check_reference_cases(doc, 1e-13);
 }
 
 TEST_CASE("ape -v prints the alignment of the reference's sim3 case", "[ape]") {

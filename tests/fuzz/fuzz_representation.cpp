@@ -1,6 +1,7 @@
 // Fuzz target: parse_representation on arbitrary text; a parsed representation must print as a
 // canonical spelling that parses back to itself, and decode / encode of arbitrary doubles with
-// it must give a unit, finite rotation or a reported error, never NaN.
+// it must give a unit, finite rotation or a reported error, never NaN (and encode, where the
+// representation is written, finite numbers).
 //
 // Input: byte 0 is the length of the representation text that follows (0 to 63); then one byte
 // picks the count of numbers (the right one, or a wrong one), then raw doubles.
@@ -32,7 +33,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   FUZZ_CHECK(again.rep, "'%s' does not parse: %s", name.c_str(), again.error.c_str());
   FUZZ_CHECK(to_string(*again.rep) == name, "'%s' reprints differently", name.c_str());
   const int count = number_count(rep);
-  FUZZ_CHECK(count >= 3 && count <= 16);
+  // Fewer than 3 only for an Euler sequence of one or two axes, which is read, not written.
+  FUZZ_CHECK(count >= 1 && count <= 16);
+  FUZZ_CHECK(rep.can_encode() == (count >= 3), "'%s': %d numbers", name.c_str(), count);
   FUZZ_CHECK(static_cast<int>(field_names(rep).size()) == count);
 
   // The right count, 12 for an automatic transform, or a wrong one.
@@ -63,6 +66,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
              q.norm());
   FUZZ_CHECK(pose.translation.allFinite(), "'%s' decodes to a non-finite translation",
              name.c_str());
+  if (!rep.can_encode()) return 0;
   double out[16];
   const EncodeResult e = encode(rep, pose, out);
   FUZZ_CHECK(e.count == count);

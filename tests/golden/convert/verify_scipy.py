@@ -90,6 +90,20 @@ def main():
           list(v / th) + [np.degrees(th)])
     r = from_wxyz(0.5, 0.5, 0.5, 0.5)
     check("args_mrp", nums(rows("args_mrp")[0]), r.as_mrp())
+    # One and two axes (scipy's from_euler("z", 90)), written as three.
+    check("euler_two_axes_args", nums(rows("euler_two_axes_args")[0]),
+          np.round(R.from_euler("ZY", [90, 30], degrees=deg).as_matrix().reshape(-1), 6), 1e-12)
+    got, want = [], []
+    for i, o in zip(stdin_rows("euler_one_axis_yaw_column"), rows("euler_one_axis_yaw_column")):
+        a = R.from_euler("z", float(i[1]), degrees=deg)
+        b = R.from_euler("ZYX", nums(o[1:]), degrees=deg)
+        got.append([(a.inv() * b).magnitude()])
+        want.append([0])
+        assert o[0] == i[0]
+    check("euler_one_axis_yaw_column", got, want, 1e-15)
+    check("euler_one_axis_header_names_other_axis",
+          nums(rows("euler_one_axis_header_names_other_axis")[0])[1:],
+          q_wxyz(R.from_euler("z", 90, degrees=deg)))
 
     # --- streams
     got, want = [], []
