@@ -131,6 +131,7 @@ RecordReader::RecordReader(std::unique_ptr<ByteSource> source, std::string input
       name_(std::move(input_name)),
       json_(name_),
       format_(format),
+      format_detected_(format == InputFormat::automatic),
       header_lines_(header_lines) {}
 
 char RecordReader::delimiter() const {
@@ -227,7 +228,7 @@ bool RecordReader::next(Record& rec) {
     started_ = true;
     read_leading_lines();
     if (is_json()) return held_.empty() ? next_json(rec) : pop_held(rec);
-    take_field_names();
+    take_field_names(first_data_pending_ ? std::string_view(first_data_) : std::string_view());
   }
   if (!held_.empty()) return pop_held(rec);
   if (first_data_pending_) {
@@ -307,7 +308,7 @@ bool RecordReader::passes_data_row_test(std::string_view line, size_t no) {
   if (!data_row_test_) return false;
   const InputFormat format = format_;
   detect_from(line);
-  take_field_names();
+  take_field_names(line);
   Record candidate;
   candidate.kind = Record::Kind::data;
   candidate.line = no;
@@ -398,7 +399,7 @@ std::vector<std::string> RecordReader::header_fields(std::string_view text,
   return names;
 }
 
-void RecordReader::take_field_names() {
+void RecordReader::take_field_names(std::string_view first_data) {
   names_.clear();
   titles_above_.clear();
   names_line_ = 0;
@@ -409,6 +410,12 @@ void RecordReader::take_field_names() {
   if (it == held_.rend()) return;
   names_ = header_fields(it->text, &names_prefix_);
   names_line_ = it->line;
+  const std::string_view data = trim(first_data);
+  if (format_detected_ && format_ == InputFormat::whitespace && names_.size() > 1 &&
+      !data.empty() && data.find_first_of(" \t") == std::string_view::npos) {
+    // One column: its name is the whole line after the prefix, spaces and all.
+    names_.assign(1, std::string(trim(std::string_view(it->text).substr(names_prefix_.size()))));
+  }
   // A grouped header ("Time (s);Vicon Orientation;;;" over ";W;X;Y;Z"): a field the names line
   // leaves empty is titled by the nearest header line above it that names it. Lines starting
   // with '#' above the names are comments ("# ground truth trajectory"), not titles.

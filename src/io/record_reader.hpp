@@ -104,7 +104,10 @@ class RecordReader {
   /// JSON detected at `line`: it starts the document (or is the first JSON Lines row).
   void begin_json(std::string_view line, size_t line_no);
   /// Field names from the last non-blank header line (and titles_above_ from those above it).
-  void take_field_names();
+  /// `first_data` is the first data row (or the candidate): when its dialect was detected as
+  /// whitespace only because it is a single field with no delimiter at all, the names line is one
+  /// name too ("yaw (deg)" over "90"), not split at its spaces.
+  void take_field_names(std::string_view first_data);
   /// The names of the fields of header line `text` (quotes, surrounding spaces and a leading '#'
   /// removed, trailing empty names dropped); `prefix` (when given) is set to what precedes them.
   std::vector<std::string> header_fields(std::string_view text, std::string* prefix) const;
@@ -125,6 +128,7 @@ class RecordReader {
   std::string name_;
   JsonScanner json_;
   InputFormat format_;
+  bool format_detected_ = false;  ///< format_ was automatic: the first data row chose it
   int header_lines_;
   DataRowTest data_row_test_;
   bool started_ = false;

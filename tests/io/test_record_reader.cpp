@@ -221,6 +221,21 @@ TEST_CASE("whitespace-separated input of one field", "[record_reader]") {
   CHECK(one.data(0) == V{"42"});
 }
 
+TEST_CASE("one column: its header line is one name, spaces and all", "[record_reader]") {
+  // Detected as whitespace only because the data has no delimiter: "yaw (deg)" is one name.
+  const Read one = read_text("yaw (deg)\n90\n45\n");
+  CHECK(one.format == InputFormat::whitespace);
+  CHECK(one.names == std::vector<std::string>{"yaw (deg)"});
+  CHECK(one.data(1) == V{"45"});
+  const Read prefixed = read_text("#  t [s] \n0.5\n");
+  CHECK(prefixed.names == std::vector<std::string>{"t [s]"});
+  CHECK(prefixed.names_prefix == "#  ");
+  // Two columns, or a format given: the names line splits as before.
+  CHECK(read_text("t yaw\n0 90\n").names == std::vector<std::string>{"t", "yaw"});
+  CHECK(read_text("yaw (deg)\n90\n", InputFormat::whitespace).names ==
+        std::vector<std::string>{"yaw", "(deg)"});
+}
+
 TEST_CASE("the given input format overrides detection", "[record_reader][json]") {
   struct Case {
     std::string text;

@@ -101,6 +101,10 @@ def main():
         want.append([0])
         assert o[0] == i[0]
     check("euler_one_axis_yaw_column", got, want, 1e-15)
+    check("one_column_header_with_spaces",
+          [nums(o) for o in rows("one_column_header_with_spaces", " ")],
+          [R.from_euler("z", float(i[0]), degrees=deg).as_euler("ZYX", degrees=deg)
+           for i in stdin_rows("one_column_header_with_spaces")])
     check("euler_one_axis_header_names_other_axis",
           nums(rows("euler_one_axis_header_names_other_axis")[0])[1:],
           q_wxyz(R.from_euler("z", 90, degrees=deg)))
