@@ -73,7 +73,13 @@ int run(const TrajectoryOptions& o, Context& ctx) {
   check_plot_path(o.plot_map_path, "--plot-map");
   const RelationChoice relation = parse_relation(o);
   configure_output(o.common, ctx);
+  if (relation.measure == RelationChoice::Measure::distance_ratio)
+    throw UsageError(
+        "ape: --relation dist_ratio divides by the distance REF travels between two poses: it is "
+        "rpe's (ape's dist is the distance of the positions)");
   const PairError error_of = [&](const Pose& world_T_ref, const Pose& world_T_est) {
+    if (relation.measure == RelationChoice::Measure::distance)
+      return (world_T_est.translation - world_T_ref.translation).norm();
     return pose_error(between(world_T_ref, world_T_est), relation.relation) * relation.scale;
   };
   if (streamable(o) && stream_errors(o, ctx, error_of, "ape_" + relation.name)) return 0;

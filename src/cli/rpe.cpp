@@ -38,7 +38,10 @@ const char* const kRpeHelp = R"(
 The relative pose error of EST against REF, as evo's evo_rpe: after association and alignment
 (as ape), pairs of poses (i, j) are chosen on EST's matched poses (--pairs-from-ref: on REF's),
 and each pair's error pose E = (REF_i^-1 REF_j)^-1 (EST_i^-1 EST_j) is reduced by --relation
-(trans, rot, full, angle; as ape).
+(trans, rot, full, angle; as ape). --relation dist (evo's point_distance) is instead
+| |p_ref,j - p_ref,i| - |p_est,j - p_est,i| |, the error of the distance travelled (a scale
+drift shows, a turn does not); dist_ratio (point_distance_error_ratio) is that in % of REF's
+distance, leaving out, with a warning, the pairs REF does not move between.
 
 Pairs (--delta D, --delta-unit): frames (default, D = 1): (0, D), (D, 2D), ...; m: by the
 length of the path, deg or rad: by the summed rotation angle, as evo's filters (the first pair
@@ -191,6 +194,39 @@ int run_kitti(const RpeOptions& o, Context& ctx, const Trajectory& ref, const Tr
   return 0;
 }
 
+// The error of each pair (i, j) of matched rows: of the error pose (REF_i^-1 REF_j)^-1
+// (EST_i^-1 EST_j), or of the distances travelled (dist, dist_ratio, as evo: world positions).
+// `kept` gets the index of each pair with an error, in order: dist_ratio has none where REF does
+// not move between the two poses.
+std::vector<double> pair_errors(const RelationChoice& relation, const Trajectory& ref,
+                                const Trajectory& est, const Association& a,
+                                const std::vector<PosePair>& pairs,
+                                std::vector<std::size_t>& kept) {
+  const auto ref_of = [&](std::size_t k) -> const Pose& { return ref.poses[a.pairs[k].ref]; };
+  const auto est_of = [&](std::size_t k) -> const Pose& { return est.poses[a.pairs[k].est]; };
+  std::vector<double> errors;
+  errors.reserve(pairs.size());
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const PosePair& p = pairs[k];
+    if (relation.measure == RelationChoice::Measure::pose) {
+      const Pose e = between(between(ref_of(p.i), ref_of(p.j)), between(est_of(p.i), est_of(p.j)));
+      errors.push_back(pose_error(e, relation.relation) * relation.scale);
+      kept.push_back(k);
+      continue;
+    }
+    const Vec3 ref_delta = ref_of(p.j).translation - ref_of(p.i).translation;
+    const Vec3 est_delta = est_of(p.j).translation - est_of(p.i).translation;
+    if (relation.measure == RelationChoice::Measure::distance) {
+      errors.push_back(distance_error(ref_delta, est_delta));
+      kept.push_back(k);
+    } else if (const std::optional<double> r = distance_error_ratio(ref_delta, est_delta)) {
+      errors.push_back(*r);
+      kept.push_back(k);
+    }
+  }
+  return errors;
+}
+
 int run(const RpeOptions& o, Context& ctx) {
   ctx.diag.set_quiet(o.t.common.quiet);
   if (o.t.files.size() != 2) throw UsageError("rpe: expected two inputs, REF and EST");
@@ -229,19 +265,25 @@ int run(const RpeOptions& o, Context& ctx) {
         on.name(), 0, "",
         fmt::format("--delta {} {} yields no pair of poses: {} has {}", o.delta, o.delta_unit,
                     on.name(), length_of(poses, stamps, on.units_per_second)));
-  const auto ref_of = [&](std::size_t k) -> const Pose& { return ref.poses[a.pairs[k].ref]; };
-  const auto est_of = [&](std::size_t k) -> const Pose& { return est.poses[a.pairs[k].est]; };
-  std::vector<double> errors(pairs.size());
-  for (std::size_t k = 0; k < pairs.size(); ++k) {
-    const PosePair& p = pairs[k];
-    const Pose e = between(between(ref_of(p.i), ref_of(p.j)), between(est_of(p.i), est_of(p.j)));
-    errors[k] = pose_error(e, relation.relation) * relation.scale;
+  std::vector<std::size_t> kept;  // the pairs with an error: all but dist_ratio's REF at rest
+  const std::vector<double> errors = pair_errors(relation, ref, est, a, pairs, kept);
+  if (kept.size() < pairs.size()) {
+    const std::string what = fmt::format(
+        "{} of {} pairs left out of --relation dist_ratio: {} does not move between "
+        "their poses",
+        pairs.size() - kept.size(), pairs.size(), ref.name());
+    if (kept.empty())
+      throw io::ParseError(ref.name(), 0, "",
+                           fmt::format("--relation dist_ratio divides by the distance REF travels "
+                                       "between a pair's poses, and it is 0 for all {} pairs",
+                                       pairs.size()));
+    ctx.diag.note(what);
   }
-  const TimeRow ref_row = [&](std::size_t k) { return a.pairs[pairs[k].i].ref; };
+  const TimeRow ref_row = [&](std::size_t k) { return a.pairs[pairs[kept[k]].i].ref; };
   write_errors(o.t, ctx, ref, ref_row, errors, "rpe_" + relation.name);
   write_error_plots(
-      o.t, ctx, ref, est, ref_row, [&](std::size_t k) { return a.pairs[pairs[k].i].est; }, errors,
-      "rpe_" + relation.name, "RPE");
+      o.t, ctx, ref, est, ref_row, [&](std::size_t k) { return a.pairs[pairs[kept[k]].i].est; },
+      errors, "rpe_" + relation.name, "RPE");
   return 0;
 }
 

@@ -99,10 +99,12 @@ void add_trajectory_options(CLI::App& app, TrajectoryOptions& o, bool evaluation
         ->check(CLI::IsMember({"xy", "xz", "yz"}));
     app.add_option("-r,--relation", o.relation,
                    "Error of a pair: trans (|t|), rot (|R - I|_F), full (|E - I|_F), angle "
-                   "(|Log R|, rad or --degrees)")
+                   "(|Log R|, rad or --degrees), dist (evo's point_distance: ape |p_est - "
+                   "p_ref|, rpe the difference of the distances travelled), dist_ratio (rpe: dist "
+                   "in % of REF's distance)")
         ->capture_default_str()
         ->type_name("REL")
-        ->check(CLI::IsMember({"trans", "rot", "full", "angle"}));
+        ->check(CLI::IsMember({"trans", "rot", "full", "angle", "dist", "dist_ratio"}));
     app.add_flag("-d,--degrees", o.common.degrees,
                  "The angle relation in degrees (and the angles of --from/--from-b unless they "
                  "say :rad)");
@@ -151,9 +153,14 @@ RelationChoice parse_relation(const TrajectoryOptions& o) {
     c.relation = PoseRelation::angle;
     c.name = o.common.degrees ? "angle_deg" : "angle_rad";
     c.scale = o.common.degrees ? 180.0 / std::numbers::pi : 1.0;
+  } else if (o.relation == "dist" || o.relation == "dist_ratio") {
+    c.measure = o.relation == "dist" ? RelationChoice::Measure::distance
+                                     : RelationChoice::Measure::distance_ratio;
+    c.name = o.relation;
   } else {
     throw UsageError(
-        fmt::format("--relation: unknown relation '{}' (trans, rot, full, angle)", o.relation));
+        fmt::format("--relation: unknown relation '{}' (trans, rot, full, angle, dist, dist_ratio)",
+                    o.relation));
   }
   return c;
 }

@@ -99,9 +99,13 @@ struct Association {
 };
 
 /// A parsed --relation: the relation, and the output's name suffix (trans, rot, full, angle_rad,
-/// angle_deg) and scale (degrees for the angle with --degrees).
+/// angle_deg, dist, dist_ratio) and scale (degrees for the angle with --degrees). dist and
+/// dist_ratio (evo's point_distance and point_distance_error_ratio) measure the positions only
+/// (core/pose_error.hpp distance_error), not the error pose.
 struct RelationChoice {
-  PoseRelation relation = PoseRelation::translation;
+  enum class Measure { pose, distance, distance_ratio };
+  Measure measure = Measure::pose;
+  PoseRelation relation = PoseRelation::translation;  ///< Measure::pose
   std::string name;
   double scale = 1.0;
 };

@@ -23,4 +23,14 @@ double pose_error(const Pose& e, PoseRelation relation) {
   return 0.0;
 }
 
+double distance_error(const Vec3& ref_delta, const Vec3& est_delta) {
+  return std::abs(ref_delta.norm() - est_delta.norm());
+}
+
+std::optional<double> distance_error_ratio(const Vec3& ref_delta, const Vec3& est_delta) {
+  const double ref_distance = ref_delta.norm();
+  if (ref_distance == 0.0) return std::nullopt;
+  return std::abs(ref_distance - est_delta.norm()) / ref_distance * 100.0;
+}
+
 }  // namespace rotkit

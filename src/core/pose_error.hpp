@@ -1,8 +1,10 @@
 #pragma once
 /// The scalar error of one pose pair, evo's PoseRelation (evo/core/metrics.py), on the error pose
-/// E = REF^-1 EST (APE) or (REF_i^-1 REF_j)^-1 (EST_i^-1 EST_j) (RPE). Each relation is the
+/// E = REF^-1 EST (APE) or (REF_i^-1 REF_j)^-1 (EST_i^-1 EST_j) (RPE), or on the distances
+/// travelled (point_distance). Each relation is the
 /// same for E and E^-1 (evo's APE uses EST^-1 REF): the norms below are invariant under it.
 #include <cstdint>
+#include <optional>
 
 #include "types.hpp"
 
@@ -20,5 +22,16 @@ enum class PoseRelation : std::uint8_t {
 /// relative precision for tiny rotations (the matrix difference loses it); |E - I_4|_F =
 /// sqrt(|R - I|_F^2 + |t|^2); the angle is 2 atan2(|q.vec|, |q.w|). Precondition: e.rotation unit.
 double pose_error(const Pose& e, PoseRelation relation);
+
+/// evo's point_distance of a pair of positions: for RPE, with the distances d_ref and d_est that
+/// REF and EST travel between the pair's poses (d = p_j - p_i, in the world frame),
+/// | |d_ref| - |d_est| |, the error of the distance travelled whatever its direction (a scale
+/// error shows; the direction of the motion does not). For APE, with d = p_est - p_ref and the
+/// other 0, the distance of the positions.
+double distance_error(const Vec3& ref_delta, const Vec3& est_delta);
+
+/// evo's point_distance_error_ratio: distance_error as a percentage of |d_ref|; nullopt when REF
+/// does not move between the poses (|d_ref| = 0: evo leaves such a pair out with a warning).
+std::optional<double> distance_error_ratio(const Vec3& ref_delta, const Vec3& est_delta);
 
 }  // namespace rotkit

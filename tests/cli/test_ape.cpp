@@ -108,13 +108,26 @@ TEST_CASE("ape, rpe: every reference case, per pair and summarized", "[ape][refe
   check_reference_cases(doc);
 }
 
-TEST_CASE("ape, rpe --project-to-plane: evo's own figures (gen_projection_reference.py)",
-          "[ape][reference]") {
-  const nlohmann::json& doc = rotkit::testing::reference("projection_reference.json");
-  REQUIRE(doc["cases"].size() == 8);
+TEST_CASE(
+    "ape, rpe --project-to-plane, --relation dist and dist_ratio: evo's own figures "
+    "(gen_evo_reference.py)",
+    "[ape][reference]") {
+  const nlohmann::json& doc = rotkit::testing::reference("evo_reference.json");
+  REQUIRE(doc["cases"].size() == 13);
   // evo's angles come from rotation matrices (so3_log), rotkit's from quaternions: small angles
-  // in degrees differ by up to 2.8e-14 (5e-16 rad).
-  check_reference_cases(doc, 1e-13);
+  // in degrees differ by up to 2.8e-14 (5e-16 rad). dist_ratio divides a difference of two
+  // distances, |d_ref| - |d_est|, by |d_ref|: where they nearly cancel (1.4e-5 of 0.05 m) the
+  // positions' last bits (1e-15 m after the alignment) give 2e-12 %.
+  nlohmann::json ratio = doc, others = doc;
+  ratio["cases"] = others["cases"] = nlohmann::json::array();
+  for (const nlohmann::json& c : doc["cases"]) {
+    const auto args = c["args"].get<std::vector<std::string>>();
+    const bool is_ratio = std::find(args.begin(), args.end(), "dist_ratio") != args.end();
+    (is_ratio ? ratio : others)["cases"].push_back(c);
+  }
+  CHECK(ratio["cases"].size() == 3);
+  check_reference_cases(others, 1e-13);
+  check_reference_cases(ratio, 1e-11);
 }
 
 TEST_CASE("ape -v prints the alignment of the reference's sim3 case", "[ape]") {

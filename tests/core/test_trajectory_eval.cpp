@@ -255,6 +255,21 @@ TEST_CASE("pose error: the relations are evo's matrix norms", "[pose_error]") {
   CHECK(pose_error(Pose{}, PoseRelation::full) == 0.0);
 }
 
+TEST_CASE("distance error: evo's point_distance and its ratio", "[pose_error]") {
+  // REF moves 2 m, EST 2.5 m in another direction: 0.5 m, 25 % of REF's distance.
+  const Vec3 ref_delta(2, 0, 0), est_delta(0, 1.5, -2);
+  CHECK(distance_error(ref_delta, est_delta) == 0.5);
+  CHECK(distance_error(est_delta, ref_delta) == 0.5);
+  REQUIRE(distance_error_ratio(ref_delta, est_delta));
+  CHECK(*distance_error_ratio(ref_delta, est_delta) == 25.0);
+  // A turn with the same distance is no error; REF at rest has no ratio.
+  CHECK(distance_error(Vec3(0, 3, 4), Vec3(5, 0, 0)) == 0.0);
+  CHECK_FALSE(distance_error_ratio(Vec3::Zero(), est_delta));
+  CHECK(distance_error(Vec3::Zero(), est_delta) == 2.5);
+  // ape's dist: the distance of the positions (one delta, the other zero).
+  CHECK(distance_error(Vec3(3, 4, 0), Vec3::Zero()) == 5.0);
+}
+
 TEST_CASE("rpe pairs by index: consecutive and all pairs, as evo", "[relative_pairs]") {
   const std::vector<PosePair> p = pairs_by_index(10, 3, false);
   REQUIRE(p.size() == 3);  // (0,3) (3,6) (6,9)

@@ -1,16 +1,18 @@
 #!/usr/bin/python3
-"""Reference figures for `rotkit ape/rpe --project-to-plane`, computed by evo itself.
+"""Reference figures for `rotkit ape/rpe` computed by evo itself: --project-to-plane (evo's
+--project_to_plane) and --relation dist / dist_ratio (point_distance, point_distance_error_ratio).
 
-    /usr/bin/python3 tests/reference/gen_projection_reference.py --evo EVO_SOURCE
-    /usr/bin/python3 tests/reference/gen_projection_reference.py --evo EVO_SOURCE --verify-only
+    /usr/bin/python3 tests/reference/gen_evo_reference.py --evo EVO_SOURCE
+    /usr/bin/python3 tests/reference/gen_evo_reference.py --evo EVO_SOURCE --verify-only
 
 EVO_SOURCE is a checkout of evo's sources (github.com/MichaelGrupp/evo, 1.36.5 here; nothing of
 it is in this repository): evo.core is imported from there with Debian's numpy and scipy. For
-each case the script runs what `evo_ape` / `evo_rpe` run with --project_to_plane on the two TUM
+each case the script runs what `evo_ape` / `evo_rpe` run on the two TUM
 files of trajectories/ (made by gen_ape_reference.py): sync.associate_trajectories (max_diff
 0.01 s), the alignment (PoseTrajectory3D.align, with correct_scale for sim3, or align_origin),
-then PosePath3D.project on both trajectories, then metrics.APE or metrics.RPE (delta, its unit,
-rel_delta_tol 0.1, all_pairs) and get_all_statistics. It writes projection_reference.json in
+then with --project-to-plane PosePath3D.project on both trajectories, then metrics.APE or
+metrics.RPE (delta, its unit, rel_delta_tol 0.1, all_pairs) and get_all_statistics. It writes
+evo_reference.json in
 ape_reference.json's layout: per case rotkit's arguments, one row per pair (REF's time text, of
 the pair's first pose for rpe, and the error) and the summary. Deterministic: floats written
 with repr.
@@ -25,7 +27,7 @@ from refcommon import write_or_verify
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 TRAJ = os.path.join(HERE, "trajectories")
-OUTPUT = os.path.join(HERE, "projection_reference.json")
+OUTPUT = os.path.join(HERE, "evo_reference.json")
 
 # rotkit's arguments (after ape/rpe, before the files) for each case; the streaming path of ape
 # (--align none or origin) and the path that reads whole are both covered.
@@ -39,6 +41,11 @@ CASES = [
      "--delta", "10", "--delta-unit", "deg"],
     ["rpe", "--project-to-plane", "yz", "--delta", "5", "--all-pairs", "--relation", "full"],
     ["rpe", "--align", "se3", "--project-to-plane", "xy", "--delta", "3", "--pairs-from-ref"],
+    ["ape", "--align", "se3", "--relation", "dist"],
+    ["rpe", "--align", "se3", "--relation", "dist"],
+    ["rpe", "--align", "sim3", "--relation", "dist_ratio", "--delta", "0.5", "--delta-unit", "m"],
+    ["rpe", "--relation", "dist_ratio", "--delta", "4", "--all-pairs"],
+    ["rpe", "--align", "se3", "--project-to-plane", "xy", "--relation", "dist_ratio"],
 ]
 
 
@@ -76,14 +83,16 @@ def run_case(args, evo):
         est.align(ref, correct_scale=align == "sim3")
     elif align == "origin":
         est.align_origin(ref)
-    plane = trajectory.Plane(option(args, "--project-to-plane"))
-    ref.project(plane)
-    est.project(plane)
+    if "--project-to-plane" in args:
+        plane = trajectory.Plane(option(args, "--project-to-plane"))
+        ref.project(plane)
+        est.project(plane)
     relation = option(args, "--relation", "trans")
     degrees = "--degrees" in args
     R = metrics.PoseRelation
     pose_relation = {"trans": R.translation_part, "rot": R.rotation_part,
-                     "full": R.full_transformation,
+                     "full": R.full_transformation, "dist": R.point_distance,
+                     "dist_ratio": R.point_distance_error_ratio,
                      "angle": R.rotation_angle_deg if degrees else R.rotation_angle_rad}[relation]
     if args[0] == "ape":
         metric = metrics.APE(pose_relation)
@@ -100,6 +109,9 @@ def run_case(args, evo):
         metric.process_data((ref, est))
         pairs = metrics.id_pairs_from_delta(
             (ref if from_ref else est).poses_se3, delta, unit, 0.1, all_pairs=all_pairs)
+        if relation == "dist_ratio":  # evo leaves out the pairs REF does not move between
+            pairs = [(i, j) for i, j in pairs
+                     if np.linalg.norm(ref.positions_xyz[i] - ref.positions_xyz[j]) != 0]
         first = [i for i, _ in pairs]
     assert len(first) == len(metric.error)
     rows = [[text_of[float(ref.timestamps[i])], float(e)] for i, e in zip(first, metric.error)]
@@ -112,16 +124,16 @@ def run_case(args, evo):
 
 def main():
     if "--evo" not in sys.argv:
-        sys.exit("usage: gen_projection_reference.py --evo EVO_SOURCE [--verify-only]")
+        sys.exit("usage: gen_evo_reference.py --evo EVO_SOURCE [--verify-only]")
     sys.path.insert(0, sys.argv[sys.argv.index("--evo") + 1])
     import evo
     from evo.core import metrics, sync, trajectory
     cases = [run_case(args, (sync, metrics, trajectory)) for args in CASES]
-    doc = {"generator": "tests/reference/gen_projection_reference.py",
+    doc = {"generator": "tests/reference/gen_evo_reference.py",
            "evo": getattr(evo, "__version__", "unknown"),
            "numpy": np.__version__, "inputs": ["trajectories/ref.txt", "trajectories/est.txt"],
            "cases": cases}
-    if write_or_verify(OUTPUT, "projection_reference.json", json.dumps(doc, indent=1) + "\n"):
+    if write_or_verify(OUTPUT, "evo_reference.json", json.dumps(doc, indent=1) + "\n"):
         print(f"wrote {len(cases)} cases to {OUTPUT}")
 
 
