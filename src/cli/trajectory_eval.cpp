@@ -80,14 +80,15 @@ void add_trajectory_options(CLI::App& app, TrajectoryOptions& o, bool evaluation
   if (evaluation) {
     add_time_unit_out_option(app, o.time_unit_out, "REF's times of the pairs written.");
     app.add_option("--align", o.align,
-                   "Alignment of EST onto REF: none, origin, se3, sim3 (with scale), posyaw "
-                   "(translation and yaw about z)")
+                   "Alignment of EST onto REF: none, origin, se3, sim3 (with scale), scale "
+                   "(sim3's scale only, as evo's -s without -a), posyaw (translation and yaw "
+                   "about z)")
         ->capture_default_str()
         ->type_name("KIND")
-        ->check(CLI::IsMember({"none", "origin", "se3", "sim3", "posyaw"}));
+        ->check(CLI::IsMember({"none", "origin", "se3", "sim3", "scale", "posyaw"}));
   }
   app.add_option("--n-to-align", o.n_to_align,
-                 "Align on the first N matched pairs only (se3, sim3, posyaw; default: all)")
+                 "Align on the first N matched pairs only (se3, sim3, scale, posyaw; default: all)")
       ->type_name("N")
       ->check(CLI::PositiveNumber);
   if (evaluation) {
@@ -484,19 +485,21 @@ Similarity compute_alignment(const TrajectoryOptions& o, const Trajectory& ref,
     return origin_alignment(ref.poses[pairs.front().ref], est.poses[pairs.front().est]);
   const std::size_t n = o.n_to_align == 0 ? pairs.size() : std::min(o.n_to_align, pairs.size());
   const MatchedPositions matched{ref.poses, est.poses, std::span(pairs).first(n)};
-  const bool rigid3 = o.align == "se3" || o.align == "sim3";
+  const bool scale_only = o.align == "scale";  // evo's -s without -a: sim3's scale alone
+  const bool rigid3 = o.align == "se3" || o.align == "sim3" || scale_only;
   if (rigid3 && n < 3)
     throw io::ParseError(
         est.name(), 0, "",
         fmt::format("{} alignment needs at least 3 matched pairs, got {}", o.align, n));
-  const std::optional<Similarity> s =
-      rigid3 ? umeyama_alignment(matched, o.align == "sim3") : posyaw_alignment(matched);
+  std::optional<Similarity> s =
+      rigid3 ? umeyama_alignment(matched, o.align != "se3") : posyaw_alignment(matched);
   if (!s)
     throw io::ParseError(
         est.name(), 0, "",
         fmt::format("{} alignment: the {} matched positions are degenerate ({}): the alignment is "
                     "not determined",
                     o.align, n, rigid3 ? "all equal or on one line" : "all equal in x and y"));
+  if (scale_only) *s = Similarity{Quat::Identity(), Vec3::Zero(), s->scale};
   return *s;
 }
 

@@ -113,7 +113,7 @@ TEST_CASE(
     "(gen_evo_reference.py)",
     "[ape][reference]") {
   const nlohmann::json& doc = rotkit::testing::reference("evo_reference.json");
-  REQUIRE(doc["cases"].size() == 13);
+  REQUIRE(doc["cases"].size() == 15);
   // evo's angles come from rotation matrices (so3_log), rotkit's from quaternions: small angles
   // in degrees differ by up to 2.8e-14 (5e-16 rad). dist_ratio divides a difference of two
   // distances, |d_ref| - |d_est|, by |d_ref|: where they nearly cancel (1.4e-5 of 0.05 m) the
@@ -125,7 +125,7 @@ TEST_CASE(
     const bool is_ratio = std::find(args.begin(), args.end(), "dist_ratio") != args.end();
     (is_ratio ? ratio : others)["cases"].push_back(c);
   }
-  CHECK(ratio["cases"].size() == 3);
+  CHECK(ratio["cases"].size() == 4);
   check_reference_cases(others, 1e-13);
   check_reference_cases(ratio, 1e-11);
 }

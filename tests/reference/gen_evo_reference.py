@@ -9,7 +9,8 @@ EVO_SOURCE is a checkout of evo's sources (github.com/MichaelGrupp/evo, 1.36.5 h
 it is in this repository): evo.core is imported from there with Debian's numpy and scipy. For
 each case the script runs what `evo_ape` / `evo_rpe` run on the two TUM
 files of trajectories/ (made by gen_ape_reference.py): sync.associate_trajectories (max_diff
-0.01 s), the alignment (PoseTrajectory3D.align, with correct_scale for sim3, or align_origin),
+0.01 s), the alignment (PoseTrajectory3D.align, with correct_scale for sim3 and
+correct_only_scale for scale, or align_origin),
 then with --project-to-plane PosePath3D.project on both trajectories, then metrics.APE or
 metrics.RPE (delta, its unit, rel_delta_tol 0.1, all_pairs) and get_all_statistics. It writes
 evo_reference.json in
@@ -46,6 +47,8 @@ CASES = [
     ["rpe", "--align", "sim3", "--relation", "dist_ratio", "--delta", "0.5", "--delta-unit", "m"],
     ["rpe", "--relation", "dist_ratio", "--delta", "4", "--all-pairs"],
     ["rpe", "--align", "se3", "--project-to-plane", "xy", "--relation", "dist_ratio"],
+    ["ape", "--align", "scale"],
+    ["rpe", "--align", "scale", "--relation", "dist_ratio", "--delta", "0.5", "--delta-unit", "m"],
 ]
 
 
@@ -79,8 +82,8 @@ def run_case(args, evo):
     text_of = {float(t): t for t in ref_texts}
     ref, est = sync.associate_trajectories(traj(ref_rows), traj(est_rows), max_diff=0.01)
     align = option(args, "--align", "none")
-    if align in ("se3", "sim3"):
-        est.align(ref, correct_scale=align == "sim3")
+    if align in ("se3", "sim3", "scale"):
+        est.align(ref, correct_scale=align == "sim3", correct_only_scale=align == "scale")
     elif align == "origin":
         est.align_origin(ref)
     if "--project-to-plane" in args:
