@@ -297,6 +297,19 @@ int roll_pitch_yaw_axis(std::string_view name) {
   return -1;
 }
 
+// The axis an angle's name gives: roll, pitch or yaw, or rotkit's own names of an Euler angle
+// (field_names: an axis letter and its position, "Z1", "x3"); -1 for any other name.
+int named_angle_axis(std::string_view name) {
+  const int axis = roll_pitch_yaw_axis(name);
+  if (axis >= 0) return axis;
+  const std::string_view t = trim_blanks(name);
+  if (t.size() == 2 && t[1] >= '1' && t[1] <= '3') {
+    const char c = static_cast<char>(t[0] | 0x20);
+    if (c >= 'x' && c <= 'z') return c - 'x';
+  }
+  return -1;
+}
+
 }  // namespace
 
 char quaternion_component(std::string_view name) {
@@ -653,8 +666,9 @@ void RowSource::check_euler_names(const Row& row) const {
 }
 
 void RowSource::check_short_euler_names(const Row& row) const {
-  // euler:z over a field named roll: each field named roll, pitch or yaw must be the angle about
-  // the axis --from gives it (roll about x, pitch about y, yaw about z).
+  // euler:z over a field named roll (or X3, rotkit's name of a third angle about X): each field
+  // so named must be the angle about the axis --from gives it (roll about x, pitch about y, yaw
+  // about z).
   const Representation& from = layout_.from;
   const std::vector<size_t>& cols = layout_.rotation_cols;
   const auto& names = reader_->field_names();
@@ -662,7 +676,7 @@ void RowSource::check_short_euler_names(const Row& row) const {
   std::string named_seq;  // the sequence the names give, in --from's case
   bool differs = false;
   for (size_t k = 0; k < cols.size(); ++k) {
-    const int axis = cols[k] < names.size() ? roll_pitch_yaw_axis(names[cols[k]]) : -1;
+    const int axis = cols[k] < names.size() ? named_angle_axis(names[cols[k]]) : -1;
     if (axis < 0) return;
     labels.push_back(header_label(cols[k]));
     named_seq += static_cast<char>((from.euler.intrinsic ? 'X' : 'x') + axis);
@@ -679,6 +693,13 @@ void RowSource::check_short_euler_names(const Row& row) const {
     fix = fmt::format(": use {} {}", spec_.from_option, to_string(other));
   }
   const bool one = cols.size() == 1;
+  // One angle, and another field is named for the axis read (Z1 beside X3): pick that one.
+  for (size_t col = 0; one && col < names.size(); ++col)
+    if (col != cols[0] && named_angle_axis(names[col]) == from.euler.axes[0]) {
+      fix += fmt::format("{} {} {}", fix.empty() ? ": use" : ", or", spec_.rotation_option,
+                         header_label(col));
+      break;
+    }
   header_warning(
       row, fmt::format("the {} {} {} but {} {} reads {} about {} (roll about X, pitch "
                        "about Y, yaw about Z){}",
