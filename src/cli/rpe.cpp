@@ -277,6 +277,7 @@ int run(const RpeOptions& o, Context& ctx) {
                            fmt::format("--relation dist_ratio divides by the distance REF travels "
                                        "between a pair's poses, and it is 0 for all {} pairs",
                                        pairs.size()));
+    if (o.t.common.strict) throw io::ParseError(ref.name(), 0, "", what + " (--strict)");
     ctx.diag.note(what);
   }
   const TimeRow ref_row = [&](std::size_t k) { return a.pairs[pairs[kept[k]].i].ref; };
