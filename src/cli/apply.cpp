@@ -103,6 +103,7 @@ Runner setup_apply(CLI::App& app) {
   auto o = std::make_shared<ApplyOptions>();
   auto values = std::make_shared<std::vector<std::string>>();
   add_stream_options(app, o->common);
+  add_keep_option(app, o->common);
   o->to_option = app.get_option("--to");
   app.add_option("--vector-columns", o->vector_columns,
                  "Fields holding the 3-vector (indices, a range or header names); default with "

@@ -36,6 +36,9 @@ struct CommonOptions {
   bool strict = false;
   bool skip_invalid = false;
   int threads = 0;  ///< 0: one per core
+  /// --keep: of the input's fields besides the rotation's, those written (indices, ranges, names
+  /// or "none"); empty: all pass through. convert, compose, inverse, apply (add_keep_option).
+  std::string keep;
 };
 
 /// Throws UsageError "<command>: give either <what> or -i/--input, not both" when -i names an

@@ -93,6 +93,7 @@ int run(const ComposeOptions& o, Context& ctx) {
 Runner setup_compose(CLI::App& app) {
   auto o = std::make_shared<ComposeOptions>();
   o->to_option = add_stream_options_to_from(app, o->common);
+  add_keep_option(app, o->common);
   app.add_option("--left", o->left,
                  "Stream mode: multiply every row on the left by ROT ([REP=]NUMBERS, bare "
                  "numbers read with --from): L R")

@@ -74,6 +74,7 @@ int run(const ConvertOptions& o, Context& ctx) {
 Runner setup_convert(CLI::App& app) {
   auto o = std::make_shared<ConvertOptions>();
   add_stream_options(app, o->common);
+  add_keep_option(app, o->common);
   app.add_option("values", o->values,
                  "One rotation: numbers (commas or spaces) read with --from, or REP=NUMBERS; "
                  "without values, rows are read from --input or stdin")

@@ -55,6 +55,7 @@ int run(const InverseOptions& o, Context& ctx) {
 Runner setup_inverse(CLI::App& app) {
   auto o = std::make_shared<InverseOptions>();
   o->to_option = add_stream_options_to_from(app, o->common);
+  add_keep_option(app, o->common);
   app.add_option("rotation", o->rotation,
                  "One rotation, [REP=]NUMBERS or bare numbers (commas or spaces) read with --from; "
                  "without it, "

@@ -218,6 +218,15 @@ TimeOutput resolve_time_output(const std::string& out_unit, double in_units_per_
   return t;
 }
 
+constexpr const char* kKeepHelp =
+    "Of the other fields (those the rotation is not read from), write only LIST, in their input "
+    "order: 1-based indices, ranges or header names, or none (EuRoC to TUM: --keep 1); default: "
+    "all pass through";
+
+void add_keep_option(CLI::App& app, CommonOptions& o) {
+  app.add_option("--keep", o.keep, kKeepHelp)->type_name("LIST");
+}
+
 void add_stream_options(CLI::App& app, CommonOptions& o) {
   add_representation_options(app, o, "quat", "quat");
   add_input_options(app, o);

@@ -27,6 +27,10 @@ void add_precision_option(CLI::App& app, int& precision);
 /// --quiet, --strict, --skip-invalid.
 void add_check_options(CLI::App& app, CommonOptions& o);
 
+/// --keep LIST (CommonOptions::keep): the input fields written besides the rotation, for the
+/// subcommands that write each row in place (convert, compose, inverse, apply).
+void add_keep_option(CLI::App& app, CommonOptions& o);
+
 /// The options of a subcommand that reads and writes rotations (convert, compose, apply, ...):
 /// add_representation_options (--from and --to default quat), then input, output and check
 /// options, in that order (the order of --help).

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <optional>
 
+#include <fmt/format.h>
+
 #include "cli/parallel.hpp"
 #include "core/pose.hpp"
 #include "io/errors.hpp"
@@ -65,6 +67,14 @@ void start_rows(const RowSource& source, RowSink& sink, const RowRun& run) {
   if (!run.write_rows) return;
   InPlaceLayout layout = in_place_layout(source, sink.to(), run.write_rotation, run.write_numbers);
   const size_t time_col = source.layout().time_col;
+  const auto time_written = [&] {
+    for (const OutputField& f : layout.fields)
+      if (f.kind == OutputField::Kind::input && f.index == time_col) return true;
+    return false;
+  };
+  if (run.time_out.active && time_col != RowLayout::npos && !time_written())
+    throw UsageError(
+        fmt::format("--time-unit-out: the time, field {}, is not written (--keep)", time_col + 1));
   sink.open(source);
   for (size_t i = 0; i < layout.fields.size() && i < layout.names.size(); ++i)
     if (layout.fields[i].kind == OutputField::Kind::input && layout.fields[i].index == time_col)

@@ -5,7 +5,9 @@
 
 #include <fmt/format.h>
 
+#include "cli/columns.hpp"
 #include "cli/parallel.hpp"
+#include "cli/text.hpp"
 #include "core/pose.hpp"
 #include "io/errors.hpp"
 
@@ -42,6 +44,39 @@ Encoded checked_encode(const Representation& to, bool strict, const Pose& pose,
 
 }  // namespace
 
+namespace {
+
+// --keep: which input fields are written besides the rotation's (and the numbers written back);
+// every one without it. Throws UsageError for a list that does not fit the input or that names a
+// field written anyway.
+std::vector<bool> kept_fields(const RowSource& source, const std::vector<size_t>& written) {
+  const RowLayout& layout = source.layout();
+  const std::string_view spec = trim_blanks(source.options().keep);
+  std::vector<bool> keep(layout.field_count, spec.empty());
+  if (spec.empty() || spec == "none") return keep;
+  std::vector<int> counts;  // any number of fields
+  for (size_t c = layout.field_count; c >= 1; --c)
+    counts.push_back(static_cast<int>(c));
+  std::vector<size_t> cols;
+  try {
+    cols = resolve_columns(without_hash(spec), source.field_names(), layout.field_count, counts,
+                           "--keep");
+  } catch (const ColumnError& e) {
+    throw UsageError(e.what());
+  }
+  for (size_t c : cols) {
+    if (std::find(written.begin(), written.end(), c) != written.end())
+      throw UsageError(
+          fmt::format("--keep: field {} is the rotation's (or a number written "
+                      "back): it is written in any case",
+                      c + 1));
+    keep[c] = true;
+  }
+  return keep;
+}
+
+}  // namespace
+
 InPlaceLayout in_place_layout(const RowSource& source, const Representation& to,
                               bool write_rotation, bool write_numbers) {
   const RowLayout& layout = source.layout();
@@ -50,6 +85,9 @@ InPlaceLayout in_place_layout(const RowSource& source, const Representation& to,
   write_rotation = write_rotation && !rot.empty();
   const size_t insert_at =
       write_rotation ? *std::min_element(rot.begin(), rot.end()) : layout.field_count;
+  std::vector<size_t> written = write_rotation ? rot : std::vector<size_t>{};
+  if (write_numbers) written.insert(written.end(), numbers.begin(), numbers.end());
+  const std::vector<bool> keep = kept_fields(source, written);
   InPlaceLayout out;
   for (size_t i = 0; i < layout.field_count; ++i) {
     const auto number = std::find(numbers.begin(), numbers.end(), i);
@@ -58,7 +96,7 @@ InPlaceLayout in_place_layout(const RowSource& source, const Representation& to,
     } else if (write_numbers && number != numbers.end()) {
       out.fields.push_back(
           {OutputField::Kind::number, static_cast<std::uint32_t>(number - numbers.begin())});
-    } else if (!write_rotation || std::find(rot.begin(), rot.end(), i) == rot.end()) {
+    } else if ((!write_rotation || std::find(rot.begin(), rot.end(), i) == rot.end()) && keep[i]) {
       out.fields.push_back({OutputField::Kind::input, static_cast<std::uint32_t>(i)});
     }
   }
