@@ -512,9 +512,9 @@ DecodeResult decode(const Representation& rep, std::span<const double> v, Pose& 
       break;
     }
     case RepKind::euler: {
-      Vec3 angles = Vec3::Zero();  // a sequence of fewer axes: the missing angles are 0
-      for (int i = 0; i < rep.euler.count; ++i)
-        angles[i] = v[i];
+      // A sequence of fewer axes: the missing angles are 0 (v has only the ones given).
+      const int n = rep.euler.count;
+      const Vec3 angles(v[0], n > 1 ? v[1] : 0.0, n > 2 ? v[2] : 0.0);
       out.rotation = quat_from_euler(rep.euler, angles * angle_scale);
       break;
     }
