@@ -59,6 +59,12 @@ void add_input_and_association_options(CLI::App& app, TrajectoryOptions& o) {
       ->capture_default_str()
       ->type_name("S")
       ->check(CLI::NonNegativeNumber);
+  app.add_option("--t-start", o.t_start,
+                 "Only REF's rows at or after time T (in REF's --time-unit, compared exactly), as "
+                 "evo's --t_start")
+      ->type_name("T");
+  app.add_option("--t-end", o.t_end, "Only REF's rows at or before time T, as evo's --t_end")
+      ->type_name("T");
   app.add_option("--offset", o.offset_s,
                  "Association: seconds added to EST's times before matching")
       ->capture_default_str()
@@ -195,6 +201,41 @@ double trajectory_time_unit(const TrajectoryOptions& o, bool est) {
   return units_per_second;
 }
 
+/// a >= b, exactly (a difference beyond int64 is decided by the integer parts).
+bool not_before(const Timestamp& a, const Timestamp& b) {
+  const std::optional<double> d = seconds_since(a, b, 1.0);
+  return d ? *d >= 0.0 : a.whole > b.whole;
+}
+
+/// --t-start or --t-end as a time in REF's unit; nullopt when not given. Throws UsageError.
+std::optional<Timestamp> time_bound(const std::string& text, const char* option) {
+  if (text.empty()) return std::nullopt;
+  Timestamp t;
+  if (!parse_timestamp(text, t))
+    throw UsageError(fmt::format("{}: {}", option, timestamp_error(text)));
+  return t;
+}
+
+/// The data row's time is inside [start, end] (an empty bound is open), compared exactly in the
+/// input's own unit. Resolves the source's layout at its first data row.
+bool in_time_range(RowSource& source, const Row& row, const std::optional<Timestamp>& start,
+                   const std::optional<Timestamp>& end) {
+  if (!start && !end) return true;
+  if (!source.has_layout()) source.resolve_layout(row);
+  const Timestamp t = source.time(row);
+  return (!start || not_before(t, *start)) && (!end || not_before(*end, t));
+}
+
+/// REF's rows that --t-start and --t-end leave in (both: Trajectory::t_start, t_end).
+void set_time_range(const TrajectoryOptions& o, Trajectory& ref) {
+  ref.t_start = time_bound(o.t_start, "--t-start");
+  ref.t_end = time_bound(o.t_end, "--t-end");
+  if ((ref.t_start || ref.t_end) && o.by_index)
+    throw UsageError("--t-start and --t-end select REF's rows by time; --by-index rows have none");
+  if (ref.t_start && ref.t_end && !not_before(*ref.t_end, *ref.t_start))
+    throw UsageError(fmt::format("--t-start {} is after --t-end {}", o.t_start, o.t_end));
+}
+
 /// REF's or EST's row source, its poses read as `rep`, its messages to `ctx`.
 std::unique_ptr<RowSource> open_trajectory_source(const TrajectoryOptions& o, bool est,
                                                   const Representation& rep, Context& ctx) {
@@ -265,8 +306,14 @@ double checked_time(Trajectory& traj, const Row& row, TimeAxis& axis, double ref
 }  // namespace
 
 bool TrajectoryReader::next_data_row() {
-  while (traj_.source->next(row_))
-    if (row_.kind == Row::Kind::data) return true;
+  while (traj_.source->next(row_)) {
+    if (row_.kind != Row::Kind::data) continue;
+    if (timed_ && !in_time_range(*traj_.source, row_, traj_.t_start, traj_.t_end)) {
+      ++traj_.rows_outside;
+      continue;
+    }
+    return true;
+  }
   return false;
 }
 
@@ -284,6 +331,10 @@ void TrajectoryReader::finish(Context& ctx) {
     ctx.diag.note(fmt::format("{}:{}: {} repeated time{} kept (a time equal to the previous row's)",
                               traj_.name(), repeats_.first_line, repeats_.count,
                               repeats_.count == 1 ? "" : "s"));
+  if (traj_.rows == 0 && traj_.rows_outside > 0)
+    throw io::ParseError(
+        traj_.name(), 0, "",
+        fmt::format("none of its {} rows is inside --t-start/--t-end", traj_.rows_outside));
   if (traj_.rows == 0)
     throw io::ParseError(traj_.name(), 0, "", "no data row: nothing to evaluate");
 }
@@ -373,6 +424,7 @@ Context& open_trajectories(const TrajectoryOptions& o, Context& ctx, Trajectory&
     est.own_ctx = std::make_unique<Context>(Context{ctx.out, *est.own_diag, ctx.open});
     est_ctx = est.own_ctx.get();
   }
+  set_time_range(o, ref);
   ref.source = open_trajectory_source(o, false, from_ref, ctx);
   est.source = open_trajectory_source(o, true, from_est, *est_ctx);
   return *est_ctx;
@@ -391,11 +443,14 @@ std::optional<std::size_t> count_data_rows(const TrajectoryOptions& o, Context& 
   try {
     const std::unique_ptr<RowSource> source =
         open_trajectory_source(o, est, trajectory_rep(o, est), quiet);
+    Trajectory range;  // REF: --t-start and --t-end, as its reader applies them
+    if (!est) set_time_range(o, range);
     Row row;
     std::size_t rows = 0;
     while (source->next(row)) {
       if (row.kind != Row::Kind::data) continue;
       if (!source->has_layout()) source->resolve_layout(row);  // later comments are not held
+      if (!o.by_index && !in_time_range(*source, row, range.t_start, range.t_end)) continue;
       ++rows;
     }
     return rows;

@@ -36,6 +36,8 @@ struct TrajectoryOptions {
   std::string time_unit = "s";  ///< REF's times (and EST's unless --time-unit-b)
   std::string time_unit_b;      ///< empty: --time-unit
   std::string time_unit_out;    ///< ape, rpe: --time-unit-out; empty: REF's times copied
+  std::string t_start;          ///< --t-start: REF's rows before it are left out (evo's --t_start)
+  std::string t_end;            ///< --t-end: REF's rows after it are left out
   double max_dt_s = 0.01;
   double offset_s = 0.0;
   std::string assoc = "nearest";  ///< nearest (evo's) or interpolate
@@ -80,6 +82,10 @@ struct Trajectory {
   std::vector<std::uint32_t> time_ends;
   std::string first_time, last_time;  ///< the first and last rows' time texts, for messages
   std::size_t rows = 0;               ///< data rows read
+  /// REF with --t-start / --t-end: the range its rows are read in (in its own unit; a bound
+  /// left out is open) and how many rows were outside it (skipped, not decoded).
+  std::optional<Timestamp> t_start, t_end;
+  std::size_t rows_outside = 0;
   std::size_t last_line = 0;
   double units_per_second = 1.0;
 

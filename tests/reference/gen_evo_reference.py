@@ -1,22 +1,22 @@
 #!/usr/bin/python3
 """Reference figures for `rotkit ape/rpe` computed by evo itself: --project-to-plane (evo's
---project_to_plane) and --relation dist / dist_ratio (point_distance, point_distance_error_ratio).
+--project_to_plane), --relation dist / dist_ratio (point_distance, point_distance_error_ratio),
+--align scale (-s without -a) and --t-start / --t-end (--t_start, --t_end).
 
     /usr/bin/python3 tests/reference/gen_evo_reference.py --evo EVO_SOURCE
     /usr/bin/python3 tests/reference/gen_evo_reference.py --evo EVO_SOURCE --verify-only
 
 EVO_SOURCE is a checkout of evo's sources (github.com/MichaelGrupp/evo, 1.36.5 here; nothing of
 it is in this repository): evo.core is imported from there with Debian's numpy and scipy. For
-each case the script runs what `evo_ape` / `evo_rpe` run on the two TUM
-files of trajectories/ (made by gen_ape_reference.py): sync.associate_trajectories (max_diff
-0.01 s), the alignment (PoseTrajectory3D.align, with correct_scale for sim3 and
-correct_only_scale for scale, or align_origin),
-then with --project-to-plane PosePath3D.project on both trajectories, then metrics.APE or
-metrics.RPE (delta, its unit, rel_delta_tol 0.1, all_pairs) and get_all_statistics. It writes
-evo_reference.json in
-ape_reference.json's layout: per case rotkit's arguments, one row per pair (REF's time text, of
-the pair's first pose for rpe, and the error) and the summary. Deterministic: floats written
-with repr.
+each case the script runs what `evo_ape` / `evo_rpe` run on the two TUM files of trajectories/
+(made by gen_ape_reference.py): with --t-start / --t-end REF's reduce_to_time_range, then
+sync.associate_trajectories (max_diff 0.01 s), the alignment (PoseTrajectory3D.align, with
+correct_scale for sim3 and correct_only_scale for scale, or align_origin), with
+--project-to-plane PosePath3D.project on both trajectories, then metrics.APE or metrics.RPE
+(delta, its unit, rel_delta_tol 0.1, all_pairs) and get_all_statistics. It writes
+evo_reference.json in ape_reference.json's layout: per case rotkit's arguments, one row per pair
+(REF's time text, of the pair's first pose for rpe, and the error) and the summary.
+Deterministic: floats written with repr.
 """
 import json
 import os
@@ -48,6 +48,9 @@ CASES = [
     ["rpe", "--relation", "dist_ratio", "--delta", "4", "--all-pairs"],
     ["rpe", "--align", "se3", "--project-to-plane", "xy", "--relation", "dist_ratio"],
     ["ape", "--align", "scale"],
+    ["ape", "--align", "se3", "--t-start", "1305031101.5", "--t-end", "1305031105.25"],
+    ["ape", "--t-start", "1305031102", "--relation", "angle"],
+    ["rpe", "--align", "sim3", "--t-end", "1305031104", "--delta", "0.5", "--delta-unit", "m"],
     ["rpe", "--align", "scale", "--relation", "dist_ratio", "--delta", "0.5", "--delta-unit", "m"],
 ]
 
@@ -80,7 +83,12 @@ def run_case(args, evo):
                                            timestamps=d[:, 0])
 
     text_of = {float(t): t for t in ref_texts}
-    ref, est = sync.associate_trajectories(traj(ref_rows), traj(est_rows), max_diff=0.01)
+    ref = traj(ref_rows)
+    t_start, t_end = option(args, "--t-start"), option(args, "--t-end")
+    if t_start or t_end:  # evo: REF cut to the range before the association
+        ref.reduce_to_time_range(float(t_start) if t_start else None,
+                                 float(t_end) if t_end else None)
+    ref, est = sync.associate_trajectories(ref, traj(est_rows), max_diff=0.01)
     align = option(args, "--align", "none")
     if align in ("se3", "sim3", "scale"):
         est.align(ref, correct_scale=align == "sim3", correct_only_scale=align == "scale")
