@@ -331,6 +331,11 @@ void TrajectoryReader::finish(Context& ctx) {
     ctx.diag.note(fmt::format("{}:{}: {} repeated time{} kept (a time equal to the previous row's)",
                               traj_.name(), repeats_.first_line, repeats_.count,
                               repeats_.count == 1 ? "" : "s"));
+  if ((traj_.t_start || traj_.t_end) && traj_.rows > 0 && traj_.rows_outside == 0)
+    ctx.diag.note(
+        fmt::format("--t-start/--t-end leave out none of the {} rows of {} (its times "
+                    "run from {} to {})",
+                    traj_.rows, traj_.name(), traj_.first_time, traj_.last_time));
   if (traj_.rows == 0 && traj_.rows_outside > 0)
     throw io::ParseError(
         traj_.name(), 0, "",
