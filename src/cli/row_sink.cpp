@@ -85,9 +85,13 @@ InPlaceLayout in_place_layout(const RowSource& source, const Representation& to,
   write_rotation = write_rotation && !rot.empty();
   const size_t insert_at =
       write_rotation ? *std::min_element(rot.begin(), rot.end()) : layout.field_count;
-  std::vector<size_t> written = write_rotation ? rot : std::vector<size_t>{};
+  // The rotation's fields are written in any case: encoded, or as read (apply without --to).
+  std::vector<size_t> written = rot;
   if (write_numbers) written.insert(written.end(), numbers.begin(), numbers.end());
   const std::vector<bool> keep = kept_fields(source, written);
+  const auto is_rotation = [&](size_t i) {
+    return std::find(rot.begin(), rot.end(), i) != rot.end();
+  };
   InPlaceLayout out;
   for (size_t i = 0; i < layout.field_count; ++i) {
     const auto number = std::find(numbers.begin(), numbers.end(), i);
@@ -96,7 +100,7 @@ InPlaceLayout in_place_layout(const RowSource& source, const Representation& to,
     } else if (write_numbers && number != numbers.end()) {
       out.fields.push_back(
           {OutputField::Kind::number, static_cast<std::uint32_t>(number - numbers.begin())});
-    } else if ((!write_rotation || std::find(rot.begin(), rot.end(), i) == rot.end()) && keep[i]) {
+    } else if ((!write_rotation || !is_rotation(i)) && (keep[i] || is_rotation(i))) {
       out.fields.push_back({OutputField::Kind::input, static_cast<std::uint32_t>(i)});
     }
   }
