@@ -410,12 +410,8 @@ void RecordReader::take_field_names(std::string_view first_data) {
   if (it == held_.rend()) return;
   names_ = header_fields(it->text, &names_prefix_);
   names_line_ = it->line;
-  const std::string_view data = trim(first_data);
-  if (format_detected_ && format_ == InputFormat::whitespace && names_.size() > 1 &&
-      !data.empty() && data.find_first_of(" \t") == std::string_view::npos) {
-    // One column: its name is the whole line after the prefix, spaces and all.
-    names_.assign(1, std::string(trim(std::string_view(it->text).substr(names_prefix_.size()))));
-  }
+  if (format_detected_ && format_ == InputFormat::whitespace && !first_data.empty())
+    fit_whitespace_names(it->text, first_data);
   // A grouped header ("Time (s);Vicon Orientation;;;" over ";W;X;Y;Z"): a field the names line
   // leaves empty is titled by the nearest header line above it that names it. Lines starting
   // with '#' above the names are comments ("# ground truth trajectory"), not titles.
@@ -430,6 +426,37 @@ void RecordReader::take_field_names(std::string_view first_data) {
         titles_above_[i] = above[i];
     }
   }
+}
+
+namespace {
+
+// A header token that is only a unit in brackets or parentheses: "[ns]", "(s)", "[]", "[m/s]".
+bool is_unit_token(std::string_view t) {
+  return t.size() >= 2 &&
+         ((t.front() == '[' && t.back() == ']') || (t.front() == '(' && t.back() == ')'));
+}
+
+}  // namespace
+
+void RecordReader::fit_whitespace_names(std::string_view names_line, std::string_view first_data) {
+  std::vector<std::string_view> data;
+  split(first_data, data);
+  if (names_.size() <= data.size() || data.empty()) return;
+  if (data.size() == 1) {
+    // One column: its name is the whole line after the prefix, spaces and all.
+    names_.assign(1, std::string(trim(names_line.substr(names_prefix_.size()))));
+    return;
+  }
+  // "# timestamp [ns] tx ty ...": a unit split off at its space belongs to the name before it,
+  // when that makes the names as many as the first row's fields.
+  std::vector<std::string> merged;
+  for (const std::string& name : names_) {
+    if (!merged.empty() && is_unit_token(name))
+      merged.back() += " " + name;
+    else
+      merged.push_back(name);
+  }
+  if (merged.size() == data.size()) names_ = std::move(merged);
 }
 
 std::string_view RecordReader::field_title(size_t col) const {

@@ -104,10 +104,11 @@ class RecordReader {
   /// JSON detected at `line`: it starts the document (or is the first JSON Lines row).
   void begin_json(std::string_view line, size_t line_no);
   /// Field names from the last non-blank header line (and titles_above_ from those above it).
-  /// `first_data` is the first data row (or the candidate): when its dialect was detected as
-  /// whitespace only because it is a single field with no delimiter at all, the names line is one
-  /// name too ("yaw (deg)" over "90"), not split at its spaces.
+  /// `first_data` is the first data row (or the candidate), for fit_whitespace_names.
   void take_field_names(std::string_view first_data);
+  /// Whitespace names detected over a first data row with fewer fields: one name for one column
+  /// ("yaw (deg)"), or units split off their names merged back ("timestamp [ns]").
+  void fit_whitespace_names(std::string_view names_line, std::string_view first_data);
   /// The names of the fields of header line `text` (quotes, surrounding spaces and a leading '#'
   /// removed, trailing empty names dropped); `prefix` (when given) is set to what precedes them.
   std::vector<std::string> header_fields(std::string_view text, std::string* prefix) const;

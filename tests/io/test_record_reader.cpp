@@ -236,6 +236,20 @@ TEST_CASE("one column: its header line is one name, spaces and all", "[record_re
         std::vector<std::string>{"yaw", "(deg)"});
 }
 
+TEST_CASE("whitespace names: a unit split off at its space joins its name", "[record_reader]") {
+  const Read r = read_text("#timestamp [ns] tx ty tz qx qy qz qw\n1 0 0 0 0 0 0 1\n");
+  CHECK(r.names ==
+        std::vector<std::string>{"timestamp [ns]", "tx", "ty", "tz", "qx", "qy", "qz", "qw"});
+  CHECK(read_text("# t (s) x [m] y [m]\n0 1 2\n").names ==
+        std::vector<std::string>{"t (s)", "x [m]", "y [m]"});
+  // Only where that makes the names fit the first row: as many names as fields stay as they are.
+  CHECK(read_text("a [m] b\n1 2 3\n").names == std::vector<std::string>{"a", "[m]", "b"});
+  CHECK(read_text("a b c d\n1 2\n").names == std::vector<std::string>{"a", "b", "c", "d"});
+  // A format given is split as given.
+  CHECK(read_text("t [s] x\n0 1\n", InputFormat::whitespace).names ==
+        std::vector<std::string>{"t", "[s]", "x"});
+}
+
 TEST_CASE("the given input format overrides detection", "[record_reader][json]") {
   struct Case {
     std::string text;
