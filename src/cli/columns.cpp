@@ -114,7 +114,8 @@ std::vector<size_t> resolve_columns(std::string_view spec, const std::vector<std
   std::sort(sorted.begin(), sorted.end());
   if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
     throw ColumnError(fmt::format("{}: a field is selected twice in '{}'", what, spec));
-  if (std::find(counts.begin(), counts.end(), static_cast<int>(cols.size())) == counts.end()) {
+  if (!counts.empty() &&
+      std::find(counts.begin(), counts.end(), static_cast<int>(cols.size())) == counts.end()) {
     std::string want;
     for (size_t i = 0; i < counts.size(); ++i)
       want += (i ? " or " : "") + std::to_string(counts[i]);

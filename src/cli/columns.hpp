@@ -22,7 +22,8 @@ class ColumnError : public std::runtime_error {
 std::string without_hash(std::string_view spec);
 
 /// Resolves `spec` to 0-based field indices. `counts` lists the acceptable numbers of fields (a
-/// transform takes 12 or 16; the default picks the largest that fits). Throws ColumnError.
+/// transform takes 12 or 16; the default picks the largest that fits); empty: any number of a
+/// non-empty spec (--keep). Throws ColumnError.
 std::vector<size_t> resolve_columns(std::string_view spec, const std::vector<std::string>& names,
                                     size_t field_count, const std::vector<int>& counts,
                                     std::string_view what);

@@ -54,13 +54,10 @@ std::vector<bool> kept_fields(const RowSource& source, const std::vector<size_t>
   const std::string_view spec = trim_blanks(source.options().keep);
   std::vector<bool> keep(layout.field_count, spec.empty());
   if (spec.empty() || spec == "none") return keep;
-  std::vector<int> counts;  // any number of fields
-  for (size_t c = layout.field_count; c >= 1; --c)
-    counts.push_back(static_cast<int>(c));
   std::vector<size_t> cols;
-  try {
-    cols = resolve_columns(without_hash(spec), source.field_names(), layout.field_count, counts,
-                           "--keep");
+  try {  // any number of fields
+    cols =
+        resolve_columns(without_hash(spec), source.field_names(), layout.field_count, {}, "--keep");
   } catch (const ColumnError& e) {
     throw UsageError(e.what());
   }
