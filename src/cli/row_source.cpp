@@ -654,15 +654,23 @@ void RowSource::check_euler_names(const Row& row) const {
     other.euler.intrinsic = !from.euler.intrinsic;
     fix += fmt::format(", or {} {} (the same rotations)", spec_.from_option, to_string(other));
   }
-  const char* const axis_name[] = {"X", "Y", "Z"};
-  std::vector<std::string> read;
-  for (int axis : from.euler.axes)
-    read.push_back(axis_name[axis]);
-  header_warning(row, fmt::format("the {} the angles {} but {} {} reads them as the angles about "
-                                  "{} (roll about X, pitch about Y, yaw about Z): {}",
-                                  reader_->is_json() ? "JSON keys name" : "header names",
-                                  fmt::join(labels, ","), spec_.from_option, to_string(from),
-                                  fmt::join(read, ","), fix));
+  warn_angle_names(row, labels, ": " + fix);
+}
+
+void RowSource::warn_angle_names(const Row& row, const std::vector<std::string>& labels,
+                                 const std::string& fix) const {
+  const Representation& from = layout_.from;
+  std::vector<std::string> read;  // the axis --from reads each named field about
+  for (size_t k = 0; k < labels.size(); ++k)
+    read.emplace_back(1, static_cast<char>('X' + from.euler.axes[k]));
+  const bool one = labels.size() == 1;
+  header_warning(
+      row, fmt::format("the {} {} {} but {} {} reads {} about {} (roll about X, pitch "
+                       "about Y, yaw about Z){}",
+                       reader_->is_json() ? "JSON keys name" : "header names",
+                       one ? "the angle" : "the angles", fmt::join(labels, ","), spec_.from_option,
+                       to_string(from), one ? "it as the angle" : "them as the angles",
+                       fmt::join(read, ","), fix));
 }
 
 void RowSource::check_short_euler_names(const Row& row) const {
@@ -683,30 +691,20 @@ void RowSource::check_short_euler_names(const Row& row) const {
     differs = differs || axis != from.euler.axes[k];
   }
   if (!differs) return;
-  std::vector<std::string> read;
-  for (size_t k = 0; k < cols.size(); ++k)
-    read.emplace_back(1, static_cast<char>('X' + from.euler.axes[k]));
   std::string fix;
   if (auto seq = parse_euler_sequence(named_seq)) {
     Representation other = from;
     other.euler = *seq;
     fix = fmt::format(": use {} {}", spec_.from_option, to_string(other));
   }
-  const bool one = cols.size() == 1;
   // One angle, and another field is named for the axis read (Z1 beside X3): pick that one.
-  for (size_t col = 0; one && col < names.size(); ++col)
+  for (size_t col = 0; cols.size() == 1 && col < names.size(); ++col)
     if (col != cols[0] && named_angle_axis(names[col]) == from.euler.axes[0]) {
       fix += fmt::format("{} {} {}", fix.empty() ? ": use" : ", or", spec_.rotation_option,
                          header_label(col));
       break;
     }
-  header_warning(
-      row, fmt::format("the {} {} {} but {} {} reads {} about {} (roll about X, pitch "
-                       "about Y, yaw about Z){}",
-                       reader_->is_json() ? "JSON keys name" : "header names",
-                       one ? "the angle" : "the angles", fmt::join(labels, ","), spec_.from_option,
-                       to_string(from), one ? "it as the angle" : "them as the angles",
-                       fmt::join(read, ","), fix));
+  warn_angle_names(row, labels, fix);
 }
 
 void RowSource::header_warning(const Row& row, const std::string& what) const {

@@ -329,6 +329,10 @@ class RowSource {
   /// check_euler_names for a sequence of one or two axes: a field named roll, pitch or yaw read as
   /// the angle about another axis (a yaw column read by euler:x).
   void check_short_euler_names(const Row& row) const;
+  /// The header warning of both: "the header names the angle(s) LABELS but --from REP reads
+  /// it/them as the angle(s) about X,Y,... (roll about X, ...)" and `fix`.
+  void warn_angle_names(const Row& row, const std::vector<std::string>& labels,
+                        const std::string& fix) const;
   /// The header's title of the time field names a unit (time_unit_of_name: "#timestamp [ns]",
   /// "Time (s)") other than the one the time is read in (RowSpec::time_units_per_second): a
   /// warning naming the fix (use --time-unit ns); with --strict an io::InputError. Returns
