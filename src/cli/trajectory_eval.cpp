@@ -218,22 +218,21 @@ std::optional<Timestamp> time_bound(const std::string& text, const char* option)
 
 /// The data row's time is inside [start, end] (an empty bound is open), compared exactly in the
 /// input's own unit. Resolves the source's layout at its first data row.
-bool in_time_range(RowSource& source, const Row& row, const std::optional<Timestamp>& start,
-                   const std::optional<Timestamp>& end) {
-  if (!start && !end) return true;
+bool in_time_range(RowSource& source, const Row& row, const TimeRange& range) {
+  if (!range.limited()) return true;
   if (!source.has_layout()) source.resolve_layout(row);
   const Timestamp t = source.time(row);
-  return (!start || not_before(t, *start)) && (!end || not_before(*end, t));
+  return (!range.start || not_before(t, *range.start)) && (!range.end || not_before(*range.end, t));
 }
 
-/// REF's rows that --t-start and --t-end leave in (both: Trajectory::t_start, t_end).
-void set_time_range(const TrajectoryOptions& o, Trajectory& ref) {
-  ref.t_start = time_bound(o.t_start, "--t-start");
-  ref.t_end = time_bound(o.t_end, "--t-end");
-  if ((ref.t_start || ref.t_end) && o.by_index)
+/// REF's rows that --t-start and --t-end leave in. Throws UsageError.
+TimeRange time_range(const TrajectoryOptions& o) {
+  const TimeRange r{time_bound(o.t_start, "--t-start"), time_bound(o.t_end, "--t-end")};
+  if (r.limited() && o.by_index)
     throw UsageError("--t-start and --t-end select REF's rows by time; --by-index rows have none");
-  if (ref.t_start && ref.t_end && !not_before(*ref.t_end, *ref.t_start))
+  if (r.start && r.end && !not_before(*r.end, *r.start))
     throw UsageError(fmt::format("--t-start {} is after --t-end {}", o.t_start, o.t_end));
+  return r;
 }
 
 /// REF's or EST's row source, its poses read as `rep`, its messages to `ctx`.
@@ -308,7 +307,7 @@ double checked_time(Trajectory& traj, const Row& row, TimeAxis& axis, double ref
 bool TrajectoryReader::next_data_row() {
   while (traj_.source->next(row_)) {
     if (row_.kind != Row::Kind::data) continue;
-    if (timed_ && !in_time_range(*traj_.source, row_, traj_.t_start, traj_.t_end)) {
+    if (timed_ && !in_time_range(*traj_.source, row_, traj_.time_range)) {
       ++traj_.rows_outside;
       continue;
     }
@@ -331,7 +330,7 @@ void TrajectoryReader::finish(Context& ctx) {
     ctx.diag.note(fmt::format("{}:{}: {} repeated time{} kept (a time equal to the previous row's)",
                               traj_.name(), repeats_.first_line, repeats_.count,
                               repeats_.count == 1 ? "" : "s"));
-  if ((traj_.t_start || traj_.t_end) && traj_.rows > 0 && traj_.rows_outside == 0)
+  if (traj_.time_range.limited() && traj_.rows > 0 && traj_.rows_outside == 0)
     ctx.diag.note(
         fmt::format("--t-start/--t-end leave out none of the {} rows of {} (its times "
                     "run from {} to {})",
@@ -429,7 +428,7 @@ Context& open_trajectories(const TrajectoryOptions& o, Context& ctx, Trajectory&
     est.own_ctx = std::make_unique<Context>(Context{ctx.out, *est.own_diag, ctx.open});
     est_ctx = est.own_ctx.get();
   }
-  set_time_range(o, ref);
+  ref.time_range = time_range(o);
   ref.source = open_trajectory_source(o, false, from_ref, ctx);
   est.source = open_trajectory_source(o, true, from_est, *est_ctx);
   return *est_ctx;
@@ -448,14 +447,13 @@ std::optional<std::size_t> count_data_rows(const TrajectoryOptions& o, Context& 
   try {
     const std::unique_ptr<RowSource> source =
         open_trajectory_source(o, est, trajectory_rep(o, est), quiet);
-    Trajectory range;  // REF: --t-start and --t-end, as its reader applies them
-    if (!est) set_time_range(o, range);
+    const TimeRange range = est ? TimeRange{} : time_range(o);  // as REF's reader applies it
     Row row;
     std::size_t rows = 0;
     while (source->next(row)) {
       if (row.kind != Row::Kind::data) continue;
       if (!source->has_layout()) source->resolve_layout(row);  // later comments are not held
-      if (!o.by_index && !in_time_range(*source, row, range.t_start, range.t_end)) continue;
+      if (!in_time_range(*source, row, range)) continue;
       ++rows;
     }
     return rows;
@@ -628,13 +626,13 @@ std::vector<AssociatedPair> associate(const TrajectoryOptions& o, Context& ctx,
 
 }  // namespace
 
-Pose projected(const TrajectoryOptions& o, const Pose& pose) {
-  if (o.project_to_plane.empty()) return pose;
+std::optional<ProjectionPlane> projection_plane(const TrajectoryOptions& o) {
+  if (o.project_to_plane.empty()) return std::nullopt;
   const std::optional<ProjectionPlane> plane = parse_projection_plane(o.project_to_plane);
   if (!plane)
     throw UsageError(fmt::format("--project-to-plane: '{}' is not xy, xz or yz",
                                  io::printable(o.project_to_plane)));
-  return project_to_plane(pose, *plane);
+  return plane;
 }
 
 Association associate_and_align(const TrajectoryOptions& o, Context& ctx, Trajectory& ref,
@@ -647,10 +645,10 @@ Association associate_and_align(const TrajectoryOptions& o, Context& ctx, Trajec
     for (Pose& pose : est.poses)
       pose = apply_similarity(a.alignment, pose);
   // After the alignment, as evo: the metric (and rpe's pairs) on the projected poses.
-  if (!o.project_to_plane.empty())
+  if (const std::optional<ProjectionPlane> plane = projection_plane(o))
     for (std::vector<Pose>* poses : {&ref.poses, &est.poses})
       for (Pose& pose : *poses)
-        pose = projected(o, pose);
+        pose = project_to_plane(pose, *plane);
   if (o.verbose) print_alignment(o, ctx, a.alignment, a.pairs.size(), ref.size(), est.size());
   return a;
 }

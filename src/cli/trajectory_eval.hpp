@@ -20,6 +20,7 @@
 #include "cli/row_source.hpp"
 #include "core/alignment.hpp"
 #include "core/association.hpp"
+#include "core/plane_projection.hpp"
 #include "core/pose_error.hpp"
 #include "core/timestamp.hpp"
 #include "core/types.hpp"
@@ -59,6 +60,12 @@ struct TrajectoryOptions {
 /// `evaluation` (ape, rpe) --align, --relation, --summary and --verbose.
 void add_trajectory_options(CLI::App& app, TrajectoryOptions& o, bool evaluation = true);
 
+/// --t-start and --t-end as times in REF's unit; a bound not given is open.
+struct TimeRange {
+  std::optional<Timestamp> start, end;
+  bool limited() const { return start || end; }
+};
+
 /// One input read whole: its poses and exact times in file order, in about 110 bytes a row
 /// (REF, with its time texts) or 80 (EST). Streamed (cli/trajectory_stream.hpp), only its source,
 /// units, first and last times, row count and last line are set.
@@ -82,9 +89,9 @@ struct Trajectory {
   std::vector<std::uint32_t> time_ends;
   std::string first_time, last_time;  ///< the first and last rows' time texts, for messages
   std::size_t rows = 0;               ///< data rows read
-  /// REF with --t-start / --t-end: the range its rows are read in (in its own unit; a bound
-  /// left out is open) and how many rows were outside it (skipped, not decoded).
-  std::optional<Timestamp> t_start, t_end;
+  /// REF with --t-start / --t-end: the range its rows are read in (in its own unit), and how
+  /// many rows were outside it (skipped, not decoded).
+  TimeRange time_range;
   std::size_t rows_outside = 0;
   std::size_t last_line = 0;
   double units_per_second = 1.0;
@@ -192,9 +199,9 @@ void read_trajectories(const TrajectoryOptions& o, Context& ctx, Trajectory& ref
 Association associate_and_align(const TrajectoryOptions& o, Context& ctx, Trajectory& ref,
                                 Trajectory& est);
 
-/// `pose` projected into --project-to-plane's plane, after the alignment, as evo projects both
-/// trajectories; `pose` itself without the option.
-Pose projected(const TrajectoryOptions& o, const Pose& pose);
+/// --project-to-plane's plane (nullopt without the option): the poses of both inputs are
+/// projected into it after the alignment, as evo projects both trajectories.
+std::optional<ProjectionPlane> projection_plane(const TrajectoryOptions& o);
 
 /// The error for no matched pair: io::ParseError naming the times each input spans
 /// (first_time, last_time), in its unit, and a unit mix-up when the first times suggest one.

@@ -34,6 +34,7 @@ class PairStream {
              const std::string& error_name)
       : o_(o),
         ctx_(ctx),
+        plane_(projection_plane(o)),
         error_of_(error_of),
         error_name_(error_name),
         est_ctx_(open_trajectories(o, ctx, ref_, est_, true)),
@@ -111,7 +112,11 @@ class PairStream {
     if (output_failure_) return;
     try {
       if (!rows_) rows_.emplace(o_, sink_ctx_, ref_, !o_.by_index, error_name_);
-      rows_->write(ref_time_field, error_of_(projected(o_, world_T_ref), projected(o_, aligned)));
+      if (plane_)
+        rows_->write(ref_time_field, error_of_(project_to_plane(world_T_ref, *plane_),
+                                               project_to_plane(aligned, *plane_)));
+      else
+        rows_->write(ref_time_field, error_of_(world_T_ref, aligned));
     } catch (const io::ParseError&) {
       // The output's own error (--strict: a time name's unit against --time-unit): thrown where
       // reading whole throws it, after both inputs and the notes; no row after it is written.
@@ -202,6 +207,7 @@ class PairStream {
 
   const TrajectoryOptions& o_;
   Context& ctx_;
+  const std::optional<ProjectionPlane> plane_;  // --project-to-plane
   const PairError& error_of_;
   const std::string& error_name_;
   Trajectory ref_, est_;
