@@ -72,6 +72,12 @@ int run(const ComposeOptions& o, Context& ctx) {
       o.right.empty() ? RotationLiteral{Pose{}, from} : literal(o.right, from, o, "--right", ctx);
   if (!to_given)
     to = default_output(from, left.rep.has_translation() || right.rep.has_translation());
+  // Rotations alone (no translation in the rows, none in --left or --right): only the
+  // quaternions are multiplied, and only by the factors given. The result is the same, up to the
+  // sign of a zero component, which no output tells apart (a zero translation stays zero).
+  const bool rotations_only = !from.has_translation() && left.pose.translation == Vec3::Zero() &&
+                              right.pose.translation == Vec3::Zero();
+  const bool has_left = !o.left.empty(), has_right = !o.right.empty();
   std::optional<Pose> previous;  // --relative: the previous row, after --invert
   const RowStep step = [&](Row& row, RowError&) {
     Pose& pose = row.pose;
@@ -81,7 +87,12 @@ int run(const ComposeOptions& o, Context& ctx) {
       pose = previous ? between(*previous, current) : Pose{};
       previous = current;
     }
-    pose = left.pose * pose * right.pose;
+    if (!rotations_only) {
+      pose = left.pose * pose * right.pose;
+    } else {
+      if (has_left) pose.rotation = left.pose.rotation * pose.rotation;
+      if (has_right) pose.rotation = pose.rotation * right.pose.rotation;
+    }
     return true;
   };
   // Rows are independent unless --relative links them.

@@ -168,6 +168,33 @@ TEST_CASE("compose: stream mode L R Rr keeps the other fields", "[compose][strea
   }
 }
 
+TEST_CASE("compose: rotation rows give the bits of the same rows read as poses",
+          "[compose][stream]") {
+  // Rotation rows multiply the quaternions alone; pose rows (zero translation) take the pose
+  // product, translation included: the rotations written must be the same bits.
+  Random rng(29);
+  const Quat l = rng.quat(), rr = rng.quat();
+  std::string quats, poses;
+  for (int k = 0; k < 200; ++k) {
+    const std::string q = literal(rng.quat()).substr(5);
+    quats += q + "\n";
+    poses += "0,0,0," + q + "\n";
+  }
+  for (const std::string to : {"quat", "euler:ZYX", "matrix", "rotvec"}) {
+    for (const bool right : {false, true}) {
+      std::vector<std::string> args = {"compose", "--invert", "--left", literal(l), "--to", to};
+      if (right) args.insert(args.end(), {"--right", literal(rr)});
+      const Run rotations = run_rotkit(args, {{"-", quats}});
+      args.insert(args.end(), {"--from", "pose"});
+      const Run as_poses = run_rotkit(args, {{"-", poses}});
+      REQUIRE(rotations.status == 0);
+      REQUIRE(as_poses.status == 0);
+      CHECK(rows_of(rotations.out).size() == 200);
+      CHECK(rotations.out == as_poses.out);
+    }
+  }
+}
+
 TEST_CASE("compose: relative poses of a trajectory", "[compose][stream][se3]") {
   const std::string tum =
       "0 1 2 3 0 0 0 1\n"
