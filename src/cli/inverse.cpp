@@ -43,8 +43,13 @@ int run(const InverseOptions& o, Context& ctx) {
     if (!to_given) to = default_output(from, rot.rep.has_translation());
     return write_argument_pose(o.common, to, ctx, inverse(pose));
   }
-  const RowStep step = [](Row& row, RowError&) {
-    row.pose = inverse(row.pose);
+  // Rotation rows have no translation to carry: their inverse is the conjugate alone.
+  const bool rotations_only = !from.has_translation();
+  const RowStep step = [rotations_only](Row& row, RowError&) {
+    if (rotations_only)
+      row.pose.rotation = row.pose.rotation.conjugate();
+    else
+      row.pose = inverse(row.pose);
     return true;
   };
   return run_input_rows(o.common, from, to, ctx, step, in_place_rows(true));

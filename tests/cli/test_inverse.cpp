@@ -45,3 +45,21 @@ TEST_CASE("inverse: of a rigid motion", "[inverse][se3]") {
   CHECK(row[2] == Approx(-3.0));
   CHECK(row[6] == Approx(-std::sqrt(0.5)));
 }
+
+TEST_CASE("inverse: rotation rows give the bits of the same rows read as poses", "[inverse]") {
+  // Rotation rows are conjugated alone; pose rows (zero translation) take the rigid inverse.
+  std::string quats, poses;
+  for (const auto& c : operation_cases("inverse", 10)) {
+    const auto& q = c["quat_wxyz"];
+    const std::string text = literal(Quat(q[0], q[1], q[2], q[3])).substr(5);
+    quats += text + "\n";
+    poses += "0,0,0," + text + "\n";
+  }
+  for (const std::string to : {"quat", "euler:zyx", "matrix", "rotvec", "pose"}) {
+    const Run rotations = run_rotkit({"inverse", "--to", to}, {{"-", quats}});
+    const Run as_poses = run_rotkit({"inverse", "--from", "pose", "--to", to}, {{"-", poses}});
+    REQUIRE(rotations.status == 0);
+    CHECK(!rows_of(rotations.out).empty());
+    CHECK(rotations.out == as_poses.out);
+  }
+}
