@@ -26,7 +26,8 @@ RotationLiteral parse_rotation_literal(std::string_view text, const Representati
                                        bool strict = false);
 
 /// Splits numbers separated by commas and/or whitespace; false with `bad` set to the first token
-/// that is not a number.
-bool parse_number_list(std::string_view text, std::vector<double>& out, std::string& bad);
+/// that is not a number. `half_units`, when given, gets io's rounding_half_units of them.
+bool parse_number_list(std::string_view text, std::vector<double>& out, std::string& bad,
+                       std::vector<double>* half_units = nullptr);
 
 }  // namespace rotkit::cli

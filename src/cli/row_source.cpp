@@ -858,6 +858,7 @@ void RowSource::decode(Row& row, BlockResult* block) const {
   }
   const std::span<const double> values(in.data(), cols.size());
   DecodeResult d = rotkit::decode(layout_.from, values, row.pose);
+  if (d.status != DecodeStatus::ok && rounding_explains(row, values, d)) d = {};
   if (d.status == DecodeStatus::ok) {
     if (!check_turns_) return;
     d = check_turns(layout_.from, values);
@@ -876,6 +877,21 @@ void RowSource::decode(Row& row, BlockResult* block) const {
     block->events.push_back({false, std::move(text), std::move(group)});
   else
     ctx_.diag.warn(text, group);
+}
+
+bool RowSource::rounding_explains(const Row& row, std::span<const double> values,
+                                  const DecodeResult& d) const {
+  if (d.status != DecodeStatus::quat_normalized && d.status != DecodeStatus::matrix_projected)
+    return false;
+  const std::vector<size_t>& cols = layout_.rotation_cols;
+  std::array<std::string_view, kMaxRowNumbers> texts;
+  std::array<double, kMaxRowNumbers> half_units;
+  const size_t n = std::min(values.size(), cols.size());
+  for (size_t k = 0; k < n; ++k)
+    texts[k] = cols[k] < row.fields.size() ? unquote(row.fields[cols[k]]) : std::string_view();
+  io::rounding_half_units(std::span(texts.data(), n), std::span(half_units.data(), n));
+  return explained_by_rounding(d, layout_.from, values,
+                               std::span<const double>(half_units.data(), n));
 }
 
 Timestamp RowSource::time(const Row& row) const {

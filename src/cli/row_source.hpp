@@ -310,6 +310,11 @@ class RowSource {
   /// bias or a magnetometer after the orientation. A warning naming the fields and the fix
   /// (--columns qw,qx,qy,qz); with --strict an io::InputError as check_quaternion_order's.
   void check_quaternion_elsewhere(const Row& row) const;
+  /// Whether the rounding of the rotation's fields as written (their last digits) explains
+  /// decode's warning `d` about `values`, a normalized quaternion or a projected matrix (core's
+  /// explained_by_rounding): then nothing is said (TUM RGB-D's 4-decimal quaternions).
+  bool rounding_explains(const Row& row, std::span<const double> values,
+                         const DecodeResult& d) const;
   /// The header's names (or JSON keys) of the angles of an euler, rotvec or axis-angle --from
   /// give the other unit than it reads ("yaw [deg]" read in radians): a warning naming the
   /// fields and the fix (--from euler:ZYX:deg); with --strict an io::InputError as

@@ -530,6 +530,50 @@ DecodeResult decode(const Representation& rep, std::span<const double> v, Pose& 
   return res;
 }
 
+bool explained_by_rounding(const DecodeResult& r, const Representation& rep,
+                           std::span<const double> v, std::span<const double> half_units) {
+  constexpr double kMostDeviation = 1e-3;
+  constexpr double kSlack = 4e-16;  // the rounding of the sums below
+  if (half_units.size() != v.size()) return false;
+  if (r.status == DecodeStatus::quat_normalized) {
+    if (!(std::abs(r.detail - 1.0) <= kMostDeviation)) return false;
+    const size_t first = rep.kind == RepKind::pose ? 3 : 0;
+    if (rep.kind != RepKind::quat && rep.kind != RepKind::pose) return false;
+    if (v.size() < first + 4) return false;
+    // The box of values within the half units meets the unit sphere: its nearest point to the
+    // origin is inside the sphere and its farthest outside.
+    double nearest2 = 0.0, farthest2 = 0.0;
+    for (size_t i = first; i < first + 4; ++i) {
+      const double a = std::abs(v[i]), h = half_units[i];
+      nearest2 += std::max(0.0, a - h) * std::max(0.0, a - h);
+      farthest2 += (a + h) * (a + h);
+    }
+    return nearest2 <= 1.0 + kSlack && farthest2 >= 1.0 - kSlack;
+  }
+  if (r.status == DecodeStatus::matrix_projected) {
+    if (!(r.detail <= kMostDeviation)) return false;
+    if (rep.kind != RepKind::matrix && rep.kind != RepKind::transform) return false;
+    const int stride = rep.kind == RepKind::matrix ? 3 : static_cast<int>(v.size()) / 4;
+    if (v.size() < 9) return false;
+    // Column c of R: entry (row, c) is value c * stride + row column-major, row * (3 or 4) + c
+    // row-major (as decode reads them).
+    const int row_step = rep.kind == RepKind::matrix ? 3 : 4;
+    double most = 0.0;
+    for (int c = 0; c < 3; ++c) {
+      double h2 = 0.0;
+      for (int row = 0; row < 3; ++row) {
+        const size_t k =
+            static_cast<size_t>(rep.column_major ? c * stride + row : row * row_step + c);
+        if (k >= half_units.size()) return false;
+        h2 += half_units[k] * half_units[k];
+      }
+      most = std::max(most, std::sqrt(h2));
+    }
+    return r.detail <= 2.0 * most + most * most + kSlack;
+  }
+  return false;
+}
+
 DecodeResult check_turns(const Representation& rep, std::span<const double> v) {
   if (rep.degrees || static_cast<int>(v.size()) != number_count(rep)) return {};
   switch (rep.kind) {

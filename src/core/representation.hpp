@@ -132,6 +132,18 @@ DecodeResult decode(const Representation& rep, std::span<const double> values, P
 /// Precondition: `values` finite (as decode checks).
 DecodeResult check_turns(const Representation& rep, std::span<const double> values);
 
+/// Whether rounding to the digits written explains decode's quat_normalized or matrix_projected
+/// result `r` for `values`, where `half_units[i]` is the most value i can differ from the one it
+/// was rounded from (io's rounding_half_unit of its text; 0: exact). A quaternion: some unit
+/// quaternion lies within the half units of its four values. A matrix (or a transform's
+/// rotation): every entry of R^T R - I is within what the rounding of a rotation matrix gives,
+/// 2 H + H^2 for H the largest norm of a column's half units. In either case only a deviation
+/// of at most 1e-3 (a value rounded to 3 decimals or more: one written to 1 or 2 decimals is as
+/// likely mistyped). False for any other status. Precondition: as many half units as values.
+/// TUM RGB-D's ground truth (4 decimals, norms off by up to 3e-5) is explained; "1,1,0,0" is not.
+bool explained_by_rounding(const DecodeResult& r, const Representation& rep,
+                           std::span<const double> values, std::span<const double> half_units);
+
 struct EncodeResult {
   int count = 0;             ///< numbers written
   bool gimbal_lock = false;  ///< Euler output at a singular middle angle (third angle set to 0)

@@ -1,6 +1,7 @@
 #include "number.hpp"
 
 #include <fmt/compile.h>
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -33,6 +34,80 @@ bool parse_double(std::string_view text, double& out) {
   if (v != 0.0) return false;
   out = v;
   return true;
+}
+
+NumberDigits number_digits(std::string_view text) {
+  size_t i = 0;
+  const auto skip_blanks = [&] {
+    while (i < text.size() && (text[i] == ' ' || text[i] == '\t' || text[i] == '\r'))
+      ++i;
+  };
+  const auto digits = [&] {
+    const size_t start = i;
+    while (i < text.size() && text[i] >= '0' && text[i] <= '9')
+      ++i;
+    return i - start;
+  };
+  NumberDigits out;
+  skip_blanks();
+  if (i < text.size() && (text[i] == '+' || text[i] == '-')) ++i;
+  size_t mantissa_digits = digits();
+  bool point = false;
+  long places = 0;
+  if (i < text.size() && text[i] == '.') {
+    ++i;
+    point = true;
+    places = static_cast<long>(digits());
+    mantissa_digits += static_cast<size_t>(places);
+  }
+  if (mantissa_digits == 0) return out;
+  bool exponent = false;
+  if (i < text.size() && (text[i] == 'e' || text[i] == 'E')) {
+    ++i;
+    const bool negative = i < text.size() && text[i] == '-';
+    if (i < text.size() && (text[i] == '+' || text[i] == '-')) ++i;
+    long e = 0;
+    const size_t start = i;
+    for (; i < text.size() && text[i] >= '0' && text[i] <= '9'; ++i)
+      e = std::min(e * 10 + (text[i] - '0'), 100000L);
+    if (i == start) return out;
+    places += negative ? e : -e;
+    exponent = true;
+  }
+  skip_blanks();
+  if (i != text.size() || !(point || exponent)) return out;
+  out.notation = exponent ? NumberDigits::Notation::exponent : NumberDigits::Notation::fixed;
+  out.places = places;
+  return out;
+}
+
+namespace {
+
+double half_unit_at(long places) {
+  return 0.5 * std::pow(10.0, static_cast<double>(-places));
+}
+
+}  // namespace
+
+double rounding_half_unit(std::string_view text) {
+  const NumberDigits d = number_digits(text);
+  return d.notation == NumberDigits::Notation::exact ? 0.0 : half_unit_at(d.places);
+}
+
+void rounding_half_units(std::span<const std::string_view> texts, std::span<double> out) {
+  long fixed_places = 0;
+  bool any_fixed = false;
+  for (size_t k = 0; k < texts.size() && k < out.size(); ++k) {
+    const NumberDigits d = number_digits(texts[k]);
+    if (d.notation == NumberDigits::Notation::fixed) {
+      fixed_places = any_fixed ? std::max(fixed_places, d.places) : d.places;
+      any_fixed = true;
+    }
+    out[k] = d.notation == NumberDigits::Notation::exponent ? half_unit_at(d.places) : 0.0;
+  }
+  for (size_t k = 0; k < texts.size() && k < out.size() && any_fixed; ++k)
+    if (number_digits(texts[k]).notation == NumberDigits::Notation::fixed)
+      out[k] = half_unit_at(fixed_places);
 }
 
 size_t json_number_length(std::string_view s) {

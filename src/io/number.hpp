@@ -2,6 +2,7 @@
 /// Number parsing and printing for the stream formats: std::from_chars in, fmt's shortest
 /// round-trip (or fixed precision) out. No locale, no iostream.
 #include <cstddef>
+#include <span>
 #include <string_view>
 
 #include <fmt/format.h>
@@ -13,6 +14,29 @@ namespace rotkit::io {
 /// core rejects them). A value too large for a double (1e400) is rejected; one too small (1e-400)
 /// reads as 0. Returns false when the text is not exactly one number.
 bool parse_double(std::string_view text, double& out);
+
+/// How the text of a number ends: in fixed notation ("0.7071": 4 decimal places), with an
+/// exponent ("7.071e-1": its last digit at 4 places too; "1e2": at -2), or neither: an integer
+/// without exponent ("0", "-1": taken as exact) or text that is not a plain decimal number (inf,
+/// nan, hex, quoted). Surrounding blanks and a sign are allowed.
+struct NumberDigits {
+  enum class Notation { exact, fixed, exponent };
+  Notation notation = Notation::exact;
+  long places = 0;  ///< decimal places of the last digit (fixed, exponent)
+};
+NumberDigits number_digits(std::string_view text);
+
+/// The most a value written as `text` can differ from the value it was rounded from: half a unit
+/// of its last digit, 0.5e-4 for "0.7071" and "7.071e-1", 5e-7 for "1.000000e+00"; 0 for an
+/// exact one (number_digits).
+double rounding_half_unit(std::string_view text);
+
+/// rounding_half_unit of numbers written together (a rotation's fields), into out (as many as
+/// texts), where those in fixed notation share the most decimal places any of them has: a writer
+/// with fixed decimals writes them all ("0.5000"), one that drops trailing zeros (shortest
+/// round-trip output) wrote "0.5" beside "0.5003" for 0.5 itself, not for 0.5 rounded to a
+/// decimal. Integers stay exact, numbers with an exponent keep their own digits (as %e writes).
+void rounding_half_units(std::span<const std::string_view> texts, std::span<double> out);
 
 /// Length of the longest start of text that is a number in JSON's grammar,
 /// -?(0|[1-9][0-9]*)(.[0-9]+)?([eE][+-]?[0-9]+)?, or 0 when none is ("1." and "1e" are not).

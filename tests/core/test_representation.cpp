@@ -514,3 +514,55 @@ TEST_CASE("nearest_spelling: the nearest candidate within max(floor, |text|/3) e
   CHECK(rotkit::nearest_spelling("", names, 2).empty());
   CHECK(rotkit::nearest_spelling("quatt", rotkit::representation_spellings(), 3) == "quat");
 }
+
+TEST_CASE("explained_by_rounding: a normalization or projection the digits written explain",
+          "[representation][rounding]") {
+  const auto check = [](const std::string& r, const std::vector<double>& v,
+                        const std::vector<double>& half_units) {
+    Pose p;
+    const DecodeResult d = decode(rep(r), v, p);
+    return std::pair(d.status, explained_by_rounding(d, rep(r), v, half_units));
+  };
+  const double h4 = 5e-5;  // 4 decimals
+  // TUM RGB-D freiburg1_xyz's ground truth, line 4: norm 0.9999889.
+  const std::vector<double> tum = {0.6132, 0.5962, -0.3311, -0.3986};
+  CHECK(check("quat:xyzw", tum, {h4, h4, h4, h4}) ==
+        std::pair(DecodeStatus::quat_normalized, true));
+  // The same numbers as exact values (integers' half unit 0), or with 6 decimals: not explained.
+  CHECK(!check("quat:xyzw", tum, {0, 0, 0, 0}).second);
+  CHECK(!check("quat:xyzw", tum, {5e-7, 5e-7, 5e-7, 5e-7}).second);
+  // Norm 1.00015 at 4 decimals: within 1e-3, but no unit quaternion rounds to these digits.
+  CHECK(!check("quat", {0.5, 0.5, 0.5, 0.5003}, {h4, h4, h4, h4}).second);
+  // 0.7071,0,0,0.7071 (the zeros exact).
+  CHECK(check("quat", {0.7071, 0, 0, 0.7071}, {h4, 0, 0, h4}).second);
+  // Two decimals: norm 1.0041 is beyond the 1e-3 that rounding is trusted with.
+  CHECK(!check("quat", {0.71, 0, 0, 0.71}, {5e-3, 0, 0, 5e-3}).second);
+  CHECK(!check("quat", {1, 1, 0, 0}, {0, 0, 0, 0}).second);
+  // A pose's quaternion is its last four values; its translation's digits do not count.
+  CHECK(check("pose", {1.5, 2.5, 3.5, 0.7071, 0, 0, 0.7071}, {0.05, 0.05, 0.05, h4, 0, 0, h4})
+            .second);
+  CHECK(!check("pose", {1.5, 2.5, 3.5, 0.5, 0.5, 0.5, 0.5003}, {0.05, 0.05, 0.05, h4, h4, h4, h4})
+             .second);
+
+  // 45 degrees about z at 4 decimals: max |R^T R - I| 1.9e-5, the rounding's bound 2 H + H^2.
+  const std::vector<double> m = {0.7071, -0.7071, 0, 0.7071, 0.7071, 0, 0, 0, 1};
+  const std::vector<double> hm = {h4, h4, 0, h4, h4, 0, 0, 0, 0};
+  CHECK(check("matrix", m, hm) == std::pair(DecodeStatus::matrix_projected, true));
+  CHECK(check("matrix:col", m, hm).second);
+  CHECK(!check("matrix", m, std::vector<double>(9, 0.0)).second);
+  // The same rotation in a transform: the rotation's entries are read where decode reads them,
+  // row-major 3x4 (the translation, given 1 decimal, does not count) and column-major.
+  const std::vector<double> t = {0.7071, -0.7071, 0, 0.5, 0.7071, 0.7071, 0, 1.5, 0, 0, 1, 2.5};
+  std::vector<double> ht = {h4, h4, 0, 0.05, h4, h4, 0, 0.05, 0, 0, 0, 0.05};
+  CHECK(check("transform:3x4", t, ht).second);
+  std::vector<double> ht_exact = {0, 0, 0, 0.05, 0, 0, 0, 0.05, 0, 0, 0, 0.05};
+  CHECK(check("transform:3x4", t, ht_exact) == std::pair(DecodeStatus::matrix_projected, false));
+  const std::vector<double> tc = {0.7071, 0.7071, 0, -0.7071, 0.7071, 0, 0, 0, 1, 0.5, 1.5, 2.5};
+  CHECK(check("transform:3x4:col", tc, {h4, h4, 0, h4, h4, 0, 0, 0, 0, 0.05, 0.05, 0.05}).second);
+  CHECK(!check("transform:3x4:col", tc, {0, 0, 0, 0, 0, 0, 0, 0, 0, 0.05, 0.05, 0.05}).second);
+  // A matrix far from a rotation (error 0.1 at 1 decimal) is not rounding.
+  CHECK(!check("matrix", {1, 0.1, 0, 0, 1, 0, 0, 0, 1}, std::vector<double>(9, 0.05)).second);
+  // Other statuses: never.
+  CHECK(!check("quat", {0, 0, 0, 0}, {h4, h4, h4, h4}).second);
+  CHECK(!check("quat", {1, 0, 0, 0}, {h4, h4, h4, h4}).second);
+}

@@ -3,7 +3,9 @@
 #include <cstring>
 #include <limits>
 #include <string>
+#include <string_view>
 #include <utility>
+#include <vector>
 
 #include <catch2/catch.hpp>
 
@@ -265,4 +267,45 @@ TEST_CASE("shortest text parses back to the same double", "[number]") {
     REQUIRE(parse_double(print(x), y));
     CHECK(y == x);
   }
+}
+
+TEST_CASE("rounding_half_unit: half a unit of the last digit written", "[number]") {
+  using rotkit::io::rounding_half_unit;
+  CHECK(rounding_half_unit("0.7071") == Approx(5e-5).epsilon(1e-12));
+  CHECK(rounding_half_unit("7.071e-1") == Approx(5e-5).epsilon(1e-12));
+  CHECK(rounding_half_unit(" -0.7071\r") == Approx(5e-5).epsilon(1e-12));
+  CHECK(rounding_half_unit("+0.7071") == Approx(5e-5).epsilon(1e-12));
+  CHECK(rounding_half_unit("1.000000e+00") == Approx(5e-7).epsilon(1e-12));
+  CHECK(rounding_half_unit("9.043680e-12") == Approx(5e-19).epsilon(1e-12));
+  CHECK(rounding_half_unit("1.5E+2") == Approx(5.0).epsilon(1e-12));
+  CHECK(rounding_half_unit("5e-3") == Approx(5e-4).epsilon(1e-12));
+  CHECK(rounding_half_unit(".5") == Approx(0.05).epsilon(1e-12));
+  CHECK(rounding_half_unit("1.") == Approx(0.5).epsilon(1e-12));
+  // Integers are taken as exact; what is not a plain decimal number has no rounding to tell.
+  for (const char* exact : {"0", "-1", "12", "", ".", "-", "inf", "nan", "0x1p3", "\"0.5\"", "1e",
+                            "1e+", "0.5x", "1,5"})
+    CHECK(rounding_half_unit(exact) == 0.0);
+}
+
+TEST_CASE("rounding_half_units: fixed-notation fields share the most decimals", "[number]") {
+  using rotkit::io::rounding_half_units;
+  const auto units = [](std::vector<std::string_view> texts) {
+    std::vector<double> out(texts.size(), -1.0);
+    rounding_half_units(texts, out);
+    return out;
+  };
+  // A fixed-decimals writer (TUM's %.4f).
+  for (double h : units({"0.6132", "0.5962", "-0.3311", "-0.3986"}))
+    CHECK(h == Approx(5e-5).epsilon(1e-12));
+  // Shortest round-trip output: "0.5" beside "0.5003" is 0.5 itself, to the same 4 decimals.
+  for (double h : units({"0.5", "0.5", "0.5", "0.5003"}))
+    CHECK(h == Approx(5e-5).epsilon(1e-12));
+  // Integers stay exact; a number with an exponent keeps its own last digit (%e).
+  const auto mixed = units({"0.7071", "0", "1.000000e+00", "9.043680e-12", "-1"});
+  CHECK(mixed[0] == Approx(5e-5).epsilon(1e-12));
+  CHECK(mixed[1] == 0.0);
+  CHECK(mixed[2] == Approx(5e-7).epsilon(1e-12));
+  CHECK(mixed[3] == Approx(5e-19).epsilon(1e-12));
+  CHECK(mixed[4] == 0.0);
+  CHECK(units({"0", "1", "nan"}) == std::vector<double>{0.0, 0.0, 0.0});
 }
