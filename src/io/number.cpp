@@ -42,16 +42,20 @@ NumberDigits number_digits(std::string_view text) {
     while (i < text.size() && (text[i] == ' ' || text[i] == '\t' || text[i] == '\r'))
       ++i;
   };
+  // Digits; `first_nonzero`: the index in text of the first non-zero digit of the mantissa.
+  size_t first_nonzero = std::string_view::npos;
   const auto digits = [&] {
     const size_t start = i;
-    while (i < text.size() && text[i] >= '0' && text[i] <= '9')
-      ++i;
+    for (; i < text.size() && text[i] >= '0' && text[i] <= '9'; ++i)
+      if (text[i] != '0' && first_nonzero == std::string_view::npos) first_nonzero = i;
     return i - start;
   };
   NumberDigits out;
   skip_blanks();
   if (i < text.size() && (text[i] == '+' || text[i] == '-')) ++i;
-  size_t mantissa_digits = digits();
+  const size_t integer_start = i;
+  const size_t integer_digits = digits();
+  size_t mantissa_digits = integer_digits;
   bool point = false;
   long places = 0;
   if (i < text.size() && text[i] == '.') {
@@ -60,7 +64,15 @@ NumberDigits number_digits(std::string_view text) {
     places = static_cast<long>(digits());
     mantissa_digits += static_cast<size_t>(places);
   }
-  if (mantissa_digits == 0) return out;
+  if (first_nonzero != std::string_view::npos) {
+    out.nonzero = true;
+    // Integer digit j (0-based) is at power integer_digits - 1 - j; fraction digit j at -(j + 1).
+    const long offset = static_cast<long>(first_nonzero - integer_start);
+    out.leading = offset < static_cast<long>(integer_digits)
+                      ? static_cast<long>(integer_digits) - 1 - offset
+                      : -(offset - static_cast<long>(integer_digits));
+  }
+  if (mantissa_digits == 0) return NumberDigits{};
   bool exponent = false;
   if (i < text.size() && (text[i] == 'e' || text[i] == 'E')) {
     ++i;
@@ -70,13 +82,15 @@ NumberDigits number_digits(std::string_view text) {
     const size_t start = i;
     for (; i < text.size() && text[i] >= '0' && text[i] <= '9'; ++i)
       e = std::min(e * 10 + (text[i] - '0'), 100000L);
-    if (i == start) return out;
+    if (i == start) return NumberDigits{};
     places += negative ? e : -e;
     exponent = true;
   }
   skip_blanks();
-  if (i != text.size() || !(point || exponent)) return out;
-  out.notation = exponent ? NumberDigits::Notation::exponent : NumberDigits::Notation::fixed;
+  if (i != text.size()) return NumberDigits{};
+  out.notation = exponent ? NumberDigits::Notation::exponent
+                 : point  ? NumberDigits::Notation::fixed
+                          : NumberDigits::Notation::integer;
   out.places = places;
   return out;
 }
@@ -91,23 +105,33 @@ double half_unit_at(long places) {
 
 double rounding_half_unit(std::string_view text) {
   const NumberDigits d = number_digits(text);
-  return d.notation == NumberDigits::Notation::exact ? 0.0 : half_unit_at(d.places);
+  const bool rounded =
+      d.notation == NumberDigits::Notation::fixed || d.notation == NumberDigits::Notation::exponent;
+  return rounded ? half_unit_at(d.places) : 0.0;
 }
 
 void rounding_half_units(std::span<const std::string_view> texts, std::span<double> out) {
-  long fixed_places = 0;
+  const size_t n = std::min(texts.size(), out.size());
+  long most_places = 0, most_significant = 0;
   bool any_fixed = false;
-  for (size_t k = 0; k < texts.size() && k < out.size(); ++k) {
+  for (size_t k = 0; k < n; ++k) {
     const NumberDigits d = number_digits(texts[k]);
-    if (d.notation == NumberDigits::Notation::fixed) {
-      fixed_places = any_fixed ? std::max(fixed_places, d.places) : d.places;
-      any_fixed = true;
-    }
     out[k] = d.notation == NumberDigits::Notation::exponent ? half_unit_at(d.places) : 0.0;
+    if (d.notation != NumberDigits::Notation::fixed) continue;
+    most_places = any_fixed ? std::max(most_places, d.places) : d.places;
+    if (d.nonzero) most_significant = std::max(most_significant, d.leading + d.places + 1);
+    any_fixed = true;
   }
-  for (size_t k = 0; k < texts.size() && k < out.size() && any_fixed; ++k)
-    if (number_digits(texts[k]).notation == NumberDigits::Notation::fixed)
-      out[k] = half_unit_at(fixed_places);
+  // Integers join the numbers in fixed notation ("1" for 1.0000), when there are any.
+  for (size_t k = 0; k < n && any_fixed; ++k) {
+    const NumberDigits d = number_digits(texts[k]);
+    if (d.notation != NumberDigits::Notation::fixed &&
+        d.notation != NumberDigits::Notation::integer)
+      continue;
+    out[k] = half_unit_at(most_places);
+    // Its last digit were it written to most_significant significant digits.
+    if (d.nonzero) out[k] = std::max(out[k], half_unit_at(most_significant - 1 - d.leading));
+  }
 }
 
 size_t json_number_length(std::string_view s) {

@@ -16,26 +16,34 @@ namespace rotkit::io {
 bool parse_double(std::string_view text, double& out);
 
 /// How the text of a number ends: in fixed notation ("0.7071": 4 decimal places), with an
-/// exponent ("7.071e-1": its last digit at 4 places too; "1e2": at -2), or neither: an integer
-/// without exponent ("0", "-1": taken as exact) or text that is not a plain decimal number (inf,
-/// nan, hex, quoted). Surrounding blanks and a sign are allowed.
+/// exponent ("7.071e-1": its last digit at 4 places too; "1e2": at -2), as an integer ("0",
+/// "-1"), or none: text that is not a plain decimal number (inf, nan, hex, quoted). Surrounding
+/// blanks and a sign are allowed.
 struct NumberDigits {
-  enum class Notation { exact, fixed, exponent };
-  Notation notation = Notation::exact;
+  enum class Notation { none, integer, fixed, exponent };
+  Notation notation = Notation::none;
   long places = 0;  ///< decimal places of the last digit (fixed, exponent)
+  /// integer, fixed: the power of ten of the first non-zero digit (-2 for "0.0243", 0 for "1"),
+  /// and whether there is one ("0.0000" has none).
+  long leading = 0;
+  bool nonzero = false;
 };
 NumberDigits number_digits(std::string_view text);
 
 /// The most a value written as `text` can differ from the value it was rounded from: half a unit
 /// of its last digit, 0.5e-4 for "0.7071" and "7.071e-1", 5e-7 for "1.000000e+00"; 0 for an
-/// exact one (number_digits).
+/// integer (taken as exact) and for text that is not a plain decimal number.
 double rounding_half_unit(std::string_view text);
 
-/// rounding_half_unit of numbers written together (a rotation's fields), into out (as many as
-/// texts), where those in fixed notation share the most decimal places any of them has: a writer
-/// with fixed decimals writes them all ("0.5000"), one that drops trailing zeros (shortest
-/// round-trip output) wrote "0.5" beside "0.5003" for 0.5 itself, not for 0.5 rounded to a
-/// decimal. Integers stay exact, numbers with an exponent keep their own digits (as %e writes).
+/// The half units of numbers written together (a rotation's fields), into out (as many as
+/// texts), for a writer that wrote them all to one number of decimals (%.4f: "0.6132",
+/// "-0.0243") or of significant digits (%g: "0.99968", "0.013457", "0.5" for 0.50000): those in
+/// fixed notation get the larger of half a unit at the most decimals any of them has and half a
+/// unit of their own last significant digit at the most significant digits any of them has.
+/// So "0.5" beside "0.5003" is 0.5000 (shortest round-trip output wrote it for 0.5 itself, not
+/// for 0.5 rounded to a decimal), and "1" beside "0.00052502" is 1.0000 (%g). Integers among
+/// no number in fixed notation stay exact ("1,1,0,0"), numbers with an exponent keep their own
+/// digits (as %e writes), what is not a number gets 0.
 void rounding_half_units(std::span<const std::string_view> texts, std::span<double> out);
 
 /// Length of the longest start of text that is a number in JSON's grammar,

@@ -300,12 +300,21 @@ TEST_CASE("rounding_half_units: fixed-notation fields share the most decimals", 
   // Shortest round-trip output: "0.5" beside "0.5003" is 0.5 itself, to the same 4 decimals.
   for (double h : units({"0.5", "0.5", "0.5", "0.5003"}))
     CHECK(h == Approx(5e-5).epsilon(1e-12));
-  // Integers stay exact; a number with an exponent keeps its own last digit (%e).
-  const auto mixed = units({"0.7071", "0", "1.000000e+00", "9.043680e-12", "-1"});
+  // Significant digits (%g, 5): each its own last digit at 5 significant digits, "1" for 1.0000.
+  const auto g = units({"1", "0.00052502", "-0.0016983", "0.99968"});
+  CHECK(g[0] == Approx(5e-5).epsilon(1e-12));
+  CHECK(g[1] == Approx(5e-9).epsilon(1e-12));
+  CHECK(g[2] == Approx(5e-8).epsilon(1e-12));
+  CHECK(g[3] == Approx(5e-6).epsilon(1e-12));
+  // Fixed decimals win where they are coarser: %.4f's "-0.0243" is 5e-5, not 5e-6.
+  CHECK(units({"0.6132", "-0.0243"})[1] == Approx(5e-5).epsilon(1e-12));
+  // A number with an exponent keeps its own last digit (%e); an integer beside numbers in fixed
+  // notation is one of them, integers alone are exact, what is not a number gets 0.
+  const auto mixed = units({"0.7071", "0", "1.000000e+00", "9.043680e-12", "nan"});
   CHECK(mixed[0] == Approx(5e-5).epsilon(1e-12));
-  CHECK(mixed[1] == 0.0);
+  CHECK(mixed[1] == Approx(5e-5).epsilon(1e-12));
   CHECK(mixed[2] == Approx(5e-7).epsilon(1e-12));
   CHECK(mixed[3] == Approx(5e-19).epsilon(1e-12));
   CHECK(mixed[4] == 0.0);
-  CHECK(units({"0", "1", "nan"}) == std::vector<double>{0.0, 0.0, 0.0});
+  CHECK(units({"0", "1", "-1", "nan"}) == std::vector<double>{0.0, 0.0, 0.0, 0.0});
 }
