@@ -1,5 +1,6 @@
 // rotkit fuse: orientation from gyroscope + accelerometer (+ magnetometer) logs, by an attitude
-// filter (VQF, the default; Madgwick's revised AHRS as in x-io Fusion; Mahony; Madgwick).
+// filter (VQF, the default; Madgwick's revised AHRS as in x-io Fusion; Mahony; Madgwick; the
+// ahrs package's EKF).
 #include <cmath>
 #include <initializer_list>
 #include <memory>
@@ -10,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "cli/commands.hpp"
+#include "cli/literal.hpp"
 #include "cli/orientation_rows.hpp"
 #include "cli/row_sink.hpp"
 #include "cli/row_source.hpp"
@@ -29,6 +31,7 @@ struct FuseOptions : SampleOptions {
   std::optional<double> gain;
   std::optional<double> kp;
   std::optional<double> ki;
+  std::string variances;  ///< ekf: G,A[,M]
 };
 
 /// Standard gravity (CGPM 1901), m/s^2 per g: vqf's accelerometer is in m/s^2.
@@ -96,9 +99,16 @@ Methods (--method):
             --ki 0.3 (the integral is the bias estimate; it can wind up in fast motion).
   madgwick  Madgwick's gradient-descent filter (Madgwick 2010 report, eqs. 12-13, 25-34,
             45-46), as ahrs 0.4's Madgwick: --gain beta, 0.033 (IMU) / 0.041 (MARG).
+  ekf       the quaternion extended Kalman filter of ahrs 0.4's EKF (Sabatini 2006, IEEE
+            Trans. Biomed. Eng. 53(7)): the gyroscope drives the prediction, the directions of
+            the accelerometer and the magnetometer correct it against their references,
+            gravity up and the field as row 0's magnetometer sees it at the initial
+            orientation, its horizontal part on north (ahrs's EKF with a_ref (0, 0, 1) and
+            that magnetic_ref). --variances G,A,M: the noise variances, 0.09,0.25,0.64.
 Differences from ahrs 0.4: an all-zero gyroscope is a rate like any other (ahrs returns the
-previous orientation), and mahony subtracts its bias estimate also when the accelerometer is
-zero; ahrs's Mahony MARG puts magnetic north on y (its world is --frame enu).
+previous orientation), mahony subtracts its bias estimate also when the accelerometer is
+zero, and ekf then predicts from the gyroscope (ahrs keeps the orientation); ahrs's Mahony
+MARG puts magnetic north on y (its world is --frame enu).
 
 Output: one row per input row (every N-th with --every N), the time field copied byte for
 byte, then the orientation in --to. A rate above 35 rad/s (2000 deg/s) is a warning (deg/s
@@ -123,8 +133,9 @@ AttitudeMethod parse_attitude_method(const std::string& name) {
   if (name == "madgwick") return AttitudeMethod::madgwick;
   if (name == "fusion") return AttitudeMethod::fusion;
   if (name == "vqf") return AttitudeMethod::vqf;
+  if (name == "ekf") return AttitudeMethod::ekf;
   throw UsageError(
-      fmt::format("--method: unknown method '{}' (vqf, fusion, mahony, madgwick)", name));
+      fmt::format("--method: unknown method '{}' (vqf, fusion, mahony, madgwick, ekf)", name));
 }
 
 WorldFrame parse_frame(const std::string& name) {
@@ -134,10 +145,41 @@ WorldFrame parse_frame(const std::string& name) {
   throw UsageError(fmt::format("--frame: unknown frame '{}' (nwu, enu, ned)", name));
 }
 
-/// The method's tuning options: --gain for madgwick and fusion, --kp and --ki for mahony, none
-/// for vqf (its authors' defaults).
+/// ekf's --variances G,A[,M]: the gyroscope's, the accelerometer's and the magnetometer's noise
+/// variances, each > 0.
+EkfVariances parse_variances(const std::string& text) {
+  std::vector<double> v;
+  std::string bad;
+  if (!parse_number_list(text, v, bad))
+    throw UsageError(fmt::format("--variances: '{}' is not a number", io::printable(bad)));
+  if (v.size() != 2 && v.size() != 3)
+    throw UsageError(fmt::format(
+        "--variances: give 2 or 3 numbers, the gyroscope's, the accelerometer's and the "
+        "magnetometer's noise variances (G,A or G,A,M), not {}",
+        v.size()));
+  for (double x : v)
+    if (!(x > 0.0 && std::isfinite(x)))
+      throw UsageError(fmt::format("--variances: {} is not a finite number > 0", x));
+  EkfVariances out;
+  out.gyro = v[0];
+  out.accel = v[1];
+  if (v.size() == 3) out.mag = v[2];
+  return out;
+}
+
+/// The method's tuning options: --gain for madgwick and fusion, --kp and --ki for mahony,
+/// --variances for ekf, none for vqf (its authors' defaults).
 void parse_gains(const FuseOptions& o, FuseSettings& s) {
   const bool mahony = s.filter.method == AttitudeMethod::mahony;
+  const bool ekf = s.filter.method == AttitudeMethod::ekf;
+  if (ekf && (o.gain || o.kp || o.ki))
+    throw UsageError(
+        fmt::format("--{}: ekf's tuning is --variances (--gain is madgwick's and fusion's, "
+                    "--kp and --ki mahony's)",
+                    o.gain ? "gain" : (o.kp ? "kp" : "ki")));
+  if (!ekf && !o.variances.empty())
+    throw UsageError(fmt::format("--variances: only ekf has it (not {})", o.method));
+  if (ekf && !o.variances.empty()) s.filter.variances = parse_variances(o.variances);
   if (s.filter.method == AttitudeMethod::vqf && (o.gain || o.kp || o.ki))
     throw UsageError(
         fmt::format("--{}: vqf has no gain option (it runs with its authors' "
@@ -387,16 +429,21 @@ Runner setup_fuse(CLI::App& app) {
                  "(bare numbers: a quaternion w x y z); default: from its accelerometer "
                  "(+ magnetometer)")
       ->type_name("ROT");
-  app.add_option("--method", o->method, "Filter: vqf, fusion, mahony, madgwick (see below)")
+  app.add_option("--method", o->method, "Filter: vqf, fusion, mahony, madgwick, ekf (see below)")
       ->capture_default_str()
       ->type_name("METHOD")
-      ->check(CLI::IsMember({"vqf", "fusion", "mahony", "madgwick"}));
+      ->check(CLI::IsMember({"vqf", "fusion", "mahony", "madgwick", "ekf"}));
   app.add_option("--gain", o->gain,
                  "madgwick's beta (default 0.033, MARG 0.041) or fusion's gain (default 0.5)")
       ->type_name("G");
   app.add_option("--kp", o->kp, "mahony's proportional gain (default 1)")->type_name("KP");
   app.add_option("--ki", o->ki, "mahony's integral gain, the bias estimate's (default 0.3)")
       ->type_name("KI");
+  app.add_option("--variances", o->variances,
+                 "ekf's noise variances of the gyroscope, the accelerometer and the "
+                 "magnetometer (of their unit directions): G,A or G,A,M (default "
+                 "0.09,0.25,0.64, ahrs's 0.3^2, 0.5^2, 0.8^2)")
+      ->type_name("G,A[,M]");
   add_sample_output_options(app, *o,
                             "Warnings are errors (a rate above 35 rad/s, a normalized --initial, "
                             "gimbal lock in --to, vqf: an accelerometer in g read as m/s2 or the "

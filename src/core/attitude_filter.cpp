@@ -53,6 +53,9 @@ AttitudeFilter::AttitudeFilter(const AttitudeFilterOptions& options,
       break;
     case AttitudeMethod::mahony:
       break;
+    case AttitudeMethod::ekf:
+      ekf_.q_world_body = q_nwu_body;
+      break;
     case AttitudeMethod::vqf:
       vqf_.emplace(VqfParams{}, options.nominal_dt_s);
       q_frame_body_initial_ = q_frame_body_initial;
@@ -72,6 +75,8 @@ AttitudeFilter::AttitudeFilter(const AttitudeFilterOptions& options,
 
 void AttitudeFilter::start(const Vec3& omega_body_rad_s, const Vec3& accel_body,
                            const Vec3& mag_body) {
+  if (options_.method == AttitudeMethod::ekf && options_.magnetometer)
+    ekf_mag_nwu_ = ekf_magnetic_reference(ekf_.q_world_body, mag_body);
   if (!vqf_) return;
   update(omega_body_rad_s, accel_body, mag_body, options_.nominal_dt_s);
   // VQF's earth frame: 6D taken as NWU (x the initial heading), 9D ENU.
@@ -96,6 +101,13 @@ void AttitudeFilter::update(const Vec3& omega_body_rad_s, const Vec3& accel_body
       mahony_step(mahony_, omega_body_rad_s, accel_body, marg ? &mag_body : nullptr, options_.kp,
                   options_.ki, dt_s);
       break;
+    case AttitudeMethod::ekf: {
+      // Without a reference (sample 0's magnetometer all zero) the IMU step.
+      const bool mag = marg && ekf_mag_nwu_ != Vec3::Zero();
+      ekf_step(ekf_, omega_body_rad_s, accel_body, mag ? &mag_body : nullptr, ekf_mag_nwu_,
+               options_.variances, dt_s);
+      break;
+    }
     case AttitudeMethod::vqf:
       vqf_->update_gyro(omega_body_rad_s, dt_s);
       vqf_->update_accel(accel_body * options_.accel_m_s2_per_unit);
@@ -115,8 +127,9 @@ Quat AttitudeFilter::q_vqf_body() const {
 
 Quat AttitudeFilter::q_frame_body() const {
   if (vqf_) return q_frame_vqf_ * q_vqf_body();
-  const Quat& q_nwu_body =
-      options_.method == AttitudeMethod::fusion ? fusion_->q_world_body() : mahony_.q_world_body;
+  const Quat& q_nwu_body = options_.method == AttitudeMethod::fusion ? fusion_->q_world_body()
+                           : options_.method == AttitudeMethod::ekf  ? ekf_.q_world_body
+                                                                     : mahony_.q_world_body;
   return q_frame_nwu_ * q_nwu_body;
 }
 

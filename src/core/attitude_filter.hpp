@@ -1,6 +1,7 @@
 #pragma once
 /// Orientation from a gyroscope and an accelerometer (and a magnetometer): one interface over
-/// the filters of madgwick.hpp, mahony.hpp, fusion_ahrs.hpp and vqf.hpp, the initial orientation
+/// the filters of madgwick.hpp, mahony.hpp, fusion_ahrs.hpp, vqf.hpp and ekf_attitude.hpp, the
+/// initial orientation
 /// from gravity (and the magnetic field), and the world frame of the output. Conventions:
 /// q_world_body (body to world); the filters run in north-west-up (z up, x toward magnetic north),
 /// and the output is re-expressed in the chosen world frame:
@@ -11,6 +12,7 @@
 /// step (start()), so that the filter's state starts from it as VQF's does.
 #include <optional>
 
+#include "ekf_attitude.hpp"
 #include "fusion_ahrs.hpp"
 #include "gyro_offset.hpp"
 #include "mahony.hpp"
@@ -19,7 +21,7 @@
 
 namespace rotkit {
 
-enum class AttitudeMethod { fusion, madgwick, mahony, vqf };
+enum class AttitudeMethod { ekf, fusion, madgwick, mahony, vqf };
 /// The world frame: north-west-up (Madgwick's and Fusion's default), east-north-up, north-east-
 /// down; "north" is magnetic north with a magnetometer, the initial heading without one.
 enum class WorldFrame { nwu, enu, ned };
@@ -41,8 +43,9 @@ struct AttitudeFilterOptions {
   WorldFrame frame = WorldFrame::nwu;
   /// madgwick: beta; fusion: the gain; unset: the method's default.
   std::optional<double> gain;
-  double kp = kMahonyKp;  ///< mahony
-  double ki = kMahonyKi;  ///< mahony
+  double kp = kMahonyKp;   ///< mahony
+  double ki = kMahonyKi;   ///< mahony
+  EkfVariances variances;  ///< ekf
   /// fusion: track the gyroscope offset at rest (gyro_offset.hpp) before the filter.
   bool track_gyro_offset = true;
   /// vqf: the nominal sample time of its coefficients and timers (vqf.hpp). Precondition: > 0.
@@ -63,7 +66,8 @@ class AttitudeFilter {
   /// and, when the initial orientation is known, re-expresses its output in the world frame in
   /// which sample 0 is that orientation: q_frame_body_k = A (x) q_vqf_body_k, A = q_frame_body_0
   /// (x) q_vqf_body_0^-1 (a constant rotation of the world frame; VQF's state is not changed).
-  /// The other methods do nothing: their initial orientation is given.
+  /// ekf takes its magnetic reference from sample 0's magnetometer at the initial orientation
+  /// (ekf_magnetic_reference). The other methods do nothing: their initial orientation is given.
   void start(const Vec3& omega_body_rad_s, const Vec3& accel_body, const Vec3& mag_body);
 
   /// The step to the next sample (rates corrected for bias and unit, rad/s). `mag_body` is read
@@ -83,6 +87,8 @@ class AttitudeFilter {
   Quat q_frame_nwu_;
   double gain_ = 0.0;
   MahonyState mahony_;  ///< madgwick keeps its orientation here too (no bias)
+  EkfState ekf_;
+  Vec3 ekf_mag_nwu_ = Vec3::Zero();  ///< ekf: the magnetic reference (start())
   std::optional<FusionAhrs> fusion_;
   std::optional<GyroOffsetTracker> offset_;
   std::optional<Vqf> vqf_;

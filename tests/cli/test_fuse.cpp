@@ -49,6 +49,10 @@ TEST_CASE("fuse: the reference cases through the command line", "[fuse][referenc
         args.push_back(std::string("--") + key);
         args.push_back(fmt::format("{}", c[key].get<double>()));
       }
+    if (c.contains("variances")) {
+      args.push_back("--variances");
+      args.push_back(c["variances"].get<std::string>());
+    }
     const Run r = run_rotkit(args, files);
     INFO(c["name"].get<std::string>() << ": " << r.err);
     REQUIRE(r.status == 0);
@@ -65,7 +69,7 @@ TEST_CASE("fuse: the reference cases through the command line", "[fuse][referenc
     CHECK(worst <= 1e-9);
     ++checked;
   }
-  CHECK(checked == 8);
+  CHECK(checked == 11);
 }
 
 TEST_CASE("fuse: header names, the header rewritten, deg/s and g", "[fuse]") {
@@ -172,4 +176,16 @@ TEST_CASE("fuse: bad input", "[fuse]") {
   CHECK(run1(fast, {"--gyro-unit", "deg/s", "--method", "fusion"}).err.empty());
   CHECK(run1("0,0,0,0,0,0,1\n", {"--method", "mahony", "--gain", "1"}).status == 2);
   CHECK(run1("0,0,0,0,0,0,1\n", {"--method", "madgwick", "--kp", "1"}).status == 2);
+  // ekf's tuning is --variances, 2 or 3 numbers > 0, and only ekf's.
+  const std::string rest = "0,0,0,0,0,0,1\n0.01,0,0,0,0,0,1\n";
+  CHECK(run1(rest, {"--method", "ekf", "--variances", "0.1,0.2"}).status == 0);
+  CHECK(run1(rest, {"--method", "ekf", "--variances", "0.1,0.2,0.3"}).status == 0);
+  for (const char* bad : {"0.1", "0.1,0.2,0.3,0.4", "0,0.2", "0.1,-1", "0.1,x", "0.1,inf"}) {
+    const Run r = run1(rest, {"--method", "ekf", "--variances", bad});
+    INFO(bad << ": " << r.err);
+    CHECK(r.status == 2);
+    CHECK(r.err.find("--variances") != std::string::npos);
+  }
+  CHECK(run1(rest, {"--method", "ekf", "--gain", "1"}).status == 2);
+  CHECK(run1(rest, {"--method", "mahony", "--variances", "0.1,0.2"}).status == 2);
 }

@@ -1,8 +1,9 @@
-// The attitude filters (madgwick.hpp, mahony.hpp, fusion_ahrs.hpp, gyro_offset.hpp,
-// attitude_filter.hpp): every case of tests/reference/fuse_reference.json (the published update
-// equations in numpy, gen_fuse_reference.py) step by step to 1e-9 rad, and properties: the
-// initial orientation from gravity and the field, the world frames, convergence at rest, the
-// free-fall and zero-field rules, bias estimation, Fusion's rejection and offset tracking.
+// The attitude filters (madgwick.hpp, mahony.hpp, fusion_ahrs.hpp, ekf_attitude.hpp,
+// gyro_offset.hpp, attitude_filter.hpp): every case of tests/reference/fuse_reference.json (the
+// published update equations in numpy, gen_fuse_reference.py) step by step to 1e-9 rad, and
+// properties: the initial orientation from gravity and the field, the world frames, convergence at
+// rest, the free-fall and zero-field rules, bias estimation, Fusion's rejection and offset
+// tracking.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -50,19 +51,29 @@ TEST_CASE("attitude filters: every reference case step by step", "[fuse][referen
       rotkit::testing::reference_imu_log(doc["input"].get<std::string>());
   REQUIRE(log.size() == 750);
   const Quat q0 = rotkit::testing::quat_wxyz(doc["initial_wxyz"]);
-  REQUIRE(doc["cases"].size() == 9);
+  REQUIRE(doc["cases"].size() == 12);
   for (const auto& c : doc["cases"]) {
     AttitudeFilterOptions options;
     const std::string method = c["method"];
     options.method = method == "madgwick" ? AttitudeMethod::madgwick
                      : method == "mahony" ? AttitudeMethod::mahony
+                     : method == "ekf"    ? AttitudeMethod::ekf
                                           : AttitudeMethod::fusion;
     options.magnetometer = c["marg"];
     if (c.contains("gain")) options.gain = c["gain"].get<double>();
     if (c.contains("kp")) options.kp = c["kp"];
     if (c.contains("ki")) options.ki = c["ki"];
+    if (c.contains("variances")) {
+      // "G,A,M"
+      std::stringstream text(c["variances"].get<std::string>());
+      char comma;
+      text >> options.variances.gyro >> comma >> options.variances.accel >> comma >>
+          options.variances.mag;
+      REQUIRE(text);
+    }
     const bool known = c.contains("initial_known") ? c["initial_known"].get<bool>() : true;
     AttitudeFilter filter(options, q0, known);
+    filter.start(log[0].gyro, log[0].accel, log[0].mag);  // ekf: its magnetic reference
     const auto& expected = c["q_wxyz"];
     REQUIRE(expected.size() == log.size());
     double worst = 0.0;
@@ -106,8 +117,8 @@ TEST_CASE("world frames: ENU and NED re-express the NWU orientation", "[fuse]") 
   CHECK((frame_from_nwu(WorldFrame::ned) * Vec3::UnitX() - Vec3::UnitX()).norm() == 0.0);
   CHECK((frame_from_nwu(WorldFrame::ned) * Vec3::UnitZ() + Vec3::UnitZ()).norm() == 0.0);
   // The same motion through each frame gives the same orientation re-expressed.
-  for (AttitudeMethod m :
-       {AttitudeMethod::mahony, AttitudeMethod::madgwick, AttitudeMethod::fusion}) {
+  for (AttitudeMethod m : {AttitudeMethod::mahony, AttitudeMethod::madgwick, AttitudeMethod::fusion,
+                           AttitudeMethod::ekf}) {
     AttitudeFilterOptions nwu_options, ned_options;
     nwu_options.method = ned_options.method = m;
     ned_options.frame = WorldFrame::ned;
@@ -219,4 +230,39 @@ TEST_CASE("fusion: the gyroscope offset is tracked after 3 s at rest", "[fuse]")
   for (int k = 0; k < 1000; ++k)
     moving.update(k % 200 == 0 ? Vec3(0.1, 0, 0) : offset, 0.01);
   CHECK(moving.offset_rad_s() == Vec3::Zero());
+}
+
+TEST_CASE("ekf: converges to gravity at rest, the prediction alone in free fall", "[fuse]") {
+  // Tilted 40 degrees, level truth: the correction pulls the tilt away, heading untouched.
+  EkfState state;
+  state.q_world_body = Quat(Eigen::AngleAxisd(40 * kDeg, Vec3::UnitX()));
+  for (int k = 0; k < 3000; ++k)
+    ekf_step(state, Vec3::Zero(), Vec3(0, 0, 9.81), nullptr, Vec3::Zero(), EkfVariances{}, 0.01);
+  CHECK((up_in_body(state.q_world_body) - Vec3::UnitZ()).norm() <= 1e-6);
+  // The covariance stays symmetric and positive.
+  CHECK((state.covariance - state.covariance.transpose()).norm() <= 1e-12);
+  CHECK(state.covariance.diagonal().minCoeff() > 0.0);
+  // An all-zero accelerometer: q + dt/2 q (x) [0, w], normalized (ahrs would keep q).
+  EkfState fall;
+  fall.q_world_body = Quat(Eigen::AngleAxisd(0.3, Vec3(1, 2, 3).normalized()));
+  const Vec3 w(0.4, -0.3, 0.2);
+  const Quat& q = fall.q_world_body;
+  const Quat d = q * Quat(0.0, w.x(), w.y(), w.z());
+  Eigen::Vector4d expected(q.w() + 0.005 * d.w(), q.x() + 0.005 * d.x(), q.y() + 0.005 * d.y(),
+                           q.z() + 0.005 * d.z());
+  expected /= expected.norm();
+  ekf_step(fall, w, Vec3::Zero(), nullptr, Vec3::Zero(), EkfVariances{}, 0.01);
+  CHECK(angle_between(fall.q_world_body,
+                      Quat(expected[0], expected[1], expected[2], expected[3])) <= 1e-15);
+  // The field's reference fixes the heading: a yawed start turns to put north on x.
+  const Vec3 field_world(std::cos(60 * kDeg), 0.0, -std::sin(60 * kDeg));
+  EkfState marg;
+  marg.q_world_body = Quat(Eigen::AngleAxisd(30 * kDeg, Vec3::UnitZ()));
+  for (int k = 0; k < 5000; ++k) {
+    const Vec3 mag_body = field_world;  // the truth: the identity
+    ekf_step(marg, Vec3::Zero(), Vec3(0, 0, 9.81), &mag_body, field_world, EkfVariances{}, 0.01);
+  }
+  CHECK(angle_between(marg.q_world_body, Quat::Identity()) <= 1e-6);
+  CHECK((ekf_magnetic_reference(Quat::Identity(), 48.0 * field_world) - field_world).norm() <=
+        1e-15);
 }

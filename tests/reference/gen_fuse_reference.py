@@ -1,9 +1,18 @@
 #!/usr/bin/python3
 """Reference vectors for `rotkit fuse`: the published update equations of Madgwick's filter
 (Madgwick 2010 report, eqs. 12-13, 25-34, 45-46), Mahony's explicit complementary filter
-(Mahony, Hamel, Pflimlin 2008, eqs. 32 and 48) and Madgwick's revised AHRS as x-io Fusion
-implements it (FusionAhrs.c, FusionBias.c), written here in plain numpy, independently of
+(Mahony, Hamel, Pflimlin 2008, eqs. 32 and 48), Madgwick's revised AHRS as x-io Fusion
+implements it (FusionAhrs.c, FusionBias.c) and the quaternion EKF of the ahrs package 0.4
+(ahrs/filters/ekf.py, EKF.update: Sabatini 2006), written here in plain numpy, independently of
 rotkit and without importing the ahrs package, run on a generated IMU log.
+
+With --ahrs SRC (a checkout of github.com/Mayitzin/ahrs), the numpy EKF is first checked against
+ahrs's own EKF.update on the log's first 300 rows (before its all-zero accelerometer, where ahrs
+returns the previous orientation and rotkit predicts from the gyroscope), IMU and MARG, to 1e-12;
+nothing of ahrs is written. The EKF's references: gravity (0, 0, 1) (ahrs's a_ref in its NED
+frame, rotkit's up: the accelerometer reads +g upward), the magnetic field
+normalize(hypot(h_x, h_y), 0, h_z) for h = R(q_0) m_0 (row 0's field at the initial orientation;
+ahrs's magnetic_ref given so).
 
 Writes (deterministic: a fixed seed, floats written with repr):
   fuse/imu.csv            the generated log: t, gyro x y z (rad/s), accel x y z (m/s^2),
@@ -16,7 +25,7 @@ Writes (deterministic: a fixed seed, floats written with repr):
 Batch semantics (ahrs 0.4's loop): row 0's output is the initial orientation; row k's sample
 drives the step from k-1 to k with dt = t_k - t_{k-1}. World frame north-west-up.
 
-    /usr/bin/python3 tests/reference/gen_fuse_reference.py
+    /usr/bin/python3 tests/reference/gen_fuse_reference.py [--ahrs SRC]
 """
 import json
 import math
@@ -103,6 +112,81 @@ def mahony_step(state, gyr, acc, mag, kp, ki, dt):
         omega = gyr - b + kp * w_mes  # eq. 48b
     q = q + 0.5 * qmul(q, np.array([0.0, *omega])) * dt
     return q / np.linalg.norm(q), b
+
+
+# --- the ahrs package's EKF (Sabatini 2006), the update of ahrs/filters/ekf.py ----------------
+def omega_matrix(x):
+    return np.array([[0.0, -x[0], -x[1], -x[2]], [x[0], 0.0, x[2], -x[1]],
+                     [x[1], -x[2], 0.0, x[0]], [x[2], x[1], -x[0], 0.0]])
+
+
+def ekf_jacobian(q, v):
+    qw, qx, qy, qz = q
+    return 2.0 * np.array([
+        [v[0] * qw + v[1] * qz - v[2] * qy, v[0] * qx + v[1] * qy + v[2] * qz,
+         -v[0] * qy + v[1] * qx - v[2] * qw, -v[0] * qz + v[1] * qw + v[2] * qx],
+        [-v[0] * qz + v[1] * qw + v[2] * qx, v[0] * qy - v[1] * qx + v[2] * qw,
+         v[0] * qx + v[1] * qy + v[2] * qz, -v[0] * qw - v[1] * qz + v[2] * qy],
+        [v[0] * qy - v[1] * qx + v[2] * qw, v[0] * qz - v[1] * qw - v[2] * qx,
+         v[0] * qw + v[1] * qz - v[2] * qy, v[0] * qx + v[1] * qy + v[2] * qz]])
+
+
+def ekf_step(state, gyr, acc, mag, m_ref, variances, dt, zero_acc_keeps=False):
+    """state (q, P). An all-zero accelerometer: the prediction alone (rotkit), or with
+    zero_acc_keeps the state unchanged (ahrs)."""
+    q, P = state
+    var_g, var_a, var_m = variances
+    q_t = (np.identity(4) + 0.5 * dt * omega_matrix(gyr)) @ q
+    F = np.identity(4) + omega_matrix(0.5 * dt * gyr)
+    qv = q[1:]
+    skew = np.array([[0.0, -qv[2], qv[1]], [qv[2], 0.0, -qv[0]], [-qv[1], qv[0], 0.0]])
+    W = 0.5 * dt * np.vstack([-qv, q[0] * np.identity(3) + skew])
+    P_t = F @ P @ F.T + var_g * W @ W.T
+    a_norm = np.linalg.norm(acc)
+    if a_norm == 0.0:
+        if zero_acc_keeps:
+            return q, P
+        return q_t / np.linalg.norm(q_t), P_t
+    refs, z, noise = [np.array([0.0, 0.0, 1.0])], [acc / a_norm], [var_a] * 3
+    if mag is not None and np.linalg.norm(mag) > 0:
+        refs.append(m_ref)
+        z.append(mag / np.linalg.norm(mag))
+        noise += [var_m] * 3
+    C = dcm(q_t / np.linalg.norm(q_t))
+    y = np.concatenate([C.T @ r for r in refs])
+    H = np.vstack([ekf_jacobian(q_t, r) for r in refs])
+    S = H @ P_t @ H.T + np.diag(noise)
+    K = P_t @ H.T @ np.linalg.inv(S)
+    P = (np.identity(4) - K @ H) @ P_t
+    q = q_t + K @ (np.concatenate(z) - y)
+    return q / np.linalg.norm(q), P
+
+
+def ekf_magnetic_reference(q0, m0):
+    h = dcm(q0) @ m0
+    b = np.array([math.hypot(h[0], h[1]), 0.0, h[2]])
+    return b / np.linalg.norm(b)
+
+
+def check_against_ahrs(src, t, gyr, acc, mag, q0):
+    """The numpy EKF against ahrs's EKF.update, rows 0..299, IMU and MARG."""
+    sys.path.insert(0, src)
+    from ahrs.filters import EKF
+    m_ref = ekf_magnetic_reference(q0, mag[0])
+    for marg in (False, True):
+        ekf = EKF(frame='NED', magnetic_ref=m_ref, q0=q0)
+        ekf.mag = mag if marg else None  # its update reads self.mag to size the measurement
+        state = (q0, np.identity(4))
+        q_ahrs = q0.copy()
+        worst = 0.0
+        for k in range(1, 300):
+            dt = t[k] - t[k - 1]
+            q_ahrs = ekf.update(q_ahrs, gyr[k], acc[k].copy(), mag[k] if marg else None, dt=dt)
+            state = ekf_step(state, gyr[k], acc[k], mag[k] if marg else None, m_ref,
+                             (0.3 ** 2, 0.5 ** 2, 0.8 ** 2), dt, zero_acc_keeps=True)
+            worst = max(worst, np.max(np.abs(q_ahrs - state[0])))
+        assert worst < 1e-12, (marg, worst)
+        print(f'ahrs EKF {"marg" if marg else "imu"}: rows 1-299 within {worst:.1e}')
 
 
 # --- Madgwick's revised AHRS (x-io Fusion), counters in seconds ------------------------------
@@ -242,6 +326,7 @@ def generate_log(n=750, seed=16):
 
 
 def main():
+    ahrs_src = sys.argv[sys.argv.index('--ahrs') + 1] if '--ahrs' in sys.argv else None
     rows = generate_log()
     os.makedirs(os.path.join(HERE, 'fuse'), exist_ok=True)
     with open(os.path.join(HERE, 'fuse', 'imu.csv'), 'w') as f:
@@ -281,6 +366,20 @@ def main():
             run(f'fusion {tag} startup {startup}',
                 {'method': 'fusion', 'marg': marg, 'initial_known': not startup},
                 lambda q, k, dt, f=f: f.step(gyr[k], acc[k], mag[k], dt), q0)
+    if ahrs_src:
+        check_against_ahrs(ahrs_src, t, gyr, acc, mag, q0)
+    for marg in (False, True):
+        tag = 'marg' if marg else 'imu'
+        m_ref = ekf_magnetic_reference(q0, mag[0])
+        for variances in (((0.3 ** 2, 0.5 ** 2, 0.8 ** 2),) if marg else
+                          ((0.3 ** 2, 0.5 ** 2, 0.8 ** 2), (0.01, 0.1, 0.64))):
+            settings = {'method': 'ekf', 'marg': marg}
+            if variances[:2] != (0.3 ** 2, 0.5 ** 2):
+                settings['variances'] = ','.join(repr(v) for v in variances)
+            run(f'ekf {tag} variances ' + ','.join('%g' % v for v in variances), settings,
+                lambda s, k, dt, v=variances, marg=marg: ekf_step(
+                    s, gyr[k], acc[k], mag[k] if marg else None, m_ref, v, dt),
+                (q0, np.identity(4)))
     doc = {'generator': 'tests/reference/gen_fuse_reference.py', 'numpy': np.__version__,
            'python': sys.version.split()[0], 'input': 'fuse/imu.csv',
            'initial_wxyz': [float(x) for x in q0], 'initial_text': q0_text, 'cases': cases}
