@@ -15,6 +15,7 @@
 
 #include <fmt/format.h>
 
+#include "cli/literal.hpp"
 #include "cli/options.hpp"
 #include "cli/parallel.hpp"
 #include "cli/plot_output.hpp"
@@ -22,6 +23,7 @@
 #include "core/plane_projection.hpp"
 #include "core/slerp.hpp"
 #include "core/statistics.hpp"
+#include "core/trajectory_filter.hpp"
 #include "io/errors.hpp"
 
 namespace rotkit::cli {
@@ -65,6 +67,16 @@ void add_input_and_association_options(CLI::App& app, TrajectoryOptions& o) {
       ->type_name("T");
   app.add_option("--t-end", o.t_end, "Only REF's rows at or before time T, as evo's --t_end")
       ->type_name("T");
+  app.add_option("--downsample", o.downsample,
+                 "Reduce REF and EST each to at most N evenly spaced rows before the association "
+                 "(and before --t-start/--t-end), as evo's --downsample")
+      ->type_name("N")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--motion-filter", o.motion_filter,
+                 "Keep of REF and EST each only the rows that moved D metres or turned A "
+                 "degrees since the last row kept (the first is kept), before the association, "
+                 "as evo's --motion_filter")
+      ->type_name("D,A");
   app.add_option("--offset", o.offset_s,
                  "Association: seconds added to EST's times before matching")
       ->capture_default_str()
@@ -470,12 +482,110 @@ void note_left_out(Context& ctx, const Trajectory& ref, std::size_t left_out,
                   ref.name(), left_out, ref.rows, est.name()));
 }
 
+namespace {
+
+/// --motion-filter D,A: the distance in metres and the angle in radians.
+std::pair<double, double> motion_thresholds(const TrajectoryOptions& o) {
+  std::vector<double> v;
+  std::string bad;
+  if (!parse_number_list(*o.motion_filter, v, bad) || v.size() != 2 ||
+      !(v[0] >= 0.0 && std::isfinite(v[0])) || !(v[1] >= 0.0 && std::isfinite(v[1])))
+    throw UsageError(fmt::format(
+        "--motion-filter: give D,A, a distance in metres and an angle in degrees, each >= 0 "
+        "(as evo's --motion_filter 0.1 5), not '{}'",
+        io::printable(*o.motion_filter)));
+  return {v[0], v[1] * std::numbers::pi / 180.0};
+}
+
+/// Keeps the rows `ids` (increasing) of a trajectory read whole, times and texts included.
+void keep_rows(Trajectory& traj, const std::vector<std::size_t>& ids) {
+  if (ids.size() == traj.poses.size()) return;
+  const bool timed = !traj.t_s.empty();
+  std::string texts;
+  std::vector<std::uint32_t> ends;
+  for (std::size_t n = 0; n < ids.size(); ++n) {
+    const std::size_t k = ids[n];
+    traj.poses[n] = traj.poses[k];
+    if (!timed) continue;
+    traj.t_s[n] = traj.t_s[k];
+    if (traj.keep_stamps) traj.stamps[n] = traj.stamps[k];
+    if (traj.keep_time_texts) {
+      texts.append(traj.time_text(k));
+      ends.push_back(static_cast<std::uint32_t>(texts.size()));
+    }
+  }
+  traj.poses.resize(ids.size());
+  traj.rows = ids.size();
+  if (!timed) return;
+  traj.t_s.resize(ids.size());
+  if (traj.keep_stamps) {
+    traj.stamps.resize(ids.size());
+    traj.first_stamp = traj.stamps.front();
+    traj.last_stamp = traj.stamps.back();
+  }
+  if (traj.keep_time_texts) {
+    traj.time_texts = std::move(texts);
+    traj.time_ends = std::move(ends);
+    traj.first_time = std::string(traj.time_text(0));
+    traj.last_time = std::string(traj.time_text(ids.size() - 1));
+  }
+}
+
+/// --downsample, then --motion-filter, of one trajectory read whole (evo's order).
+void reduce_trajectory(const TrajectoryOptions& o, Trajectory& traj) {
+  if (o.downsample > 0) keep_rows(traj, downsample_ids(traj.poses.size(), o.downsample));
+  if (o.motion_filter) {
+    const auto [distance_m, angle_rad] = motion_thresholds(o);
+    keep_rows(traj, motion_filter_ids(traj.poses, distance_m, angle_rad));
+  }
+}
+
+/// REF cut to --t-start/--t-end after its reduction (evo cuts after it downsamples), with the
+/// messages of a cut while reading (TrajectoryReader::finish).
+void cut_to_time_range(Trajectory& ref, const TimeRange& range, Context& ctx) {
+  std::vector<std::size_t> ids;
+  for (std::size_t k = 0; k < ref.stamps.size(); ++k) {
+    const Timestamp& t = ref.stamps[k];
+    if ((!range.start || not_before(t, *range.start)) && (!range.end || not_before(*range.end, t)))
+      ids.push_back(k);
+  }
+  const std::size_t outside = ref.stamps.size() - ids.size();
+  if (ids.empty())
+    throw io::ParseError(ref.name(), 0, "",
+                         fmt::format("none of its {} rows is inside --t-start/--t-end", outside));
+  if (outside == 0)
+    ctx.diag.note(
+        fmt::format("--t-start/--t-end leave out none of the {} rows of {} (its times "
+                    "run from {} to {})",
+                    ref.rows, ref.name(), ref.first_time, ref.last_time));
+  keep_rows(ref, ids);
+  ref.rows_outside = outside;
+}
+
+}  // namespace
+
 void read_trajectories(const TrajectoryOptions& o, Context& ctx, Trajectory& ref, Trajectory& est) {
   // EST on a second thread: two files on disk (a pipe or a terminal is read only after REF, as
   // one thread would: REF's error must not wait for input that may never end).
   const bool two_threads =
       resolve_threads(o.common.threads) > 1 && regular_file(o.files[0]) && regular_file(o.files[1]);
+  const bool reduce = o.downsample > 0 || o.motion_filter.has_value();
+  if (reduce) {
+    if (o.motion_filter) {
+      motion_thresholds(o);  // a usage error before any input is read
+      if (o.by_index)
+        throw UsageError(
+            "--motion-filter: rows without times (--by-index) cannot be filtered: the rows "
+            "would no longer pair in order (evo refuses it too)");
+    }
+    // Every row's time and text: the reduction and the time range keep some of them.
+    ref.keep_stamps = est.keep_stamps = true;
+    ref.keep_time_texts = est.keep_time_texts = true;
+  }
   Context& est_ctx = open_trajectories(o, ctx, ref, est, two_threads);
+  // Reduced first, then cut to --t-start/--t-end (evo's order): REF is read whole.
+  const TimeRange range = ref.time_range;
+  if (reduce) ref.time_range = TimeRange{};
   // Both time lines in seconds since REF's first time, EST's converted to REF's unit first.
   TimeAxis axis(ref.units_per_second);
   const double ref_ups = ref.units_per_second;
@@ -505,6 +615,10 @@ void read_trajectories(const TrajectoryOptions& o, Context& ctx, Trajectory& ref
     if (est_failure) std::rethrow_exception(est_failure);
   }
   if (o.by_index) check_row_counts(ref, est);
+  if (!reduce) return;
+  reduce_trajectory(o, ref);
+  reduce_trajectory(o, est);
+  if (range.limited()) cut_to_time_range(ref, range, ctx);
 }
 
 void no_pair(const TrajectoryOptions& o, const Trajectory& ref, const Trajectory& est) {

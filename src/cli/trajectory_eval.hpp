@@ -39,6 +39,11 @@ struct TrajectoryOptions {
   std::string time_unit_out;    ///< ape, rpe: --time-unit-out; empty: REF's times copied
   std::string t_start;          ///< --t-start: REF's rows before it are left out (evo's --t_start)
   std::string t_end;            ///< --t-end: REF's rows after it are left out
+  /// --downsample N (evo's): both inputs reduced to at most N evenly spaced rows; 0: not given.
+  std::size_t downsample = 0;
+  /// --motion-filter D,A (evo's, A in degrees): the rows of both inputs that moved D metres or
+  /// turned A degrees since the last row kept; nullopt: not given.
+  std::optional<std::string> motion_filter;
   double max_dt_s = 0.01;
   double offset_s = 0.0;
   std::string assoc = "nearest";  ///< nearest (evo's) or interpolate

@@ -18,7 +18,7 @@ namespace rotkit::cli {
 using PairError = std::function<double(const Pose& world_T_ref, const Pose& world_T_est)>;
 
 /// The options allow the streaming path (--align none or origin; no --summary, --plot,
-/// --plot-map).
+/// --plot-map, --downsample or --motion-filter: those read both inputs whole).
 bool streamable(const TrajectoryOptions& o);
 
 /// Writes one row per pair, REF's time and error_of(REF, EST) named `error_name`, while REF and

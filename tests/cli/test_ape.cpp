@@ -109,11 +109,11 @@ TEST_CASE("ape, rpe: every reference case, per pair and summarized", "[ape][refe
 }
 
 TEST_CASE(
-    "ape, rpe --project-to-plane, --relation dist and dist_ratio: evo's own figures "
-    "(gen_evo_reference.py)",
+    "ape, rpe --project-to-plane, --relation dist and dist_ratio, --t-start, --downsample, "
+    "--motion-filter: evo's own figures (gen_evo_reference.py)",
     "[ape][reference]") {
   const nlohmann::json& doc = rotkit::testing::reference("evo_reference.json");
-  REQUIRE(doc["cases"].size() == 18);
+  REQUIRE(doc["cases"].size() == 23);
   // evo's angles come from rotation matrices (so3_log), rotkit's from quaternions: small angles
   // in degrees differ by up to 2.8e-14 (5e-16 rad). dist_ratio divides a difference of two
   // distances, |d_ref| - |d_est|, by |d_ref|: where they nearly cancel (1.4e-5 of 0.05 m) the
@@ -611,4 +611,49 @@ TEST_CASE("ape streams its rows: most are written before EST's end is read", "[a
     const Run again = run_rotkit(args, watched);
     CHECK(out_at_end > again.out.size() / 2);
   }
+}
+
+TEST_CASE("ape, rpe, align --downsample and --motion-filter: usage, stdin, the time range",
+          "[ape][reference]") {
+  const Files files = {{"ref.txt", rotkit::testing::reference_text("trajectories/ref.txt")},
+                       {"est.txt", rotkit::testing::reference_text("trajectories/est.txt")}};
+  for (const char* bad : {"0.1", "0.1,2,3", "-1,2", "0.1,x", "0.1,inf", ""}) {
+    const Run r = run_rotkit({"ape", "--motion-filter", bad, "ref.txt", "est.txt"}, files);
+    INFO(bad << ": " << r.err);
+    CHECK(r.status == 2);
+    CHECK(r.err.find("--motion-filter") != std::string::npos);
+  }
+  CHECK(run_rotkit({"ape", "--downsample", "0", "ref.txt", "est.txt"}, files).status == 2);
+  const Run by_index =
+      run_rotkit({"ape", "--by-index", "--motion-filter", "0.1,5", "ref.txt", "ref.txt"}, files);
+  CHECK(by_index.status == 2);
+  CHECK(by_index.err.find("--by-index") != std::string::npos);
+  // --by-index with --downsample: both inputs reduced to the same rows.
+  const Run same = run_rotkit(
+      {"ape", "--by-index", "--downsample", "10", "--summary", "ref.txt", "ref.txt"}, files);
+  REQUIRE(same.status == 0);
+  CHECK(same.out.find("\n10 0 0 0 0 0 0 0\n") != std::string::npos);
+  // REF on stdin: the same figures as from the file (read whole either way).
+  const std::vector<std::string> args = {"ape", "--align",         "se3",   "--downsample",
+                                         "50",  "--motion-filter", "0.01,1"};
+  std::vector<std::string> from_file = args, from_stdin = args;
+  from_file.insert(from_file.end(), {"ref.txt", "est.txt"});
+  from_stdin.insert(from_stdin.end(), {"-", "est.txt"});
+  Files with_stdin = files;
+  with_stdin["-"] = files.at("ref.txt");
+  const Run a = run_rotkit(from_file, files), b = run_rotkit(from_stdin, with_stdin);
+  REQUIRE(a.status == 0);
+  CHECK(a.out == b.out);
+  CHECK(text_rows_of(a.out).size() <= 50);
+  // A time range that leaves out nothing after the reduction says so, as without it.
+  const Run wide = run_rotkit(
+      {"ape", "--downsample", "20", "--t-start", "0", "--summary", "ref.txt", "est.txt"}, files);
+  REQUIRE(wide.status == 0);
+  CHECK(wide.err.find("leave out none of the 20 rows") != std::string::npos);
+  const Run none =
+      run_rotkit({"ape", "--downsample", "20", "--t-start", "2e9", "ref.txt", "est.txt"}, files);
+  CHECK(none.status == 1);
+  CHECK(none.err.find("none of its 20 rows is inside") != std::string::npos);
+  // align reads the options too.
+  CHECK(run_rotkit({"align", "--downsample", "30", "ref.txt", "est.txt"}, files).status == 0);
 }

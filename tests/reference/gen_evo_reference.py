@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Reference figures for `rotkit ape/rpe` computed by evo itself: --project-to-plane (evo's
 --project_to_plane), --relation dist / dist_ratio (point_distance, point_distance_error_ratio),
---align scale (-s without -a) and --t-start / --t-end (--t_start, --t_end).
+--align scale (-s without -a), --t-start / --t-end (--t_start, --t_end), --downsample and
+--motion-filter (--downsample, --motion_filter).
 
     /usr/bin/python3 tests/reference/gen_evo_reference.py --evo EVO_SOURCE
     /usr/bin/python3 tests/reference/gen_evo_reference.py --evo EVO_SOURCE --verify-only
@@ -9,7 +10,9 @@
 EVO_SOURCE is a checkout of evo's sources (github.com/MichaelGrupp/evo, 1.36.5 here; nothing of
 it is in this repository): evo.core is imported from there with Debian's numpy and scipy. For
 each case the script runs what `evo_ape` / `evo_rpe` run on the two TUM files of trajectories/
-(made by gen_ape_reference.py): with --t-start / --t-end REF's reduce_to_time_range, then
+(made by gen_ape_reference.py): with --downsample / --motion-filter both trajectories
+downsample and motion_filter (degrees), then with --t-start / --t-end REF's
+reduce_to_time_range (evo's order, common_ape_rpe.downsample_or_filter first), then
 sync.associate_trajectories (max_diff 0.01 s), the alignment (PoseTrajectory3D.align, with
 correct_scale for sim3 and correct_only_scale for scale, or align_origin), with
 --project-to-plane PosePath3D.project on both trajectories, then metrics.APE or metrics.RPE
@@ -52,6 +55,12 @@ CASES = [
     ["ape", "--t-start", "1305031102", "--relation", "angle"],
     ["rpe", "--align", "sim3", "--t-end", "1305031104", "--delta", "0.5", "--delta-unit", "m"],
     ["rpe", "--align", "scale", "--relation", "dist_ratio", "--delta", "0.5", "--delta-unit", "m"],
+    ["ape", "--align", "se3", "--downsample", "150"],
+    ["ape", "--downsample", "97", "--t-start", "1305031101.5", "--relation", "angle"],
+    ["ape", "--align", "sim3", "--motion-filter", "0.05,3"],
+    ["rpe", "--align", "se3", "--motion-filter", "0.02,2", "--delta", "2"],
+    ["rpe", "--downsample", "120", "--motion-filter", "0.01,1", "--delta", "0.5",
+     "--delta-unit", "m"],
 ]
 
 
@@ -83,12 +92,19 @@ def run_case(args, evo):
                                            timestamps=d[:, 0])
 
     text_of = {float(t): t for t in ref_texts}
-    ref = traj(ref_rows)
+    ref, est = traj(ref_rows), traj(est_rows)
+    if "--downsample" in args:  # evo: before the time range and the association
+        ref.downsample(int(option(args, "--downsample")))
+        est.downsample(int(option(args, "--downsample")))
+    if "--motion-filter" in args:
+        distance, angle = (float(v) for v in option(args, "--motion-filter").split(","))
+        ref.motion_filter(distance, angle, True)
+        est.motion_filter(distance, angle, True)
     t_start, t_end = option(args, "--t-start"), option(args, "--t-end")
     if t_start or t_end:  # evo: REF cut to the range before the association
         ref.reduce_to_time_range(float(t_start) if t_start else None,
                                  float(t_end) if t_end else None)
-    ref, est = sync.associate_trajectories(ref, traj(est_rows), max_diff=0.01)
+    ref, est = sync.associate_trajectories(ref, est, max_diff=0.01)
     align = option(args, "--align", "none")
     if align in ("se3", "sim3", "scale"):
         est.align(ref, correct_scale=align == "sim3", correct_only_scale=align == "scale")
