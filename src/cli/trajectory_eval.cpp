@@ -558,6 +558,7 @@ void cut_to_time_range(Trajectory& ref, const TimeRange& range, Context& ctx) {
         fmt::format("--t-start/--t-end leave out none of the {} rows of {} (its times "
                     "run from {} to {})",
                     ref.rows, ref.name(), ref.first_time, ref.last_time));
+  if (ids.front() != 0) ref.origin_time = ref.first_time;  // t_s stays on its time line
   keep_rows(ref, ids);
   ref.rows_outside = outside;
 }
@@ -850,7 +851,9 @@ io::PlotSpec error_over_time(const Trajectory& ref, const TimeRow& time_row,
   io::PlotSpec spec =
       time_series_plot(std::move(t), "", {std::move(s)},
                        unit.empty() ? error_name : error_name + " [" + unit + "]", "");
-  spec.xlabel = timed ? fmt::format("t [s] since {}", ref.first_time) : "pair";
+  spec.xlabel = timed ? fmt::format("t [s] since {}",
+                                    ref.origin_time.empty() ? ref.first_time : ref.origin_time)
+                      : "pair";
   const SummaryStatistics st = summarize(errors);
   spec.levels = {{"mean " + legend_number(st.mean), st.mean},
                  {"median " + legend_number(st.median), st.median},

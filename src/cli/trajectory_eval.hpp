@@ -93,7 +93,10 @@ struct Trajectory {
   std::string time_texts;  ///< the raw time fields, concatenated (time_text(k))
   std::vector<std::uint32_t> time_ends;
   std::string first_time, last_time;  ///< the first and last rows' time texts, for messages
-  std::size_t rows = 0;               ///< data rows read
+  /// The time text of the time line's origin (t_s 0) when it is no longer the first row's: REF
+  /// cut to --t-start/--t-end after --downsample or --motion-filter. Empty: first_time.
+  std::string origin_time;
+  std::size_t rows = 0;  ///< data rows read
   /// REF with --t-start / --t-end: the range its rows are read in (in its own unit), and how
   /// many rows were outside it (skipped, not decoded).
   TimeRange time_range;
