@@ -435,7 +435,11 @@ Context& open_trajectories(const TrajectoryOptions& o, Context& ctx, Trajectory&
   ref.units_per_second = trajectory_time_unit(o, false);
   est.units_per_second = trajectory_time_unit(o, true);
   Context* est_ctx = &ctx;
-  if (record_est) {
+  est.repeats_ref = o.files.size() == 2 && o.files[0] == o.files[1] && o.files[0] != "-" &&
+                    (o.from_b.empty() || o.from_b == o.common.from) &&
+                    (o.columns_b.empty() || o.columns_b == o.common.columns) &&
+                    (o.time_unit_b.empty() || o.time_unit_b == o.time_unit);
+  if (record_est || est.repeats_ref) {
     est.own_diag = std::make_unique<Diagnostics>(Diagnostics::recorder());
     est.own_ctx = std::make_unique<Context>(Context{ctx.out, *est.own_diag, ctx.open});
     est_ctx = est.own_ctx.get();
@@ -444,6 +448,10 @@ Context& open_trajectories(const TrajectoryOptions& o, Context& ctx, Trajectory&
   ref.source = open_trajectory_source(o, false, from_ref, ctx);
   est.source = open_trajectory_source(o, true, from_est, *est_ctx);
   return *est_ctx;
+}
+
+void replay_est_messages(Trajectory& est, Context& ctx) {
+  if (est.own_diag && !est.repeats_ref) est.own_diag->replay_into(ctx.diag);
 }
 
 void check_row_counts(const Trajectory& ref, const Trajectory& est) {
@@ -592,7 +600,7 @@ void read_trajectories(const TrajectoryOptions& o, Context& ctx, Trajectory& ref
   const double ref_ups = ref.units_per_second;
   if (!two_threads) {
     read_rows(ref, axis, ref_ups, !o.by_index, ctx);
-    read_rows(est, axis, ref_ups, !o.by_index, ctx);
+    read_rows(est, axis, ref_ups, !o.by_index, est_ctx);
   } else {
     SharedOrigin origin;
     std::exception_ptr est_failure;
@@ -612,7 +620,7 @@ void read_trajectories(const TrajectoryOptions& o, Context& ctx, Trajectory& ref
     }
     origin.publish(false);  // REF without a timed row (--by-index): nothing to wait for
     est_thread.join();
-    est.own_diag->replay_into(ctx.diag);
+    replay_est_messages(est, ctx);
     if (est_failure) std::rethrow_exception(est_failure);
   }
   if (o.by_index) check_row_counts(ref, est);

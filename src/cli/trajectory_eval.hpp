@@ -79,6 +79,9 @@ struct Trajectory {
   /// recorder replayed after REF's, and the context that holds it. Null otherwise.
   std::unique_ptr<Diagnostics> own_diag;
   std::unique_ptr<Context> own_ctx;
+  /// EST is REF's file read the same way (--from-b, --columns-b, --time-unit-b not other than
+  /// REF's): its messages, recorded in own_diag, are REF's again and are not replayed.
+  bool repeats_ref = false;
   std::unique_ptr<RowSource> source;
   std::vector<Pose> poses;        ///< EST's aligned in place by associate_and_align
   std::vector<Timestamp> stamps;  ///< as read, in the input's --time-unit (if keep_stamps)
@@ -174,11 +177,16 @@ class TrajectoryReader {
 };
 
 /// Opens REF and EST (o.files) as row sources of their --from, --columns and --time-unit (set in
-/// ref and est: source, units_per_second). With `record_est`, EST's messages go to a recorder
-/// (est.own_diag, replayed with replay_into) through its own context (est.own_ctx). Returns
-/// EST's context. Throws UsageError for bad options, io errors for an input that cannot be read.
+/// ref and est: source, units_per_second). With `record_est`, or when EST is REF's file read the
+/// same way (est.repeats_ref), EST's messages go to a recorder (est.own_diag, replayed with
+/// replay_est_messages) through its own context (est.own_ctx). Returns EST's context. Throws
+/// UsageError for bad options, io errors for an input that cannot be read.
 Context& open_trajectories(const TrajectoryOptions& o, Context& ctx, Trajectory& ref,
                            Trajectory& est, bool record_est);
+
+/// EST's recorded messages (and those it records later) to ctx, unless they are REF's again
+/// (est.repeats_ref: the same file read the same way).
+void replay_est_messages(Trajectory& est, Context& ctx);
 
 /// --by-index: REF and EST have as many rows, else io::ParseError "--by-index: ref.txt has 4
 /// rows and short.txt has 3" (named after the shorter input).

@@ -77,7 +77,7 @@ class PairStream {
     if (ref_ended_) return false;
     if (ref_reader_.next(ctx_, t_s)) return true;
     ref_ended_ = true;
-    est_.own_diag->replay_into(ctx_.diag);  // EST's messages so far, then EST's as they come
+    replay_est_messages(est_, ctx_);  // EST's messages so far, then EST's as they come
     return false;
   }
   bool next_est(double& t_s) {

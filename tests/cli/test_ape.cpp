@@ -657,3 +657,35 @@ TEST_CASE("ape, rpe, align --downsample and --motion-filter: usage, stdin, the t
   // align reads the options too.
   CHECK(run_rotkit({"align", "--downsample", "30", "ref.txt", "est.txt"}, files).status == 0);
 }
+
+TEST_CASE("ape, rpe: EST that is REF's file read the same way does not repeat its warnings",
+          "[ape]") {
+  // Quaternions of norm 2: a warning on every row of each input read.
+  const Files files = {{"same.txt", "0 0 0 0 0 0 0 2\n1 1 0 0 0 0 0 2\n2 2 0 0 0 0 0 2\n"},
+                       {"copy.txt", "0 0 0 0 0 0 0 2\n1 1 0 0 0 0 0 2\n2 2 0 0 0 0 0 2\n"}};
+  const auto warnings = [](const std::string& err) {
+    std::size_t n = 0;
+    for (std::size_t at = err.find("warning:"); at != std::string::npos;
+         at = err.find("warning:", at + 1))
+      ++n;
+    return n;
+  };
+  for (const char* threads : {"1", "2"})
+    for (const std::vector<std::string>& mode :
+         {std::vector<std::string>{"ape"}, {"ape", "--summary"}, {"rpe", "--summary"}}) {
+      std::vector<std::string> args = mode;
+      args.insert(args.end(), {"--threads", threads});
+      std::vector<std::string> same = args, copy = args, other = args;
+      same.insert(same.end(), {"same.txt", "same.txt"});
+      copy.insert(copy.end(), {"same.txt", "copy.txt"});
+      other.insert(other.end(), {"--columns-b", "2-8", "same.txt", "same.txt"});
+      const Run a = run_rotkit(same, files), b = run_rotkit(copy, files),
+                c = run_rotkit(other, files);
+      INFO(mode[0] << " " << (mode.size() > 1 ? mode[1] : "") << " --threads " << threads);
+      REQUIRE(a.status == 0);
+      CHECK(warnings(a.err) == 3);
+      CHECK(warnings(b.err) == 6);
+      CHECK(warnings(c.err) == 6);
+      CHECK(a.out == b.out);
+    }
+}
