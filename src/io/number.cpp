@@ -129,8 +129,10 @@ void rounding_half_units(std::span<const std::string_view> texts, std::span<doub
         d.notation != NumberDigits::Notation::integer)
       continue;
     out[k] = half_unit_at(most_places);
-    // Its last digit were it written to most_significant significant digits.
-    if (d.nonzero) out[k] = std::max(out[k], half_unit_at(most_significant - 1 - d.leading));
+    // Its last digit were it written to most_significant significant digits (when a number in
+    // fixed notation shows how many: "0.0" beside "1" does not).
+    if (d.nonzero && most_significant > 0)
+      out[k] = std::max(out[k], half_unit_at(most_significant - 1 - d.leading));
   }
 }
 

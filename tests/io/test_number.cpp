@@ -317,4 +317,8 @@ TEST_CASE("rounding_half_units: fixed-notation fields share the most decimals", 
   CHECK(mixed[3] == Approx(5e-19).epsilon(1e-12));
   CHECK(mixed[4] == 0.0);
   CHECK(units({"0", "1", "-1", "nan"}) == std::vector<double>{0.0, 0.0, 0.0, 0.0});
+  // No number in fixed notation with a non-zero digit: no significant digits to go by.
+  const auto zeros = units({"1", "0.0", "0.0", "0.0"});
+  CHECK(zeros[0] == Approx(0.05).epsilon(1e-12));
+  CHECK(zeros[1] == Approx(0.05).epsilon(1e-12));
 }
