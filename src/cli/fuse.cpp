@@ -31,7 +31,7 @@ struct FuseOptions : SampleOptions {
   std::optional<double> gain;
   std::optional<double> kp;
   std::optional<double> ki;
-  std::string variances;  ///< ekf: G,A[,M]
+  std::optional<std::string> variances;  ///< ekf: G,A[,M]
 };
 
 /// Standard gravity (CGPM 1901), m/s^2 per g: vqf's accelerometer is in m/s^2.
@@ -177,9 +177,9 @@ void parse_gains(const FuseOptions& o, FuseSettings& s) {
         fmt::format("--{}: ekf's tuning is --variances (--gain is madgwick's and fusion's, "
                     "--kp and --ki mahony's)",
                     o.gain ? "gain" : (o.kp ? "kp" : "ki")));
-  if (!ekf && !o.variances.empty())
+  if (!ekf && o.variances)
     throw UsageError(fmt::format("--variances: only ekf has it (not {})", o.method));
-  if (ekf && !o.variances.empty()) s.filter.variances = parse_variances(o.variances);
+  if (ekf && o.variances) s.filter.variances = parse_variances(*o.variances);
   if (s.filter.method == AttitudeMethod::vqf && (o.gain || o.kp || o.ki))
     throw UsageError(
         fmt::format("--{}: vqf has no gain option (it runs with its authors' "

@@ -180,7 +180,7 @@ TEST_CASE("fuse: bad input", "[fuse]") {
   const std::string rest = "0,0,0,0,0,0,1\n0.01,0,0,0,0,0,1\n";
   CHECK(run1(rest, {"--method", "ekf", "--variances", "0.1,0.2"}).status == 0);
   CHECK(run1(rest, {"--method", "ekf", "--variances", "0.1,0.2,0.3"}).status == 0);
-  for (const char* bad : {"0.1", "0.1,0.2,0.3,0.4", "0,0.2", "0.1,-1", "0.1,x", "0.1,inf"}) {
+  for (const char* bad : {"0.1", "0.1,0.2,0.3,0.4", "0,0.2", "0.1,-1", "0.1,x", "0.1,inf", ""}) {
     const Run r = run1(rest, {"--method", "ekf", "--variances", bad});
     INFO(bad << ": " << r.err);
     CHECK(r.status == 2);
