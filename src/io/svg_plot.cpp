@@ -17,7 +17,6 @@ namespace rotkit::io {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kFontPx = 12.0;
 constexpr double kCharPx = 0.58 * kFontPx;  ///< DejaVu Sans' average advance, a little over
 constexpr double kLinePx = 2.0;             ///< series lines: at least 1.5 px, as issue 17 asks
