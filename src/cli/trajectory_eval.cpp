@@ -228,13 +228,31 @@ std::optional<Timestamp> time_bound(const std::string& text, const char* option)
   return t;
 }
 
-/// The data row's time is inside [start, end] (an empty bound is open), compared exactly in the
-/// input's own unit. Resolves the source's layout at its first data row.
+/// `t` is inside [start, end] (an empty bound is open), compared exactly in the input's unit.
+bool in_time_range(const Timestamp& t, const TimeRange& range) {
+  return (!range.start || not_before(t, *range.start)) && (!range.end || not_before(*range.end, t));
+}
+
+/// The data row's time is inside the range (in_time_range). Resolves the source's layout at its
+/// first data row.
 bool in_time_range(RowSource& source, const Row& row, const TimeRange& range) {
   if (!range.limited()) return true;
   if (!source.has_layout()) source.resolve_layout(row);
-  const Timestamp t = source.time(row);
-  return (!range.start || not_before(t, *range.start)) && (!range.end || not_before(*range.end, t));
+  return in_time_range(source.time(row), range);
+}
+
+/// What --t-start/--t-end do to `traj`'s rows (`inside` of them kept, `outside` left out): a
+/// note when they leave out none, an error when they leave out every one.
+void report_time_range(const Trajectory& traj, std::size_t inside, std::size_t outside,
+                       Context& ctx) {
+  if (inside > 0 && outside == 0)
+    ctx.diag.note(
+        fmt::format("--t-start/--t-end leave out none of the {} rows of {} (its times "
+                    "run from {} to {})",
+                    inside, traj.name(), traj.first_time, traj.last_time));
+  if (inside == 0 && outside > 0)
+    throw io::ParseError(traj.name(), 0, "",
+                         fmt::format("none of its {} rows is inside --t-start/--t-end", outside));
 }
 
 /// REF's rows that --t-start and --t-end leave in. Throws UsageError.
@@ -342,15 +360,7 @@ void TrajectoryReader::finish(Context& ctx) {
     ctx.diag.note(fmt::format("{}:{}: {} repeated time{} kept (a time equal to the previous row's)",
                               traj_.name(), repeats_.first_line, repeats_.count,
                               repeats_.count == 1 ? "" : "s"));
-  if (traj_.time_range.limited() && traj_.rows > 0 && traj_.rows_outside == 0)
-    ctx.diag.note(
-        fmt::format("--t-start/--t-end leave out none of the {} rows of {} (its times "
-                    "run from {} to {})",
-                    traj_.rows, traj_.name(), traj_.first_time, traj_.last_time));
-  if (traj_.rows == 0 && traj_.rows_outside > 0)
-    throw io::ParseError(
-        traj_.name(), 0, "",
-        fmt::format("none of its {} rows is inside --t-start/--t-end", traj_.rows_outside));
+  if (traj_.time_range.limited()) report_time_range(traj_, traj_.rows, traj_.rows_outside, ctx);
   if (traj_.rows == 0)
     throw io::ParseError(traj_.name(), 0, "", "no data row: nothing to evaluate");
 }
@@ -539,33 +549,22 @@ void keep_rows(Trajectory& traj, const std::vector<std::size_t>& ids) {
   }
 }
 
-/// --downsample, then --motion-filter, of one trajectory read whole (evo's order).
-void reduce_trajectory(const TrajectoryOptions& o, Trajectory& traj) {
+/// --downsample, then --motion-filter (`motion`: its distance in metres and angle in radians),
+/// of one trajectory read whole (evo's order).
+void reduce_trajectory(const TrajectoryOptions& o,
+                       const std::optional<std::pair<double, double>>& motion, Trajectory& traj) {
   if (o.downsample > 0) keep_rows(traj, downsample_ids(traj.poses.size(), o.downsample));
-  if (o.motion_filter) {
-    const auto [distance_m, angle_rad] = motion_thresholds(o);
-    keep_rows(traj, motion_filter_ids(traj.poses, distance_m, angle_rad));
-  }
+  if (motion) keep_rows(traj, motion_filter_ids(traj.poses, motion->first, motion->second));
 }
 
 /// REF cut to --t-start/--t-end after its reduction (evo cuts after it downsamples), with the
-/// messages of a cut while reading (TrajectoryReader::finish).
+/// messages of a cut while reading (report_time_range).
 void cut_to_time_range(Trajectory& ref, const TimeRange& range, Context& ctx) {
   std::vector<std::size_t> ids;
-  for (std::size_t k = 0; k < ref.stamps.size(); ++k) {
-    const Timestamp& t = ref.stamps[k];
-    if ((!range.start || not_before(t, *range.start)) && (!range.end || not_before(*range.end, t)))
-      ids.push_back(k);
-  }
+  for (std::size_t k = 0; k < ref.stamps.size(); ++k)
+    if (in_time_range(ref.stamps[k], range)) ids.push_back(k);
   const std::size_t outside = ref.stamps.size() - ids.size();
-  if (ids.empty())
-    throw io::ParseError(ref.name(), 0, "",
-                         fmt::format("none of its {} rows is inside --t-start/--t-end", outside));
-  if (outside == 0)
-    ctx.diag.note(
-        fmt::format("--t-start/--t-end leave out none of the {} rows of {} (its times "
-                    "run from {} to {})",
-                    ref.rows, ref.name(), ref.first_time, ref.last_time));
+  report_time_range(ref, ids.size(), outside, ctx);        // throws when none is inside
   if (ids.front() != 0) ref.origin_time = ref.first_time;  // t_s stays on its time line
   keep_rows(ref, ids);
   ref.rows_outside = outside;
@@ -579,9 +578,10 @@ void read_trajectories(const TrajectoryOptions& o, Context& ctx, Trajectory& ref
   const bool two_threads =
       resolve_threads(o.common.threads) > 1 && regular_file(o.files[0]) && regular_file(o.files[1]);
   const bool reduce = o.downsample > 0 || o.motion_filter.has_value();
+  std::optional<std::pair<double, double>> motion;  // before any input is read: a usage error
   if (reduce) {
     if (o.motion_filter) {
-      motion_thresholds(o);  // a usage error before any input is read
+      motion = motion_thresholds(o);
       if (o.by_index)
         throw UsageError(
             "--motion-filter: rows without times (--by-index) cannot be filtered: the rows "
@@ -625,8 +625,8 @@ void read_trajectories(const TrajectoryOptions& o, Context& ctx, Trajectory& ref
   }
   if (o.by_index) check_row_counts(ref, est);
   if (!reduce) return;
-  reduce_trajectory(o, ref);
-  reduce_trajectory(o, est);
+  reduce_trajectory(o, motion, ref);
+  reduce_trajectory(o, motion, est);
   if (range.limited()) cut_to_time_range(ref, range, ctx);
 }
 
