@@ -1,9 +1,12 @@
 // rotkit rpe: the relative pose error of an estimated trajectory against a reference, evo's RPE.
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <memory>
 #include <numbers>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <fmt/format.h>
@@ -16,6 +19,8 @@
 #include "core/pose.hpp"
 #include "core/pose_error.hpp"
 #include "core/relative_pairs.hpp"
+#include "core/statistics.hpp"
+#include "core/subtrajectory_error.hpp"
 #include "io/errors.hpp"
 #include "io/number.hpp"
 
@@ -30,7 +35,12 @@ struct RpeOptions {
   bool all_pairs = false;
   bool pairs_from_ref = false;
   bool kitti = false;
-  /// Options that --kitti replaces, to refuse them beside it.
+  bool rpg = false;
+  std::string lengths = "10%,20%,30%,40%,50%";
+  std::string rpg_pairing = "own";
+  /// The options of --rpg alone, to refuse them without it.
+  std::vector<const CLI::Option*> rpg_options;
+  /// Options that --kitti and --rpg replace, to refuse them beside them.
   std::vector<const CLI::Option*> pair_options;
 };
 
@@ -65,6 +75,25 @@ translation error |t(E)| / L in % and the rotation error acos((tr R(E) - 1) / 2)
 per 100 m. One row per segment length (length_m count trans_pct rot_deg_per_100m), or with
 --summary the average over all segments (count trans_pct rot_deg_per_100m). KITTI's poses files
 hold no time: --by-index --from transform:3x4 --from-b transform:3x4.
+
+--rpg: rpg_trajectory_evaluation's relative error instead (Zhang & Scaramuzza 2018, its
+compute_relative_error): for each sub-trajectory length L of --lengths (default 10%,20%,30%,40%,
+50%: those shares of REF's whole path, truncated to centimetres as rpg; or metres: --lengths
+7,14), every matched pose i starts a sub-trajectory ending at the pose j whose path length
+along REF's matched positions from i is nearest L, within 0.2 L (none: the pose starts none).
+The error E = (REF_i^-1 REF_j)^-1 (EST_i^-1 EST_j), EST's relative translation multiplied by
+the alignment's scale (--align sim3 or scale; 1 otherwise), is expressed in EST's world
+orientation at j (EST as read: the alignment moves all of EST alike) and reported as rpg's six
+metrics: trans |t(E)| (m), trans_perc (% of L), yaw |yaw| of E's intrinsic ZYX angles (deg),
+rot acos((tr R(E) - 1) / 2) (deg), gravity sqrt(pitch^2 + roll^2) (deg) and rot_deg_per_m
+(rot / L). One row per sub-trajectory (REF's time of pose i, length_m and the six), or with
+--summary one row per length and metric: length_m error count rmse mean median std min max sse
+(rpg's relative_error_statistics_<L>.yaml, which has all but sse). A length with fewer than two
+sub-trajectories is left out with a note, as rpg skips it. rpg's script pairs the k-th end it
+finds with pose k, which differs from starting each at its own pose when a pose without an end
+comes before poses with one (a step of the path longer than 0.2 L): a note tells when, and
+--rpg-pairing rpg pairs them as rpg does, to reproduce its numbers. For rpg's numbers use its
+association too: --max-dt 0.02 (rpg's default) and its --align (sim3, se3, posyaw, none).
 
 Examples:
   rotkit rpe --relation angle --degrees --summary trajectory_tum.txt estimate_tum.txt
@@ -194,6 +223,160 @@ int run_kitti(const RpeOptions& o, Context& ctx, const Trajectory& ref, const Tr
   return 0;
 }
 
+/// One --lengths item: metres, or a share of REF's path ("10%").
+struct SubtrajectoryLength {
+  double value = 0.0;
+  bool percent = false;
+};
+
+std::vector<SubtrajectoryLength> parse_lengths(const std::string& text) {
+  std::vector<SubtrajectoryLength> out;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', start), text.size());
+    std::string_view item = std::string_view(text).substr(start, comma - start);
+    SubtrajectoryLength l;
+    if (!item.empty() && item.back() == '%') {
+      l.percent = true;
+      item.remove_suffix(1);
+    }
+    if (!io::parse_double(item, l.value) || !(l.value > 0.0) || !std::isfinite(l.value) ||
+        (l.percent && l.value > 100.0))
+      throw UsageError(fmt::format(
+          "--lengths: '{}' is not a positive length in metres or a share of REF's path up to "
+          "100%",
+          std::string_view(text).substr(start, comma - start)));
+    out.push_back(l);
+    start = comma + 1;
+  }
+  return out;
+}
+
+/// The sub-trajectories of one --rpg length.
+struct RpgLength {
+  double length_m = 0.0;
+  std::vector<SubtrajectoryError> errors;
+};
+
+/// rpg's six metrics of one sub-trajectory of length_m: trans (m), trans_perc, yaw (deg), rot
+/// (deg), gravity (deg), rot_deg_per_m.
+constexpr const char* kRpgMetrics[6] = {"trans", "trans_perc", "yaw",
+                                        "rot",   "gravity",    "rot_deg_per_m"};
+std::array<double, 6> rpg_metrics(double length_m, const SubtrajectoryError& e) {
+  constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+  const double rot_deg = e.rotation_rad * kDegPerRad;
+  return {e.translation_m, e.translation_m / length_m * 100.0, e.yaw_rad * kDegPerRad,
+          rot_deg,         e.gravity_rad * kDegPerRad,         rot_deg / length_m};
+}
+
+/// The sub-trajectories of each --lengths length with two or more (the others noted and left
+/// out, as rpg), on the matched poses: REF's, and EST's as read (`est_read`, before the
+/// alignment, whose scale `a` gives).
+std::vector<RpgLength> rpg_errors(const RpeOptions& o, Context& ctx, const Trajectory& ref,
+                                  const std::vector<Pose>& est_read, const Association& a) {
+  std::vector<Pose> ref_poses(a.pairs.size()), est_poses(a.pairs.size());
+  for (std::size_t k = 0; k < a.pairs.size(); ++k) {
+    ref_poses[k] = ref.poses[a.pairs[k].ref];
+    est_poses[k] = est_read[a.pairs[k].est];
+  }
+  std::vector<Vec3> ref_positions_m(ref.poses.size());
+  for (std::size_t k = 0; k < ref.poses.size(); ++k)
+    ref_positions_m[k] = ref.poses[k].translation;
+  const std::vector<double> ref_path_m = path_lengths(ref_positions_m);
+  const double path_m = ref_path_m.empty() ? 0.0 : ref_path_m.back();
+  std::vector<RpgLength> results;
+  for (const SubtrajectoryLength& l : parse_lengths(o.lengths)) {
+    RpgLength r;
+    r.length_m = l.percent ? truncated_length_m(l.value / 100.0, path_m) : l.value;
+    if (r.length_m > 0.0)
+      r.errors = subtrajectory_errors(
+          ref_poses, est_poses, r.length_m, kSubtrajectoryTolerance * r.length_m, a.alignment.scale,
+          o.rpg_pairing == "rpg" ? SubtrajectoryStart::rpg_list : SubtrajectoryStart::own);
+    if (r.errors.size() < 2) {
+      ctx.diag.note(fmt::format(
+          "--rpg: {} m{}: {} sub-trajector{} within 20 % of the length, fewer than 2: left out, "
+          "as rpg_trajectory_evaluation does",
+          r.length_m, l.percent ? fmt::format(" ({}% of {} m)", l.value, path_m) : std::string(),
+          r.errors.size(), r.errors.size() == 1 ? "y" : "ies"));
+      continue;
+    }
+    // rpg pairs the k-th end found with pose k: the same pairs while the poses without an end
+    // are the last ones.
+    std::size_t shifted = 0;  // the sub-trajectories rpg would start at another pose
+    for (std::size_t k = 0; k < r.errors.size(); ++k)
+      if (r.errors[k].first != k) ++shifted;
+    if (shifted > 0) {
+      const std::size_t without = r.errors.back().first + 1 - r.errors.size();
+      ctx.diag.note(fmt::format(
+          "--rpg: {} m: {} pose{} without an end within 20 % come{} before poses with one (the "
+          "matched path jumps): rpg_trajectory_evaluation starts {} sub-trajector{} at another "
+          "pose (--rpg-pairing rpg gives its numbers); here each starts at its own",
+          r.length_m, without, without == 1 ? "" : "s", without == 1 ? "s" : "", shifted,
+          shifted == 1 ? "y" : "ies"));
+    }
+    results.push_back(std::move(r));
+  }
+  if (results.empty())
+    throw io::ParseError(
+        ref.name(), 0, "",
+        fmt::format("--rpg: no length of --lengths {} has 2 sub-trajectories: {} has {}", o.lengths,
+                    ref.name(), length_of(ref_poses, {}, ref.units_per_second)));
+  return results;
+}
+
+/// --rpg: rpg_trajectory_evaluation's relative error of the sub-trajectories of each length, a
+/// row per sub-trajectory or, with --summary, per length and metric.
+int run_rpg(const RpeOptions& o, Context& ctx, const Trajectory& ref,
+            const std::vector<Pose>& est_read, const Association& a) {
+  const std::vector<RpgLength> results = rpg_errors(o, ctx, ref, est_read, a);
+  RowSink sink(o.t.common, Representation{}, ctx);
+  sink.set_time_output(resolve_time_output(o.t.time_unit_out, ref.units_per_second));
+  sink.open(*ref.source);
+  if (o.t.summary) {
+    sink.write_names(
+        {"length_m", "error", "count", "rmse", "mean", "median", "std", "min", "max", "sse"});
+    for (const RpgLength& r : results) {
+      std::array<std::vector<double>, 6> columns;
+      for (const SubtrajectoryError& e : r.errors) {
+        const std::array<double, 6> v = rpg_metrics(r.length_m, e);
+        for (std::size_t m = 0; m < 6; ++m)
+          columns[m].push_back(v[m]);
+      }
+      for (std::size_t m = 0; m < 6; ++m) {
+        const SummaryStatistics st = summarize(columns[m]);
+        sink.begin_row();
+        sink.number_field(r.length_m);
+        sink.text_field(kRpgMetrics[m], ref.source->is_json());
+        sink.text_field(std::to_string(st.count), false);
+        for (double x : {st.rms, st.mean, st.median, st.std, st.min, st.max, st.sse})
+          sink.number_field(x);
+        sink.end_row();
+      }
+    }
+  } else {
+    const bool timed = ref.keep_time_texts && !ref.time_ends.empty();  // not --by-index
+    std::vector<std::string> names;
+    if (timed) {
+      const std::vector<std::string>& in = ref.source->field_names();
+      names.push_back(in.empty() ? "" : sink.time_name(ref.source->field_title(0)));
+    }
+    names.push_back("length_m");
+    names.insert(names.end(), std::begin(kRpgMetrics), std::end(kRpgMetrics));
+    sink.write_headers(*ref.source, names, HeaderLines::names_only);
+    for (const RpgLength& r : results)
+      for (const SubtrajectoryError& e : r.errors) {
+        sink.begin_row();
+        if (timed) sink.time_field(ref.time_text(a.pairs[e.first].ref), ref.source->is_json());
+        sink.number_field(r.length_m);
+        for (double x : rpg_metrics(r.length_m, e))
+          sink.number_field(x);
+        sink.end_row();
+      }
+  }
+  sink.finish();
+  return 0;
+}
+
 // The error of each pair (i, j) of matched rows: of the error pose (REF_i^-1 REF_j)^-1
 // (EST_i^-1 EST_j), or of the distances travelled (dist, dist_ratio, as evo: world positions).
 // `kept` gets the index of each pair with an error, in order: dist_ratio has none where REF does
@@ -234,22 +417,34 @@ int run(const RpeOptions& o, Context& ctx) {
     throw UsageError("rpe: only one of REF and EST can be - (stdin)");
   check_plot_path(o.t.plot_path, "--plot");
   check_plot_path(o.t.plot_map_path, "--plot-map");
+  if (o.kitti && o.rpg) throw UsageError("rpe: --kitti and --rpg are two different errors");
   if (o.kitti && (!o.t.plot_path.empty() || !o.t.plot_map_path.empty()))
     throw UsageError("rpe: --plot and --plot-map draw pair errors, not --kitti's segments");
+  if (o.rpg && (!o.t.plot_path.empty() || !o.t.plot_map_path.empty()))
+    throw UsageError("rpe: --plot and --plot-map draw pair errors, not --rpg's sub-trajectories");
+  if (o.rpg && !o.t.project_to_plane.empty())
+    throw UsageError("rpe: --rpg measures yaw and tilt in 3-D, not with --project-to-plane");
+  if (!o.rpg)
+    for (const CLI::Option* opt : o.rpg_options)
+      if (opt->count() > 0)
+        throw UsageError(fmt::format("rpe: {} is an option of --rpg; add --rpg", opt->get_name()));
+  if (o.rpg) parse_lengths(o.lengths);  // a usage error before the files are read
   const RelationChoice relation = parse_relation(o.t);
   configure_output(o.t.common, ctx);
-  if (o.kitti)
+  if (o.kitti || o.rpg)
     for (const CLI::Option* opt : o.pair_options)
       if (opt->count() > 0)
         throw UsageError(
-            fmt::format("rpe: --kitti chooses its own pairs and errors; {} is for the "
+            fmt::format("rpe: {} chooses its own pairs and errors; {} is for the "
                         "other pairs",
-                        opt->get_name()));
+                        o.kitti ? "--kitti" : "--rpg", opt->get_name()));
   Trajectory ref, est;
   ref.keep_time_texts = !o.t.summary;  // REF's times are copied to the rows
   read_trajectories(o.t, ctx, ref, est);
+  const std::vector<Pose> est_read = o.rpg ? est.poses : std::vector<Pose>();
   const Association a = associate_and_align(o.t, ctx, ref, est);
   if (o.kitti) return run_kitti(o, ctx, ref, est, a);
+  if (o.rpg) return run_rpg(o, ctx, ref, est_read, a);
   // The poses and times the pairs are chosen on: EST's (aligned) or REF's, of the matched rows.
   const Trajectory& on = o.pairs_from_ref ? ref : est;
   std::vector<Pose> poses(a.pairs.size());
@@ -314,6 +509,23 @@ Runner setup_rpe(CLI::App& app) {
   app.add_flag("--kitti", o->kitti,
                "The KITTI odometry benchmark's drift: segments of 100-800 m of REF's path, "
                "translation in %, rotation in deg/100 m (replaces --delta, --relation)");
+  app.add_flag("--rpg", o->rpg,
+               "rpg_trajectory_evaluation's relative error: sub-trajectories of --lengths of "
+               "REF's path, its trans, trans_perc, yaw, rot, gravity, rot_deg_per_m (replaces "
+               "--delta, --relation)");
+  o->rpg_options.push_back(
+      app.add_option("--lengths", o->lengths,
+                     "--rpg's sub-trajectory lengths: metres, or shares of REF's whole path "
+                     "(10%: truncated to cm, as rpg)")
+          ->capture_default_str()
+          ->type_name("LIST"));
+  o->rpg_options.push_back(
+      app.add_option("--rpg-pairing", o->rpg_pairing,
+                     "--rpg's starts: own (each sub-trajectory starts at the pose its end was "
+                     "found for) or rpg (the k-th end found starts at pose k, as rpg's script)")
+          ->capture_default_str()
+          ->type_name("HOW")
+          ->check(CLI::IsMember({"own", "rpg"})));
   return finish_setup(app, std::string(kRpeHelp) + "\n\n" + kRepresentationHelp, o, run);
 }
 

@@ -4,20 +4,9 @@
 #include <cmath>
 
 #include "pose.hpp"
+#include "pose_error.hpp"
 
 namespace rotkit {
-
-namespace {
-
-/// The devkit's rotationError: acos of (trace - 1) / 2 of the error's rotation matrix, the
-/// argument clamped to [-1, 1].
-double trace_angle(const Quat& q) {
-  const Mat3 r = q.toRotationMatrix();
-  const double d = 0.5 * (r(0, 0) + r(1, 1) + r(2, 2) - 1.0);
-  return std::acos(std::clamp(d, -1.0, 1.0));
-}
-
-}  // namespace
 
 std::vector<DriftSegment> kitti_segments(std::span<const Pose> world_T_ref,
                                          std::span<const Pose> world_T_est,
@@ -45,7 +34,7 @@ std::vector<DriftSegment> kitti_segments(std::span<const Pose> world_T_ref,
       const Pose delta_est = between(world_T_est[first], world_T_est[last]);
       const Pose error = between(delta_est, delta_ref);
       segments.push_back({first, last, length_m, error.translation.norm() / length_m,
-                          trace_angle(error.rotation) / length_m});
+                          trace_angle_rad(error.rotation) / length_m});
     }
   }
   return segments;

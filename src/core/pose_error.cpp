@@ -1,5 +1,6 @@
 #include "pose_error.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -25,6 +26,12 @@ double pose_error(const Pose& e, PoseRelation relation) {
 
 double distance_error(const Vec3& ref_delta, const Vec3& est_delta) {
   return std::abs(ref_delta.norm() - est_delta.norm());
+}
+
+double trace_angle_rad(const Quat& q) {
+  const Mat3 r = q.toRotationMatrix();
+  const double d = 0.5 * (r(0, 0) + r(1, 1) + r(2, 2) - 1.0);
+  return std::acos(std::clamp(d, -1.0, 1.0));
 }
 
 std::optional<double> distance_error_ratio(const Vec3& ref_delta, const Vec3& est_delta) {

@@ -23,6 +23,12 @@ enum class PoseRelation : std::uint8_t {
 /// sqrt(|R - I|_F^2 + |t|^2); the angle is 2 atan2(|q.vec|, |q.w|). Precondition: e.rotation unit.
 double pose_error(const Pose& e, PoseRelation relation);
 
+/// The rotation angle of a unit quaternion as the KITTI devkit and rpg_trajectory_evaluation
+/// compute it, from the rotation matrix: acos((tr R - 1) / 2), the argument clamped to [-1, 1].
+/// Less precise than pose_error's angle below about 1e-7 rad (the trace is 3 - angle^2 / 2 and
+/// keeps 1e-16 of it); for their figures, not instead of it.
+double trace_angle_rad(const Quat& q);
+
 /// evo's point_distance of a pair of positions: for RPE, with the distances d_ref and d_est that
 /// REF and EST travel between the pair's poses (d = p_j - p_i, in the world frame),
 /// | |d_ref| - |d_est| |, the error of the distance travelled whatever its direction (a scale

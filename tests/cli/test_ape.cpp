@@ -401,6 +401,131 @@ TEST_CASE("rpe --kitti: the devkit's drift of the reference drive, per length an
         "of 87 m");
 }
 
+TEST_CASE("rpe --rpg: rpg_trajectory_evaluation's relative error of the reference pair",
+          "[rpe][rpg][reference]") {
+  // gen_rpg_reference.py: numpy from rpg's definition, checked there against rpg's own code.
+  const nlohmann::json& doc = rotkit::testing::reference("rpg_reference.json");
+  const Files files = {
+      {"gt.txt", rotkit::testing::reference_text("rpg/stamped_groundtruth.txt")},
+      {"est.txt", rotkit::testing::reference_text("rpg/stamped_traj_estimate.txt")}};
+  const char* const metrics[] = {"trans", "trans_perc", "yaw", "rot", "gravity", "rot_deg_per_m"};
+  // 1e-9 relative: rot's acos near 1 turns the rounding of the trace into about 1e-12 of it.
+  const auto agree = [](const std::string& got, double expected) {
+    return std::abs(number(got) - expected) <= 1e-9 * std::abs(expected) + 1e-15;
+  };
+  for (const nlohmann::json& c : doc["cases"]) {
+    const std::string lengths = c["lengths"].get<std::string>();
+    const std::vector<std::string> args = {"rpe",           "--rpg",
+                                           "--align",       c["align"].get<std::string>(),
+                                           "--max-dt",      "0.02",
+                                           "--lengths",     lengths,
+                                           "--rpg-pairing", c["pairing"].get<std::string>(),
+                                           "gt.txt",        "est.txt"};
+    std::vector<std::string> summary_args = args;
+    summary_args.insert(summary_args.begin() + 1, "--summary");
+    INFO(fmt::format("{}", fmt::join(summary_args, " ")));
+    const Run summary = run_rotkit(summary_args, files);
+    REQUIRE(summary.status == 0);
+    CHECK(summary.out.substr(0, summary.out.find('\n')) ==
+          "length_m error count rmse mean median std min max sse");
+    const std::vector<std::vector<std::string>> rows =
+        text_rows_of(summary.out.substr(summary.out.find('\n') + 1));
+    const nlohmann::json& per_length = c["per_length"];
+    REQUIRE(rows.size() == 6 * per_length.size());
+    std::size_t k = 0, pairs = 0;
+    for (const nlohmann::json& l : per_length) {
+      pairs += l["trans"]["count"].get<std::size_t>();
+      for (const char* m : metrics) {
+        const std::vector<std::string>& r = rows[k++];
+        REQUIRE(r.size() == 10);
+        CHECK(number(r[0]) == l["length_m"].get<double>());
+        CHECK(r[1] == m);
+        const nlohmann::json& e = l[m];
+        CHECK(r[2] == std::to_string(e["count"].get<int>()));
+        int f = 3;
+        for (const char* key : {"rmse", "mean", "median", "std", "min", "max"}) {
+          INFO(l["length_m"].get<double>() << " " << m << " " << key);
+          CHECK(agree(r[f++], e[key].get<double>()));
+        }
+      }
+    }
+    // Without --summary: one row per sub-trajectory, REF's time of its start first.
+    const Run table = run_rotkit(args, files);
+    REQUIRE(table.status == 0);
+    CHECK(table.out.substr(0, table.out.find('\n')) ==
+          "# timestamp length_m trans trans_perc yaw rot gravity rot_deg_per_m");
+    const std::vector<std::vector<std::string>> subs = text_rows_of(table.out);
+    CHECK(subs.size() == pairs);
+    CHECK(subs.front()[0] == "1403636580.00");
+    // The sub-trajectories rpg starts at another pose are told (the generated EST misses the
+    // rows of a fast stretch, so poses before it have no end at the shortest lengths).
+    const bool told = summary.err.find("rpg_trajectory_evaluation starts") != std::string::npos;
+    CHECK(told == (c["pairing"] == "own"));
+  }
+}
+
+TEST_CASE("rpe --rpg: its options, lengths without sub-trajectories, usage errors", "[rpe][rpg]") {
+  std::string ref, est;
+  for (int k = 0; k < 50; ++k) {
+    ref += fmt::format("{} {} 0 0 0 0 0 1\n", k, 0.1 * k);
+    est += fmt::format("{} {} 0 0 0 0 0 1\n", k, 0.11 * k);
+  }
+  const Files files = {{"ref.txt", ref}, {"est.txt", est}};
+  // 4.9 m of path: 10% is 0.49 m (steps of 0.1 m: within 0.098 m), every share has ends.
+  const Run ok = run_rotkit({"rpe", "--rpg", "--summary", "ref.txt", "est.txt"}, files);
+  REQUIRE(ok.status == 0);
+  const std::vector<std::vector<std::string>> rows =
+      text_rows_of(ok.out.substr(ok.out.find('\n') + 1));
+  REQUIRE(rows.size() == 30);
+  CHECK(rows[0][0] == "0.49");
+  CHECK(rows[0][1] == "trans");
+  CHECK(rows[1][1] == "trans_perc");
+  CHECK(rows[24][0] == "2.45");
+  // 6.05 m has one sub-trajectory (pose 0 to 49: 4.9 m, within 1.21 m; from pose 1 1.25 m
+  // short): fewer than 2, left out. 1 m: EST's steps are 10 % too long; poses 0-39 end 10
+  // poses on, pose 40 ends at 49 (0.9 m, within 0.2 m): 41 errors, 40 of 10 % and one of 9 %
+  // (rpg divides by the length asked, not the path measured).
+  const Run few =
+      run_rotkit({"rpe", "--rpg", "--summary", "--lengths", "1,6.05", "ref.txt", "est.txt"}, files);
+  REQUIRE(few.status == 0);
+  const std::vector<std::vector<std::string>> one_length =
+      text_rows_of(few.out.substr(few.out.find('\n') + 1));
+  REQUIRE(one_length.size() == 6);
+  CHECK(one_length[1][1] == "trans_perc");
+  CHECK(one_length[1][2] == "41");
+  CHECK(number(one_length[1][4]) == Approx(409.0 / 41.0).epsilon(1e-12));
+  CHECK(number(one_length[1][7]) == Approx(9.0).epsilon(1e-12));
+  CHECK(number(one_length[1][8]) == Approx(10.0).epsilon(1e-12));
+  CHECK(few.err.find("--rpg: 6.05 m: 1 sub-trajectory within 20 % of the length, fewer than 2") !=
+        std::string::npos);
+  const Run none = run_rotkit({"rpe", "--rpg", "--lengths", "10", "ref.txt", "est.txt"}, files);
+  CHECK(none.status == 1);
+  CHECK(error_message(none) ==
+        "ref.txt: --rpg: no length of --lengths 10 has 2 sub-trajectories: ref.txt has 50 "
+        "matched poses, a path of 4.9 m");
+  for (const std::vector<std::string>& bad :
+       std::vector<std::vector<std::string>>{{"--rpg", "--lengths", "0"},
+                                             {"--rpg", "--lengths", "5,,6"},
+                                             {"--rpg", "--lengths", "120%"},
+                                             {"--rpg", "--lengths", "x"},
+                                             {"--lengths", "5"},
+                                             {"--rpg-pairing", "rpg"},
+                                             {"--rpg", "--kitti"},
+                                             {"--rpg", "--delta", "2"},
+                                             {"--rpg", "--relation", "angle"},
+                                             {"--rpg", "--plot", "x.svg"},
+                                             {"--rpg", "--project-to-plane", "xy"},
+                                             {"--rpg", "--rpg-pairing", "evo"}}) {
+    std::vector<std::string> args = {"rpe"};
+    args.insert(args.end(), bad.begin(), bad.end());
+    args.insert(args.end(), {"ref.txt", "est.txt"});
+    INFO(fmt::format("{}", fmt::join(args, " ")));
+    const Run r = run_rotkit(args, files);
+    CHECK(r.status == 2);
+    CHECK(r.out.empty());
+  }
+}
+
 namespace {
 
 /// A TUM trajectory of `n` poses on a 1 ms grid from `t0_ms` (steps of 0 to 2 `step_ms`: repeated
