@@ -91,9 +91,9 @@ rot acos((tr R(E) - 1) / 2) (deg), gravity sqrt(pitch^2 + roll^2) (deg) and rot_
 (rpg's relative_error_statistics_<L>.yaml, which has all but sse). A length with fewer than two
 sub-trajectories is left out with a note, as rpg skips it. rpg's script pairs the k-th end it
 finds with pose k, which differs from starting each at its own pose when a pose without an end
-comes before poses with one (a step of the path longer than 0.2 L): a note tells when, and
---rpg-pairing rpg pairs them as rpg does, to reproduce its numbers. For rpg's numbers use its
-association too: --max-dt 0.02 (rpg's default) and its --align (sim3, se3, posyaw, none).
+comes before poses with one (a step of the matched path longer than 0.4 L): a note tells when,
+and --rpg-pairing rpg pairs them as rpg does, to reproduce its numbers. For rpg's numbers use
+its association too: --max-dt 0.02 (rpg's default) and its --align (sim3, se3, posyaw, none).
 
 Examples:
   rotkit rpe --relation angle --degrees --summary trajectory_tum.txt estimate_tum.txt
