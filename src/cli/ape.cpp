@@ -36,7 +36,9 @@ Alignment of EST before the errors (--align, default none): origin maps EST's fi
 REF's; se3 and sim3 are Umeyama's least squares on the matched positions (sim3 with scale; at
 least 3 pairs that do not lie on one line); scale applies sim3's scale alone, about the world's
 origin (evo's -s without -a, monocular VO); posyaw a translation and a rotation about z only (VIO).
---n-to-align N aligns on the first N pairs. -v prints the alignment on stderr. Then
+--n-to-align N aligns on the first N pairs; --n-to-align 1 aligns se3 and posyaw on the first
+pose alone, as rpg_trajectory_evaluation's align_num_frames 1: se3 as origin, posyaw with the yaw
+that best turns EST's first orientation onto REF's. -v prints the alignment on stderr. Then
 --project-to-plane xy (xz, yz) projects both, as evo: positions lose z, rotations keep only their
 yaw (the extrinsic xyz angle about the normal), for a 2-D evaluation.
 

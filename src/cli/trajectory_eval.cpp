@@ -106,7 +106,8 @@ void add_trajectory_options(CLI::App& app, TrajectoryOptions& o, bool evaluation
         ->check(CLI::IsMember({"none", "origin", "se3", "sim3", "scale", "posyaw"}));
   }
   app.add_option("--n-to-align", o.n_to_align,
-                 "Align on the first N matched pairs only (se3, sim3, scale, posyaw; default: all)")
+                 "Align on the first N matched pairs only (se3, sim3, scale, posyaw; default: "
+                 "all); 1: se3 and posyaw on the first pose, as rpg_trajectory_evaluation")
       ->type_name("N")
       ->check(CLI::PositiveNumber);
   if (evaluation) {
@@ -665,6 +666,20 @@ Similarity compute_alignment(const TrajectoryOptions& o, const Trajectory& ref,
   if (o.align == "origin")
     return origin_alignment(ref.poses[pairs.front().ref], est.poses[pairs.front().est]);
   const std::size_t n = o.n_to_align == 0 ? pairs.size() : std::min(o.n_to_align, pairs.size());
+  // On the first pose alone (rpg's align_num_frames 1): se3 is the origin alignment (rpg's
+  // alignSE3Single), posyaw the yaw between the first orientations (alignPositionYawSingle).
+  if (o.n_to_align == 1 && o.align == "se3")
+    return origin_alignment(ref.poses[pairs.front().ref], est.poses[pairs.front().est]);
+  if (o.n_to_align == 1 && o.align == "posyaw") {
+    const std::optional<Similarity> s =
+        posyaw_origin_alignment(ref.poses[pairs.front().ref], est.poses[pairs.front().est]);
+    if (!s)
+      throw io::ParseError(est.name(), 0, "",
+                           "posyaw alignment on the first pose (--n-to-align 1): the first "
+                           "orientations differ by a half turn about a horizontal axis, so every "
+                           "yaw is as good");
+    return *s;
+  }
   const MatchedPositions matched{ref.poses, est.poses, std::span(pairs).first(n)};
   const bool scale_only = o.align == "scale";  // evo's -s without -a: sim3's scale alone
   const bool rigid3 = o.align == "se3" || o.align == "sim3" || scale_only;

@@ -118,6 +118,18 @@ Similarity origin_alignment(const Pose& world_T_ref0, const Pose& world_T_est0) 
   return Similarity{ref0_T_est0.rotation, ref0_T_est0.translation, 1.0};
 }
 
+std::optional<Similarity> posyaw_origin_alignment(const Pose& world_T_ref0,
+                                                  const Pose& world_T_est0) {
+  const Mat3 c = (world_T_est0.rotation * world_T_ref0.rotation.conjugate()).toRotationMatrix();
+  const double a = c(0, 1) - c(1, 0);
+  const double b = c(0, 0) + c(1, 1);
+  if (!(std::hypot(a, b) > 1e-12)) return std::nullopt;
+  Similarity out;
+  out.rotation = Quat(Eigen::AngleAxisd(std::atan2(a, b), Vec3::UnitZ()));
+  out.translation = world_T_ref0.translation - rotate(out.rotation, world_T_est0.translation);
+  return out;
+}
+
 std::optional<Similarity> posyaw_alignment(std::span<const Vec3> ref_m,
                                            std::span<const Vec3> est_m) {
   if (ref_m.size() != est_m.size()) return std::nullopt;

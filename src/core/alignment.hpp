@@ -59,4 +59,14 @@ std::optional<Similarity> posyaw_alignment(std::span<const Vec3> ref_m,
 /// The same on the matched positions of two trajectories.
 std::optional<Similarity> posyaw_alignment(const MatchedPositions& matched);
 
+/// The 4-DoF alignment on the first poses alone (rpg_trajectory_evaluation's
+/// alignPositionYawSingle, its posyaw with one frame): the yaw that best turns EST's first
+/// orientation onto REF's, maximizing trace(Rz(yaw) C) for C = R_est0 R_ref0^T: yaw =
+/// atan2(C01 - C10, C00 + C11); t = p_ref0 - Rz p_est0, scale 1. nullopt when the yaw is not
+/// determined (|(C01 - C10, C00 + C11)| <= 1e-12: the two orientations differ by a half turn
+/// about a horizontal axis, one upside down against the other, and every yaw is as good).
+/// Precondition: unit quaternions.
+std::optional<Similarity> posyaw_origin_alignment(const Pose& world_T_ref0,
+                                                  const Pose& world_T_est0);
+
 }  // namespace rotkit

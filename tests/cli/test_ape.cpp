@@ -464,6 +464,52 @@ TEST_CASE("rpe --rpg: rpg_trajectory_evaluation's relative error of the referenc
   }
 }
 
+TEST_CASE("ape: rpg_trajectory_evaluation's absolute error, sim3 and posyaw on the first pose",
+          "[ape][rpg][reference]") {
+  // rpg's compute_absolute_error (e_trans, and e_rot in degrees) after its alignTrajectory:
+  // ape's trans and angle relations.
+  const nlohmann::json& doc = rotkit::testing::reference("rpg_reference.json");
+  const Files files = {
+      {"gt.txt", rotkit::testing::reference_text("rpg/stamped_groundtruth.txt")},
+      {"est.txt", rotkit::testing::reference_text("rpg/stamped_traj_estimate.txt")}};
+  for (const nlohmann::json& c : doc["absolute"]) {
+    std::vector<std::string> args = {
+        "ape", "--summary", "--align", c["align"].get<std::string>(), "--max-dt", "0.02"};
+    if (c["n_to_align"].get<int>() > 0)
+      args.insert(args.end(), {"--n-to-align", std::to_string(c["n_to_align"].get<int>())});
+    for (const char* relation : {"trans", "rot"}) {
+      std::vector<std::string> a = args;
+      if (std::string(relation) == "rot") a.insert(a.end(), {"--relation", "angle", "--degrees"});
+      a.insert(a.end(), {"gt.txt", "est.txt"});
+      INFO(fmt::format("{}", fmt::join(a, " ")));
+      const Run r = run_rotkit(a, files);
+      REQUIRE(r.status == 0);
+      const std::vector<std::vector<std::string>> rows = text_rows_of(r.out);
+      REQUIRE(rows.size() == 1);
+      REQUIRE(rows[0].size() == 8);
+      const nlohmann::json& e = c[relation];
+      CHECK(rows[0][0] == std::to_string(e["count"].get<int>()));
+      int f = 1;
+      for (const char* key : {"rmse", "mean", "median", "std", "min", "max"}) {
+        INFO(key);
+        const double expected = e[key].get<double>();
+        // rot: rpg's angle is an acos of the trace, about 1e-12 of it off
+        CHECK(std::abs(number(rows[0][f++]) - expected) <= 1e-9 * std::abs(expected) + 1e-14);
+      }
+    }
+  }
+  // On the first pose alone posyaw needs orientations whose yaw is determined: EST's first
+  // orientation upside down against REF's (a half turn about x) is an error.
+  const Run tilted =
+      run_rotkit({"ape", "--align", "posyaw", "--n-to-align", "1", "ref.txt", "est.txt"},
+                 {{"ref.txt", "0 0 0 0 0 0 0 1\n1 1 0 0 0 0 0 1\n"},
+                  {"est.txt", "0 0 0 0 1 0 0 0\n1 1 0 0 0 0 0 1\n"}});
+  CHECK(tilted.status == 1);
+  CHECK(error_message(tilted) ==
+        "est.txt: posyaw alignment on the first pose (--n-to-align 1): the first orientations "
+        "differ by a half turn about a horizontal axis, so every yaw is as good");
+}
+
 TEST_CASE("rpe --rpg: its options, lengths without sub-trajectories, usage errors", "[rpe][rpg]") {
   std::string ref, est;
   for (int k = 0; k < 50; ++k) {

@@ -232,6 +232,43 @@ TEST_CASE("alignment: origin maps EST's first pose onto REF's", "[alignment]") {
   CHECK((moved.translation - ref0.translation).norm() < 1e-14);
 }
 
+TEST_CASE("alignment: posyaw on the first pose turns EST's orientation about z onto REF's",
+          "[alignment]") {
+  testing::Random rng(5);
+  for (int trial = 0; trial < 30; ++trial) {
+    const Pose est0{rng.quat(), rng.in_cube(4)};
+    const double yaw = rng.uniform(-3.1, 3.1);
+    const Quat rz(Eigen::AngleAxisd(yaw, Vec3::UnitZ()));
+    // REF's first pose: EST's turned by the yaw and moved.
+    const Pose ref0{(rz * est0.rotation).normalized(), rz * est0.translation + Vec3(1, -2, 3)};
+    const std::optional<Similarity> s = posyaw_origin_alignment(ref0, est0);
+    REQUIRE(s);
+    CHECK(angle_between(s->rotation, rz) < 1e-12);
+    CHECK((apply_similarity(*s, est0).translation - ref0.translation).norm() < 1e-13);
+    CHECK(s->scale == 1.0);
+    // With a tilt between them as well, the yaw is still about z alone, and the best one: no
+    // other yaw brings EST's orientation nearer REF's.
+    const Pose tilted{(Quat(Eigen::AngleAxisd(0.4, Vec3::UnitX())) * ref0.rotation).normalized(),
+                      ref0.translation};
+    const std::optional<Similarity> t = posyaw_origin_alignment(tilted, est0);
+    REQUIRE(t);
+    CHECK(std::abs(t->rotation.x()) < 1e-15);
+    CHECK(std::abs(t->rotation.y()) < 1e-15);
+    const double best = angle_between(t->rotation * est0.rotation, tilted.rotation);
+    for (const double d : {-0.01, 0.01}) {
+      const Quat other = Quat(Eigen::AngleAxisd(d, Vec3::UnitZ())) * t->rotation;
+      CHECK(angle_between(other * est0.rotation, tilted.rotation) > best);
+    }
+  }
+  // Upside down against each other (a half turn about a horizontal axis), every yaw is as good;
+  // a quarter turn still has a best one.
+  const Pose up{Quat::Identity(), Vec3::Zero()};
+  for (const Vec3& axis : {Vec3(1, 0, 0), Vec3(0.6, 0.8, 0)})
+    CHECK(!posyaw_origin_alignment(up, {Quat(Eigen::AngleAxisd(M_PI, axis)), Vec3::Zero()}));
+  CHECK(posyaw_origin_alignment(up,
+                                {Quat(Eigen::AngleAxisd(M_PI / 2, Vec3::UnitX())), Vec3::Zero()}));
+}
+
 TEST_CASE("pose error: the relations are evo's matrix norms", "[pose_error]") {
   testing::Random rng(5);
   for (int trial = 0; trial < 100; ++trial) {

@@ -21,7 +21,10 @@ Writes (deterministic: a fixed seed, floats written with repr):
                                 fast stretch have no estimate, so the matched path jumps there
   rpg_reference.json            for each case (align, lengths, pairing): per length, per metric
                                 (trans, trans_perc, yaw, rot, gravity, rot_deg_per_m) count rmse
-                                mean median std min max
+                                mean median std min max; and "absolute": rpg's absolute error
+                                (compute_absolute_error's e_trans in m and e_rot in degrees) after
+                                sim3 on all frames and posyaw on the first frame
+                                (alignPositionYawSingle), the same statistics
 
 The association is rpg's (TUM associate.py's closest first within 0.02 s): EST's times are REF's
 exactly, so it pairs each EST row with the REF row of its time (as evo's and rotkit's do).
@@ -258,6 +261,30 @@ def lengths_of(spec, path_length):
     return out
 
 
+ABSOLUTE = [{"align": "sim3", "n_to_align": -1}, {"align": "posyaw", "n_to_align": 1}]
+
+
+def rotation_angle_deg(r):
+    """The angle of a rotation matrix (rpg's norm of logmap_so3 away from pi)."""
+    return math.degrees(math.acos(min(1.0, max(-1.0, (np.trace(r) - 1) / 2))))
+
+
+def absolute_case(case, matched):
+    """rpg's compute_absolute_error after its alignTrajectory(case)."""
+    p_es, q_es, p_gt, q_gt = matched
+    if case["n_to_align"] == 1:  # alignPositionYawSingle: the yaw between the first orientations
+        c = rot_of_xyzw(q_es[0]) @ rot_of_xyzw(q_gt[0]).T
+        r = rot_z(best_yaw(c))
+        s, t = 1.0, p_gt[0] - r @ p_es[0]
+    else:
+        s, r, t = umeyama(p_gt, p_es)
+    trans, rot = [], []
+    for k in range(len(p_es)):
+        trans.append(float(np.linalg.norm(p_gt[k] - (s * r @ p_es[k] + t))))
+        rot.append(rotation_angle_deg(r @ rot_of_xyzw(q_es[k]) @ rot_of_xyzw(q_gt[k]).T))
+    return {**case, "trans": statistics(trans), "rot": statistics(rot)}
+
+
 def alignment(case, p_es, p_gt):
     if case["align"] == "sim3":
         return umeyama(p_gt, p_es)[0]
@@ -328,6 +355,28 @@ def check_against_rpg(src, doc, p_gt_raw, matched, matches, times):
                     assert err <= (1e-10 if m.startswith("rot") else 1e-12), \
                         (case["align"], length, m, key, ref, value)
     print(f"rpg's compute_relative_error: every figure within {worst:.1e} (relative)")
+    import transformations
+    worst = 0.0
+    for case in doc["absolute"]:
+        s, r, t = align_utils.alignTrajectory(p_es, p_gt, q_es, q_gt, case["align"],
+                                              case["n_to_align"])
+        q_al = []
+        for q in q_es:
+            m = np.identity(4)
+            m[:3, :3] = r @ transformations.quaternion_matrix(q)[:3, :3]
+            q_al.append(transformations.quaternion_from_matrix(m))
+        p_al = np.array([s * r @ p + t for p in p_es])
+        with np.errstate(divide="ignore", invalid="ignore"):  # its scale error: 0 / 0 at start
+            e_trans, _, e_rot, _, _ = compute_trajectory_errors.compute_absolute_error(
+                p_al, np.array(q_al), p_gt, q_gt)
+        for name, values in (("trans", e_trans), ("rot", e_rot)):
+            stats = results_writer.compute_statistics(values)
+            for key, value in case[name].items():
+                ref = stats["num_samples" if key == "count" else key]
+                err = abs(ref - value) / max(abs(ref), 1e-300)
+                worst = max(worst, err)
+                assert err <= 1e-10, (case, name, key, ref, value)
+    print(f"rpg's compute_absolute_error: every figure within {worst:.1e} (relative)")
 
 
 def main():
@@ -340,7 +389,8 @@ def main():
     t_gt_raw, p_gt_raw, matched, matches, times = load()
     assert len(matches) == len(times[0]), "every EST row matched"
     doc = {"generator": "tests/reference/gen_rpg_reference.py",
-           "cases": [compute_case(c, matched, t_gt_raw, p_gt_raw) for c in CASES]}
+           "cases": [compute_case(c, matched, t_gt_raw, p_gt_raw) for c in CASES],
+           "absolute": [absolute_case(c, matched) for c in ABSOLUTE]}
     text = json.dumps(doc, indent=1) + "\n"
     if rpg_src:
         check_against_rpg(rpg_src, doc, p_gt_raw, matched, matches, times)
