@@ -27,7 +27,9 @@ Input: a time in the first field of each row, then the pose; by default the TUM 
 Association (evo's sync.associate_trajectories): for each time of the input with fewer rows
 (EST when both have as many), the nearest time of the other within --max-dt seconds (default
 0.01), a tie going to the earlier row; --offset seconds are added to EST's times. No pair at all
-is an error naming the times each input spans. --assoc interpolate instead interpolates EST at
+is an error naming the times each input spans. --assoc tum is the TUM benchmark's associate.py
+(and rpg_trajectory_evaluation's): of all pairs strictly within --max-dt the closest first, each
+row of either input in at most one pair. --assoc interpolate instead interpolates EST at
 every REF time inside EST's span (slerp, linear positions; the REF rows outside are left out, with
 a note). --by-index pairs the rows in order, which then hold no time (KITTI's 12 numbers a row:
 --from transform:3x4); different row counts are an error (after the rows written: see below).

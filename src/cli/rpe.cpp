@@ -93,7 +93,8 @@ sub-trajectories is left out with a note, as rpg skips it. rpg's script pairs th
 finds with pose k, which differs from starting each at its own pose when a pose without an end
 comes before poses with one (a step of the matched path longer than 0.4 L): a note tells when,
 and --rpg-pairing rpg pairs them as rpg does, to reproduce its numbers. For rpg's numbers use
-its association too: --max-dt 0.02 (rpg's default) and its --align (sim3, se3, posyaw, none).
+its association too: --assoc tum --max-dt 0.02 (rpg's) and its --align (sim3, se3, posyaw,
+none; --n-to-align 1 for its align_num_frames 1).
 
 Examples:
   rotkit rpe --relation angle --degrees --summary trajectory_tum.txt estimate_tum.txt

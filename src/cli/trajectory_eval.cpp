@@ -82,11 +82,13 @@ void add_input_and_association_options(CLI::App& app, TrajectoryOptions& o) {
       ->capture_default_str()
       ->type_name("S");
   app.add_option("--assoc", o.assoc,
-                 "Association: nearest (the nearest time within --max-dt, as evo) or "
-                 "interpolate (EST interpolated at every REF time inside its span)")
+                 "Association: nearest (the nearest time within --max-dt, as evo), tum (the "
+                 "closest pairs first, each row once, as the TUM benchmark's associate.py and "
+                 "rpg_trajectory_evaluation) or interpolate (EST interpolated at every REF time "
+                 "inside its span)")
       ->capture_default_str()
       ->type_name("HOW")
-      ->check(CLI::IsMember({"nearest", "interpolate"}));
+      ->check(CLI::IsMember({"nearest", "tum", "interpolate"}));
   app.add_flag("--by-index", o.by_index,
                "Pair the rows in order; the rows hold no time (KITTI: --from transform:3x4)");
 }
@@ -754,10 +756,13 @@ std::vector<AssociatedPair> associate(const TrajectoryOptions& o, Context& ctx,
     return pairs;
   }
   // Before interpolation replaces EST's times: the message names the times as read.
-  std::vector<AssociatedPair> pairs =
-      o.assoc == "interpolate" ? std::vector<AssociatedPair>{}
-                               : associate_nearest(ref.t_s, est.t_s, o.max_dt_s, o.offset_s);
-  if (o.assoc == "interpolate") pairs = interpolate_est(o, ctx, ref, est);
+  std::vector<AssociatedPair> pairs;
+  if (o.assoc == "interpolate")
+    pairs = interpolate_est(o, ctx, ref, est);
+  else if (o.assoc == "tum")
+    pairs = associate_unique(ref.t_s, est.t_s, o.max_dt_s, o.offset_s);
+  else
+    pairs = associate_nearest(ref.t_s, est.t_s, o.max_dt_s, o.offset_s);
   if (pairs.empty()) no_pair(o, ref, est);
   return pairs;
 }

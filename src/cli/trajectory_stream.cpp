@@ -17,7 +17,8 @@ namespace rotkit::cli {
 
 bool streamable(const TrajectoryOptions& o) {
   return (o.align == "none" || o.align == "origin") && !o.summary && o.plot_path.empty() &&
-         o.plot_map_path.empty() && o.downsample == 0 && !o.motion_filter;
+         o.plot_map_path.empty() && o.downsample == 0 && !o.motion_filter &&
+         (o.assoc != "tum" || o.by_index);  // tum chooses among all pairs at once
 }
 
 namespace {

@@ -1,5 +1,6 @@
 #include "association.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace rotkit {
@@ -111,6 +112,42 @@ std::vector<AssociatedPair> associate_nearest(std::span<const double> ref_s,
       pairs.push_back({j, i});
     });
   }
+  return pairs;
+}
+
+std::vector<AssociatedPair> associate_unique(std::span<const double> ref_s,
+                                             std::span<const double> est_s, double max_dt_s,
+                                             double offset_s) {
+  struct Candidate {
+    double difference_s;
+    std::size_t ref, est;
+  };
+  std::vector<Candidate> candidates;
+  // The window of EST rows within max_dt of REF row i, bounded by the same rounded difference
+  // that is tested (ref - (est + offset) only grows with ref and shrinks with est).
+  std::size_t first = 0;  // the first EST row not too early for REF row i
+  for (std::size_t i = 0; i < ref_s.size(); ++i) {
+    while (first < est_s.size() && ref_s[i] - (est_s[first] + offset_s) >= max_dt_s)
+      ++first;
+    for (std::size_t j = first; j < est_s.size(); ++j) {
+      const double d = ref_s[i] - (est_s[j] + offset_s);
+      if (-d >= max_dt_s) break;
+      candidates.push_back({std::abs(d), i, j});
+    }
+  }
+  std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
+    if (a.difference_s != b.difference_s) return a.difference_s < b.difference_s;
+    return a.ref != b.ref ? a.ref < b.ref : a.est < b.est;
+  });
+  std::vector<bool> ref_used(ref_s.size(), false), est_used(est_s.size(), false);
+  std::vector<AssociatedPair> pairs;
+  for (const Candidate& c : candidates) {
+    if (ref_used[c.ref] || est_used[c.est]) continue;
+    ref_used[c.ref] = est_used[c.est] = true;
+    pairs.push_back({c.ref, c.est});
+  }
+  std::sort(pairs.begin(), pairs.end(),
+            [](const AssociatedPair& a, const AssociatedPair& b) { return a.ref < b.ref; });
   return pairs;
 }
 

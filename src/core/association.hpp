@@ -29,6 +29,18 @@ std::vector<AssociatedPair> associate_nearest(std::span<const double> ref_s,
                                               std::span<const double> est_s, double max_dt_s,
                                               double offset_s = 0.0);
 
+/// The pairs of the TUM RGB-D benchmark's associate.py (which rpg_trajectory_evaluation uses
+/// too): of all pairs with |ref - (est + offset)| < max_dt_s (strictly), the closest first, each
+/// pose of REF and of EST in at most one pair; a tie of equal differences to the earlier REF row,
+/// then the earlier EST row (associate.py's sort with REF as its first list, as evaluate_ate.py
+/// calls it). Returned in increasing order of REF's index; EST's indices increase too but where
+/// two close pairs cross (rare: rows of both closer together than max_dt). The candidates come
+/// from a merge of the sorted sequences, O((N + M) k log(k)) for k candidates a row, where
+/// associate.py tests all N M pairs. Precondition: both sequences non-decreasing, max_dt_s >= 0.
+std::vector<AssociatedPair> associate_unique(std::span<const double> ref_s,
+                                             std::span<const double> est_s, double max_dt_s,
+                                             double offset_s = 0.0);
+
 /// evo's nearest-time rule for one time of the shorter sequence at a time, against the longer
 /// sequence fed one time at a time (associate_nearest's merge). It holds the candidate (the
 /// first row of the nearest time so far) and the first later row of another time: memory is

@@ -510,6 +510,35 @@ TEST_CASE("ape: rpg_trajectory_evaluation's absolute error, sim3 and posyaw on t
         "differ by a half turn about a horizontal axis, so every yaw is as good");
 }
 
+TEST_CASE("ape --assoc tum: associate.py's pairs, closest first, each row once",
+          "[ape][assoc][reference]") {
+  // gen_rpg_reference.py's association case (checked there against rpg's copy of associate.py):
+  // EST's x is its row index, so the error of each pair tells its EST row.
+  const nlohmann::json& a = rotkit::testing::reference("rpg_reference.json")["association"];
+  std::string ref, est;
+  for (const nlohmann::json& t : a["ref"])
+    ref += fmt::format("{} 0 0 0 0 0 0 1\n", t.get<double>());
+  std::size_t j = 0;
+  for (const nlohmann::json& t : a["est"])
+    est += fmt::format("{} {} 0 0 0 0 0 1\n", t.get<double>(), j++);
+  const Files files = {{"ref.txt", ref}, {"est.txt", est}};
+  const Run r =
+      run_rotkit({"ape", "--assoc", "tum", "--max-dt", "0.02", "ref.txt", "est.txt"}, files);
+  REQUIRE(r.status == 0);
+  const std::vector<std::vector<std::string>> rows = text_rows_of(r.out);
+  const nlohmann::json& matches = a["matches"];
+  REQUIRE(rows.size() == matches.size());
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    INFO(k);
+    CHECK(number(rows[k][0]) == a["ref"][matches[k][0].get<std::size_t>()].get<double>());
+    CHECK(rows[k][1] == std::to_string(matches[k][1].get<std::size_t>()));
+  }
+  // evo's nearest pairs the same times otherwise: the shorter input's rows each to the nearest.
+  const Run nearest = run_rotkit({"ape", "--max-dt", "0.02", "ref.txt", "est.txt"}, files);
+  REQUIRE(nearest.status == 0);
+  CHECK(text_rows_of(nearest.out).size() != rows.size());
+}
+
 TEST_CASE("rpe --rpg: its options, lengths without sub-trajectories, usage errors", "[rpe][rpg]") {
   std::string ref, est;
   for (int k = 0; k < 50; ++k) {

@@ -1,12 +1,15 @@
 // Trajectory evaluation's math: the nearest-time association against evo's brute-force search,
 // Umeyama, origin and posyaw alignment recovering known motions and refusing degenerate point
 // sets, the pose relations against their matrix definitions, and the RPE pair choices.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstddef>
 #include <numbers>
 #include <optional>
 #include <span>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include "core/alignment.hpp"
@@ -120,6 +123,49 @@ TEST_CASE("association: the merge finds evo's argmin pairs, ties to the earlier 
     check_same_pairs(associate_nearest(ref, est, max_dt, offset),
                      brute_force(ref, est, max_dt, offset));
   }
+}
+
+TEST_CASE("association: associate_unique is associate.py's greedy choice over all pairs",
+          "[association]") {
+  testing::Random rng(21);
+  for (int trial = 0; trial < 40; ++trial) {
+    // Times on a 1 ms grid: equal differences (ties), repeated times and crossing pairs.
+    std::vector<double> ref_s, est_s;
+    double t = 0.0;
+    for (int k = 0; k < 60; ++k)
+      ref_s.push_back(t += 0.001 * static_cast<double>(rng.integer(0, 11)));
+    t = 0.0;
+    for (int k = 0; k < 50; ++k)
+      est_s.push_back(t += 0.001 * static_cast<double>(rng.integer(0, 14)));
+    const double max_dt = 0.001 * static_cast<double>(rng.integer(1, 8));
+    const double offset = trial % 3 == 0 ? 0.002 : 0.0;
+    // associate.py: every pair within max_dt sorted by (difference, REF row, EST row), taken
+    // when both rows are free; then in REF's order.
+    std::vector<std::tuple<double, std::size_t, std::size_t>> all;
+    for (std::size_t i = 0; i < ref_s.size(); ++i)
+      for (std::size_t j = 0; j < est_s.size(); ++j) {
+        const double d = std::abs(ref_s[i] - (est_s[j] + offset));
+        if (d < max_dt) all.emplace_back(d, i, j);
+      }
+    std::sort(all.begin(), all.end());
+    std::vector<bool> ref_used(ref_s.size()), est_used(est_s.size());
+    std::vector<std::pair<std::size_t, std::size_t>> expected;
+    for (const auto& [d, i, j] : all)
+      if (!ref_used[i] && !est_used[j]) {
+        ref_used[i] = est_used[j] = true;
+        expected.emplace_back(i, j);
+      }
+    std::sort(expected.begin(), expected.end());
+    const std::vector<AssociatedPair> got = associate_unique(ref_s, est_s, max_dt, offset);
+    REQUIRE(got.size() == expected.size());
+    for (std::size_t k = 0; k < got.size(); ++k) {
+      CHECK(got[k].ref == expected[k].first);
+      CHECK(got[k].est == expected[k].second);
+    }
+  }
+  CHECK(associate_unique({}, std::vector<double>{1.0}, 0.1).empty());
+  // Strictly within: a difference of exactly max_dt is no pair (evo's nearest takes it).
+  CHECK(associate_unique(std::vector<double>{0.0}, std::vector<double>{0.5}, 0.5).empty());
 }
 
 TEST_CASE("association: a tie goes to the earlier row, a repeated time to its first row",

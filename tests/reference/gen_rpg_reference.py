@@ -24,7 +24,11 @@ Writes (deterministic: a fixed seed, floats written with repr):
                                 mean median std min max; and "absolute": rpg's absolute error
                                 (compute_absolute_error's e_trans in m and e_rot in degrees) after
                                 sim3 on all frames and posyaw on the first frame
-                                (alignPositionYawSingle), the same statistics
+                                (alignPositionYawSingle), the same statistics; and
+                                "association": REF and EST times (irregular, with bursts of EST
+                                rows closer than 0.02 s, ties and crossing pairs) and associate.py's
+                                matches of them (REF as its first list, as evaluate_ate.py), for
+                                --assoc tum
 
 The association is rpg's (TUM associate.py's closest first within 0.02 s): EST's times are REF's
 exactly, so it pairs each EST row with the REF row of its time (as evo's and rotkit's do).
@@ -304,6 +308,24 @@ def compute_case(case, matched, t_gt_raw, p_gt_raw):
     return {**case, "path_m": path_length, "scale": scale, "per_length": out}
 
 
+def association_case(rng):
+    """Times in seconds from 0 (3 decimals) and associate.py's matches (REF first). REF starts
+    at 0, so that the times rotkit measures from REF's first are the same doubles as these."""
+    ref = sorted({0.0} | {round(k * 0.01 + rng.uniform(-0.002, 0.002), 3) for k in range(1, 300)})
+    est = []
+    t = 0.0
+    while t < 3.0:
+        t += rng.choice([0.003, 0.005, 0.007, 0.01, 0.013, 0.05])
+        est.append(round(t, 3))
+    est = sorted(set(est))
+    candidates = [(abs(a - (b + 0.0)), i, j) for i, a in enumerate(ref) for j, b in enumerate(est)
+                  if abs(a - (b + 0.0)) < 0.02]
+    matches = greedy(candidates)
+    crossing = sum(1 for (i0, j0), (i1, j1) in zip(matches, matches[1:]) if j1 < j0)
+    assert crossing > 0, "the case holds crossing pairs"
+    return {"ref": ref, "est": est, "max_dt": 0.02, "matches": matches, "crossing": crossing}
+
+
 def load():
     t_gt, p_gt_raw, q_gt_raw = read_tum(os.path.join(DIR, "stamped_groundtruth.txt"))
     t_es, p_es_raw, q_es_raw = read_tum(os.path.join(DIR, "stamped_traj_estimate.txt"))
@@ -326,6 +348,9 @@ def check_against_rpg(src, doc, p_gt_raw, matched, matches, times):
     t_es, t_gt = times
     assert associate_timestamps.associate(list(t_es), list(t_gt), 0.0, 0.02) == matches, \
         "rpg's association"
+    a = doc["association"]
+    assert associate_timestamps.associate(a["ref"], a["est"], 0.0, a["max_dt"]) == \
+        [tuple(m) for m in a["matches"]], "associate.py's matches of the association case"
     p_es, q_es, p_gt, q_gt = matched
     worst = 0.0
     for case in doc["cases"]:
@@ -390,7 +415,8 @@ def main():
     assert len(matches) == len(times[0]), "every EST row matched"
     doc = {"generator": "tests/reference/gen_rpg_reference.py",
            "cases": [compute_case(c, matched, t_gt_raw, p_gt_raw) for c in CASES],
-           "absolute": [absolute_case(c, matched) for c in ABSOLUTE]}
+           "absolute": [absolute_case(c, matched) for c in ABSOLUTE],
+           "association": association_case(np.random.default_rng(7))}
     text = json.dumps(doc, indent=1) + "\n"
     if rpg_src:
         check_against_rpg(rpg_src, doc, p_gt_raw, matched, matches, times)
