@@ -15,6 +15,7 @@
 #include "cli/plot_output.hpp"
 #include "cli/timestamp.hpp"
 #include "cli/trajectory_eval.hpp"
+#include "core/alignment.hpp"
 #include "core/kitti_drift.hpp"
 #include "core/pose.hpp"
 #include "core/pose_error.hpp"
@@ -271,14 +272,15 @@ std::array<double, 6> rpg_metrics(double length_m, const SubtrajectoryError& e) 
 }
 
 /// The sub-trajectories of each --lengths length with two or more (the others noted and left
-/// out, as rpg), on the matched poses: REF's, and EST's as read (`est_read`, before the
-/// alignment, whose scale `a` gives).
+/// out, as rpg), on the matched poses: REF's, and EST's in its own world frame (its aligned
+/// poses with the alignment `a` undone: after --assoc interpolate too), relative translations
+/// scaled by the alignment's scale.
 std::vector<RpgLength> rpg_errors(const RpeOptions& o, Context& ctx, const Trajectory& ref,
-                                  const std::vector<Pose>& est_read, const Association& a) {
+                                  const Trajectory& est, const Association& a) {
   std::vector<Pose> ref_poses(a.pairs.size()), est_poses(a.pairs.size());
   for (std::size_t k = 0; k < a.pairs.size(); ++k) {
     ref_poses[k] = ref.poses[a.pairs[k].ref];
-    est_poses[k] = est_read[a.pairs[k].est];
+    est_poses[k] = undo_similarity(a.alignment, est.poses[a.pairs[k].est]);
   }
   std::vector<Vec3> ref_positions_m(ref.poses.size());
   for (std::size_t k = 0; k < ref.poses.size(); ++k)
@@ -327,9 +329,9 @@ std::vector<RpgLength> rpg_errors(const RpeOptions& o, Context& ctx, const Traje
 
 /// --rpg: rpg_trajectory_evaluation's relative error of the sub-trajectories of each length, a
 /// row per sub-trajectory or, with --summary, per length and metric.
-int run_rpg(const RpeOptions& o, Context& ctx, const Trajectory& ref,
-            const std::vector<Pose>& est_read, const Association& a) {
-  const std::vector<RpgLength> results = rpg_errors(o, ctx, ref, est_read, a);
+int run_rpg(const RpeOptions& o, Context& ctx, const Trajectory& ref, const Trajectory& est,
+            const Association& a) {
+  const std::vector<RpgLength> results = rpg_errors(o, ctx, ref, est, a);
   RowSink sink(o.t.common, Representation{}, ctx);
   sink.set_time_output(resolve_time_output(o.t.time_unit_out, ref.units_per_second));
   sink.open(*ref.source);
@@ -442,10 +444,9 @@ int run(const RpeOptions& o, Context& ctx) {
   Trajectory ref, est;
   ref.keep_time_texts = !o.t.summary;  // REF's times are copied to the rows
   read_trajectories(o.t, ctx, ref, est);
-  const std::vector<Pose> est_read = o.rpg ? est.poses : std::vector<Pose>();
   const Association a = associate_and_align(o.t, ctx, ref, est);
   if (o.kitti) return run_kitti(o, ctx, ref, est, a);
-  if (o.rpg) return run_rpg(o, ctx, ref, est_read, a);
+  if (o.rpg) return run_rpg(o, ctx, ref, est, a);
   // The poses and times the pairs are chosen on: EST's (aligned) or REF's, of the matched rows.
   const Trajectory& on = o.pairs_from_ref ? ref : est;
   std::vector<Pose> poses(a.pairs.size());

@@ -103,6 +103,13 @@ Pose apply_similarity(const Similarity& ref_S_est, const Pose& world_T_est) {
                   ref_S_est.translation};
 }
 
+Pose undo_similarity(const Similarity& ref_S_est, const Pose& aligned) {
+  const Quat inverse_rotation = ref_S_est.rotation.conjugate();
+  return Pose{(inverse_rotation * aligned.rotation).normalized(),
+              rotate(inverse_rotation, Vec3(aligned.translation - ref_S_est.translation)) /
+                  ref_S_est.scale};
+}
+
 std::optional<Similarity> umeyama_alignment(std::span<const Vec3> ref_m,
                                             std::span<const Vec3> est_m, bool with_scale) {
   if (ref_m.size() != est_m.size()) return std::nullopt;

@@ -32,6 +32,10 @@ struct MatchedPositions {
 /// scale() then transform()).
 Pose apply_similarity(const Similarity& ref_S_est, const Pose& world_T_est);
 
+/// The pose before apply_similarity: R = R_s^-1 R', t = R_s^-1 (t' - t_s) / s, so that
+/// apply_similarity(S, undo_similarity(S, p)) = p up to rounding. Precondition: s > 0.
+Pose undo_similarity(const Similarity& ref_S_est, const Pose& aligned);
+
 /// Umeyama's least squares similarity (Umeyama 1991, eqs. 34-43; evo's
 /// geometry.umeyama_alignment) minimizing sum |ref_i - (s R est_i + t)|^2 over rotations R
 /// (det +1) and t, and s when `with_scale` (else s = 1). nullopt for a degenerate point set:

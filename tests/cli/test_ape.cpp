@@ -573,6 +573,32 @@ TEST_CASE("rpe --rpg: its options, lengths without sub-trajectories, usage error
   CHECK(number(one_length[1][8]) == Approx(10.0).epsilon(1e-12));
   CHECK(few.err.find("--rpg: 6.05 m: 1 sub-trajectory within 20 % of the length, fewer than 2") !=
         std::string::npos);
+  // --assoc interpolate replaces EST's rows by its poses at REF's times: EST at twice REF's rate
+  // (every other row at a REF time) gives the same sub-trajectories as the nearest association.
+  std::string curve, dense;
+  for (int k = 0; k < 50; ++k)
+    curve += fmt::format("{} {} {} 0 0 0 0 1\n", k, 0.1 * k, 0.004 * k * k);
+  for (int k = 0; k < 99; ++k)
+    dense += fmt::format("{} {} {} 0 0 0 {} {}\n", 0.5 * k, 0.055 * k, 0.001 * k * k,
+                         std::sin(0.002 * k), std::cos(0.002 * k));
+  const Files dense_files = {{"ref.txt", curve}, {"est.txt", dense}};
+  const Run by_nearest = run_rotkit(
+      {"rpe", "--rpg", "--summary", "--align", "sim3", "ref.txt", "est.txt"}, dense_files);
+  const Run by_interpolation = run_rotkit({"rpe", "--rpg", "--summary", "--align", "sim3",
+                                           "--assoc", "interpolate", "ref.txt", "est.txt"},
+                                          dense_files);
+  REQUIRE(by_nearest.status == 0);
+  REQUIRE(by_interpolation.status == 0);
+  const std::vector<std::vector<std::string>> n_rows =
+      text_rows_of(by_nearest.out.substr(by_nearest.out.find('\n') + 1));
+  const std::vector<std::vector<std::string>> i_rows =
+      text_rows_of(by_interpolation.out.substr(by_interpolation.out.find('\n') + 1));
+  REQUIRE(n_rows.size() == i_rows.size());
+  for (std::size_t k = 0; k < n_rows.size(); ++k)
+    for (std::size_t f = 3; f < 9; ++f) {
+      INFO(k << " " << f);
+      CHECK(number(i_rows[k][f]) == Approx(number(n_rows[k][f])).epsilon(1e-9).margin(1e-12));
+    }
   const Run none = run_rotkit({"rpe", "--rpg", "--lengths", "10", "ref.txt", "est.txt"}, files);
   CHECK(none.status == 1);
   CHECK(error_message(none) ==

@@ -269,6 +269,17 @@ TEST_CASE("alignment: posyaw recovers a yaw and a translation, not roll or pitch
   }
 }
 
+TEST_CASE("alignment: undo_similarity returns the pose apply_similarity moved", "[alignment]") {
+  testing::Random rng(8);
+  for (int trial = 0; trial < 20; ++trial) {
+    const Similarity s{rng.quat(), rng.in_cube(5), rng.uniform(0.2, 3.0)};
+    const Pose p{rng.quat(), rng.in_cube(4)};
+    const Pose back = undo_similarity(s, apply_similarity(s, p));
+    CHECK(angle_between(back.rotation, p.rotation) < 1e-15);
+    CHECK((back.translation - p.translation).norm() < 1e-14);
+  }
+}
+
 TEST_CASE("alignment: origin maps EST's first pose onto REF's", "[alignment]") {
   testing::Random rng(3);
   const Pose ref0{rng.quat(), rng.in_cube(4)};
