@@ -36,6 +36,14 @@ const Files& reference_inputs() {
   return files;
 }
 
+/// gen_rpg_reference.py's pair in rpg_trajectory_evaluation's file names' TUM layout.
+const Files& rpg_inputs() {
+  static const Files files = {
+      {"gt.txt", rotkit::testing::reference_text("rpg/stamped_groundtruth.txt")},
+      {"est.txt", rotkit::testing::reference_text("rpg/stamped_traj_estimate.txt")}};
+  return files;
+}
+
 /// The rows of a space-separated output after its header line: fields as text.
 std::vector<std::vector<std::string>> text_rows_of(const std::string& out) {
   std::vector<std::vector<std::string>> rows;
@@ -51,6 +59,12 @@ std::vector<std::vector<std::string>> text_rows_of(const std::string& out) {
   return rows;
 }
 
+/// The rows after the header line of a run that succeeded (a --summary table's), fields as text.
+std::vector<std::vector<std::string>> table_rows(const Run& run) {
+  REQUIRE(run.status == 0);
+  return text_rows_of(run.out.substr(run.out.find('\n') + 1));
+}
+
 double number(const std::string& text) {
   double x = 0.0;
   REQUIRE(rotkit::io::parse_double(text, x));
@@ -61,6 +75,13 @@ double number(const std::string& text) {
 /// first pair's error zero up to rounding).
 bool close(double got, double expected, double absolute = 1e-14) {
   return std::abs(got - expected) <= 1e-12 * std::abs(expected) + absolute;
+}
+
+/// A run that fails with `status` and the message `message` (error_message's: the text after
+/// "rotkit: error: ").
+void check_fails(const Run& run, int status, const std::string& message) {
+  CHECK(run.status == status);
+  CHECK(error_message(run) == message);
 }
 
 std::string tum_row(double t, double x, double y, double z) {
@@ -392,22 +413,20 @@ TEST_CASE("rpe --kitti: the devkit's drift of the reference drive, per length an
   std::string short_ref;
   for (int k = 0; k < 30; ++k)
     short_ref += fmt::format("1 0 0 {} 0 1 0 0 0 0 1 0\n", 3 * k);
-  const Run too_short = run_rotkit(
-      {"rpe", "--kitti", "--by-index", "--from", "transform:3x4", "short.txt", "short.txt"},
-      {{"short.txt", short_ref}});
-  CHECK(too_short.status == 1);
-  CHECK(error_message(too_short) ==
-        "short.txt: --kitti: no segment of 100 m or more: short.txt has 30 matched poses, a path "
-        "of 87 m");
+  check_fails(
+      run_rotkit(
+          {"rpe", "--kitti", "--by-index", "--from", "transform:3x4", "short.txt", "short.txt"},
+          {{"short.txt", short_ref}}),
+      1,
+      "short.txt: --kitti: no segment of 100 m or more: short.txt has 30 matched poses, a path "
+      "of 87 m");
 }
 
 TEST_CASE("rpe --rpg: rpg_trajectory_evaluation's relative error of the reference pair",
           "[rpe][rpg][reference]") {
   // gen_rpg_reference.py: numpy from rpg's definition, checked there against rpg's own code.
   const nlohmann::json& doc = rotkit::testing::reference("rpg_reference.json");
-  const Files files = {
-      {"gt.txt", rotkit::testing::reference_text("rpg/stamped_groundtruth.txt")},
-      {"est.txt", rotkit::testing::reference_text("rpg/stamped_traj_estimate.txt")}};
+  const Files& files = rpg_inputs();
   const char* const metrics[] = {"trans", "trans_perc", "yaw", "rot", "gravity", "rot_deg_per_m"};
   // 1e-9 relative: rot's acos near 1 turns the rounding of the trace into about 1e-12 of it.
   const auto agree = [](const std::string& got, double expected) {
@@ -428,8 +447,7 @@ TEST_CASE("rpe --rpg: rpg_trajectory_evaluation's relative error of the referenc
     REQUIRE(summary.status == 0);
     CHECK(summary.out.substr(0, summary.out.find('\n')) ==
           "length_m error count rmse mean median std min max sse");
-    const std::vector<std::vector<std::string>> rows =
-        text_rows_of(summary.out.substr(summary.out.find('\n') + 1));
+    const std::vector<std::vector<std::string>> rows = table_rows(summary);
     const nlohmann::json& per_length = c["per_length"];
     REQUIRE(rows.size() == 6 * per_length.size());
     std::size_t k = 0, pairs = 0;
@@ -469,9 +487,7 @@ TEST_CASE("ape: rpg_trajectory_evaluation's absolute error, sim3 and posyaw on t
   // rpg's compute_absolute_error (e_trans, and e_rot in degrees) after its alignTrajectory:
   // ape's trans and angle relations.
   const nlohmann::json& doc = rotkit::testing::reference("rpg_reference.json");
-  const Files files = {
-      {"gt.txt", rotkit::testing::reference_text("rpg/stamped_groundtruth.txt")},
-      {"est.txt", rotkit::testing::reference_text("rpg/stamped_traj_estimate.txt")}};
+  const Files& files = rpg_inputs();
   for (const nlohmann::json& c : doc["absolute"]) {
     std::vector<std::string> args = {
         "ape", "--summary", "--align", c["align"].get<std::string>(), "--max-dt", "0.02"};
@@ -500,14 +516,13 @@ TEST_CASE("ape: rpg_trajectory_evaluation's absolute error, sim3 and posyaw on t
   }
   // On the first pose alone posyaw needs orientations whose yaw is determined: EST's first
   // orientation upside down against REF's (a half turn about x) is an error.
-  const Run tilted =
-      run_rotkit({"ape", "--align", "posyaw", "--n-to-align", "1", "ref.txt", "est.txt"},
-                 {{"ref.txt", "0 0 0 0 0 0 0 1\n1 1 0 0 0 0 0 1\n"},
-                  {"est.txt", "0 0 0 0 1 0 0 0\n1 1 0 0 0 0 0 1\n"}});
-  CHECK(tilted.status == 1);
-  CHECK(error_message(tilted) ==
-        "est.txt: posyaw alignment on the first pose (--n-to-align 1): the first orientations "
-        "differ by a half turn about a horizontal axis, so every yaw is as good");
+  check_fails(run_rotkit({"ape", "--align", "posyaw", "--n-to-align", "1", "ref.txt", "est.txt"},
+                         {{"ref.txt", "0 0 0 0 0 0 0 1\n1 1 0 0 0 0 0 1\n"},
+                          {"est.txt", "0 0 0 0 1 0 0 0\n1 1 0 0 0 0 0 1\n"}}),
+              1,
+              "est.txt: posyaw alignment on the first pose (--n-to-align 1): the first "
+              "orientations differ by a half turn about a horizontal axis, so every yaw is as "
+              "good");
 }
 
 TEST_CASE("ape --assoc tum: associate.py's pairs, closest first, each row once",
@@ -548,9 +563,7 @@ TEST_CASE("rpe --rpg: its options, lengths without sub-trajectories, usage error
   const Files files = {{"ref.txt", ref}, {"est.txt", est}};
   // 4.9 m of path: 10% is 0.49 m (steps of 0.1 m: within 0.098 m), every share has ends.
   const Run ok = run_rotkit({"rpe", "--rpg", "--summary", "ref.txt", "est.txt"}, files);
-  REQUIRE(ok.status == 0);
-  const std::vector<std::vector<std::string>> rows =
-      text_rows_of(ok.out.substr(ok.out.find('\n') + 1));
+  const std::vector<std::vector<std::string>> rows = table_rows(ok);
   REQUIRE(rows.size() == 30);
   CHECK(rows[0][0] == "0.49");
   CHECK(rows[0][1] == "trans");
@@ -562,9 +575,7 @@ TEST_CASE("rpe --rpg: its options, lengths without sub-trajectories, usage error
   // (rpg divides by the length asked, not the path measured).
   const Run few =
       run_rotkit({"rpe", "--rpg", "--summary", "--lengths", "1,6.05", "ref.txt", "est.txt"}, files);
-  REQUIRE(few.status == 0);
-  const std::vector<std::vector<std::string>> one_length =
-      text_rows_of(few.out.substr(few.out.find('\n') + 1));
+  const std::vector<std::vector<std::string>> one_length = table_rows(few);
   REQUIRE(one_length.size() == 6);
   CHECK(one_length[1][1] == "trans_perc");
   CHECK(one_length[1][2] == "41");
@@ -587,23 +598,17 @@ TEST_CASE("rpe --rpg: its options, lengths without sub-trajectories, usage error
   const Run by_interpolation = run_rotkit({"rpe", "--rpg", "--summary", "--align", "sim3",
                                            "--assoc", "interpolate", "ref.txt", "est.txt"},
                                           dense_files);
-  REQUIRE(by_nearest.status == 0);
-  REQUIRE(by_interpolation.status == 0);
-  const std::vector<std::vector<std::string>> n_rows =
-      text_rows_of(by_nearest.out.substr(by_nearest.out.find('\n') + 1));
-  const std::vector<std::vector<std::string>> i_rows =
-      text_rows_of(by_interpolation.out.substr(by_interpolation.out.find('\n') + 1));
+  const std::vector<std::vector<std::string>> n_rows = table_rows(by_nearest);
+  const std::vector<std::vector<std::string>> i_rows = table_rows(by_interpolation);
   REQUIRE(n_rows.size() == i_rows.size());
   for (std::size_t k = 0; k < n_rows.size(); ++k)
     for (std::size_t f = 3; f < 9; ++f) {
       INFO(k << " " << f);
       CHECK(number(i_rows[k][f]) == Approx(number(n_rows[k][f])).epsilon(1e-9).margin(1e-12));
     }
-  const Run none = run_rotkit({"rpe", "--rpg", "--lengths", "10", "ref.txt", "est.txt"}, files);
-  CHECK(none.status == 1);
-  CHECK(error_message(none) ==
-        "ref.txt: --rpg: no length of --lengths 10 has 2 sub-trajectories: ref.txt has 50 "
-        "matched poses, a path of 4.9 m");
+  check_fails(run_rotkit({"rpe", "--rpg", "--lengths", "10", "ref.txt", "est.txt"}, files), 1,
+              "ref.txt: --rpg: no length of --lengths 10 has 2 sub-trajectories: ref.txt has 50 "
+              "matched poses, a path of 4.9 m");
   for (const std::vector<std::string>& bad :
        std::vector<std::vector<std::string>>{{"--rpg", "--lengths", "0"},
                                              {"--rpg", "--lengths", "5,,6"},

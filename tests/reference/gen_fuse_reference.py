@@ -34,7 +34,7 @@ import sys
 
 import numpy as np
 
-from refcommon import qmul
+from refcommon import dcm, qmul
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 
@@ -45,13 +45,6 @@ def qconj(q):
 
 def rotate(q, v):
     return qmul(qmul(q, np.array([0.0, *v])), qconj(q))[1:]
-
-
-def dcm(q):
-    w, x, y, z = q
-    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-                     [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-                     [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
 
 
 def qexp(rotvec):

@@ -42,7 +42,7 @@ import sys
 
 import numpy as np
 
-from refcommon import qmul, write_or_verify
+from refcommon import dcm, qmul, write_or_verify
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 DIR = os.path.join(HERE, "rpg")
@@ -61,14 +61,6 @@ def qexp(v):
     if angle == 0.0:
         return np.array([1.0, 0.0, 0.0, 0.0])
     return np.concatenate(([math.cos(angle / 2)], math.sin(angle / 2) * v / angle))
-
-
-def matrix(q):
-    """Rotation matrix of a unit Hamilton quaternion [w, x, y, z]."""
-    w, x, y, z = q
-    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-                     [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-                     [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
 
 
 def generate(rng):
@@ -97,10 +89,10 @@ def generate(rng):
         drift = np.array([0.002 + 0.001 * math.sin(k / 800.0), -0.0015, 0.006]) * dt
         est_q = qmul(qmul(step_q, qexp(drift)), qexp(rng.normal(0.0, 0.0004, 3)))
         est_p = 1.03 * step_p + rng.normal(0.0, 0.0005, 3)
-        p = p + matrix(q) @ step_p
+        p = p + dcm(q) @ step_p
         q = qmul(q, step_q)
         q /= np.linalg.norm(q)
-        pe = pe + matrix(qe) @ est_p
+        pe = pe + dcm(qe) @ est_p
         qe = qmul(qe, est_q)
         qe /= np.linalg.norm(qe)
     return ref, est
@@ -124,7 +116,7 @@ def read_tum(path):
 
 def rot_of_xyzw(q):
     x, y, z, w = q / np.linalg.norm(q)
-    return matrix((w, x, y, z))
+    return dcm((w, x, y, z))
 
 
 def transform(q_xyzw, p):

@@ -1,6 +1,6 @@
 """What the reference generators of this folder share: Hamilton products of numpy quaternions,
-and writing a generated file or, with --verify-only, checking that the committed one holds the
-same bytes."""
+their rotation matrices, and writing a generated file or, with --verify-only, checking that the
+committed one holds the same bytes."""
 import sys
 
 import numpy as np
@@ -14,6 +14,14 @@ def qmul(p, q):
                      pw * qx + px * qw + py * qz - pz * qy,
                      pw * qy - px * qz + py * qw + pz * qx,
                      pw * qz + px * qy - py * qx + pz * qw])
+
+
+def dcm(q):
+    """The rotation matrix of a unit Hamilton quaternion [w, x, y, z]."""
+    w, x, y, z = q
+    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+                     [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+                     [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
 
 
 def write_or_verify(path, name, text):
