@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <numbers>
 #include <optional>
@@ -39,6 +40,7 @@ struct RpeOptions {
   bool rpg = false;
   std::string lengths = "10%,20%,30%,40%,50%";
   std::string rpg_pairing = "own";
+  std::string plot_metric = "trans";
   /// The options of --rpg alone, to refuse them without it.
   std::vector<const CLI::Option*> rpg_options;
   /// Options that --kitti and --rpg replace, to refuse them beside them.
@@ -67,7 +69,7 @@ Output: one row per pair, REF's time of pose i copied byte for byte and the erro
 ...), or with --summary the header "count rmse mean median std min max sse" and one row.
 --plot FILE also draws the errors over REF's time with lines at their mean, median and RMSE,
 --plot-map FILE REF's positions (x, y) with EST's aligned ones at each pair's first pose
-coloured by the pair's error, as SVG pictures (see rotkit plot; not with --kitti).
+coloured by the pair's error, as SVG pictures (see rotkit plot; not with --kitti; --rpg: below).
 
 --kitti: the KITTI odometry benchmark's drift instead (its devkit's evaluate_odometry.cpp):
 segments starting every 10th matched pose, of 100, 200, ..., 800 m of REF's path (each ends at
@@ -93,7 +95,9 @@ rot acos((tr R(E) - 1) / 2) (deg), gravity sqrt(pitch^2 + roll^2) (deg) and rot_
 sub-trajectories is left out with a note, as rpg skips it. rpg's script pairs the k-th end it
 finds with pose k, which differs from starting each at its own pose when a pose without an end
 comes before poses with one (a step of the matched path longer than 0.4 L): a note tells when,
-and --rpg-pairing rpg pairs them as rpg does, to reproduce its numbers. For rpg's numbers use
+and --rpg-pairing rpg pairs them as rpg does, to reproduce its numbers. --plot FILE draws rpg's
+box plot: a box per length of --plot-metric's values (default trans; quartiles, median, and
+whiskers to the furthest values within 1.5 IQR, as matplotlib's boxplot). For rpg's numbers use
 its association too: --assoc tum --max-dt 0.02 (rpg's) and its --align (sim3, se3, posyaw,
 none; --n-to-align 1 for its align_num_frames 1).
 
@@ -327,6 +331,52 @@ std::vector<RpgLength> rpg_errors(const RpeOptions& o, Context& ctx, const Traje
   return results;
 }
 
+/// --rpg --plot: a box per length of --plot-metric's values (rpg's rel_translation_error and
+/// rel_yaw_error figures): the box from q1 to q3 with the median across, whiskers to the furthest
+/// values within 1.5 IQR (matplotlib's boxplot, which rpg draws with), at x = the length.
+io::PlotSpec rpg_boxes(const RpeOptions& o, const Trajectory& ref, const Trajectory& est,
+                       const std::vector<RpgLength>& results) {
+  const std::size_t m = static_cast<std::size_t>(
+      std::find(std::begin(kRpgMetrics), std::end(kRpgMetrics), o.plot_metric) -
+      std::begin(kRpgMetrics));
+  constexpr const char* kUnits[6] = {"m", "%", "deg", "deg", "deg", "deg/m"};
+  double spacing = 0.0;  // the smallest distance of two lengths: the boxes' width is half of it
+  for (std::size_t k = 1; k < results.size(); ++k) {
+    const double d = std::abs(results[k].length_m - results[k - 1].length_m);
+    if (d > 0.0 && (spacing == 0.0 || d < spacing)) spacing = d;
+  }
+  const double half = 0.25 * (spacing > 0.0 ? spacing : std::max(results[0].length_m, 1.0));
+  constexpr double kBreak = std::numeric_limits<double>::quiet_NaN();
+  io::PlotSeries boxes;
+  boxes.name = o.plot_metric;
+  const auto line = [&](double x0, double y0, double x1, double y1) {
+    boxes.x.insert(boxes.x.end(), {x0, x1, kBreak});
+    boxes.y.insert(boxes.y.end(), {y0, y1, kBreak});
+  };
+  for (const RpgLength& r : results) {
+    std::vector<double> values;
+    for (const SubtrajectoryError& e : r.errors)
+      values.push_back(rpg_metrics(r.length_m, e)[m]);
+    const BoxStatistics b = box_statistics(values);
+    const double x = r.length_m;
+    boxes.x.insert(boxes.x.end(), {x - half, x + half, x + half, x - half, x - half, kBreak});
+    boxes.y.insert(boxes.y.end(), {b.q1, b.q1, b.q3, b.q3, b.q1, kBreak});
+    line(x - half, b.median, x + half, b.median);
+    line(x, b.q3, x, b.whisker_high);
+    line(x, b.q1, x, b.whisker_low);
+    line(x - 0.5 * half, b.whisker_high, x + 0.5 * half, b.whisker_high);
+    line(x - 0.5 * half, b.whisker_low, x + 0.5 * half, b.whisker_low);
+  }
+  io::PlotSpec spec;
+  spec.series.push_back(std::move(boxes));
+  spec.xlabel = "sub-trajectory length [m]";
+  spec.ylabel = fmt::format("{} [{}]", o.plot_metric, kUnits[m]);
+  spec.title = fmt::format("relative error (rpg) of {} against {}{}", short_name(est.name()),
+                           short_name(ref.name()),
+                           o.t.align == "none" ? "" : " (" + o.t.align + " aligned)");
+  return spec;
+}
+
 /// --rpg: rpg_trajectory_evaluation's relative error of the sub-trajectories of each length, a
 /// row per sub-trajectory or, with --summary, per length and metric.
 int run_rpg(const RpeOptions& o, Context& ctx, const Trajectory& ref, const Trajectory& est,
@@ -377,6 +427,7 @@ int run_rpg(const RpeOptions& o, Context& ctx, const Trajectory& ref, const Traj
       }
   }
   sink.finish();
+  if (!o.t.plot_path.empty()) write_plot(o.t.plot_path, rpg_boxes(o, ref, est, results), ctx);
   return 0;
 }
 
@@ -423,8 +474,8 @@ int run(const RpeOptions& o, Context& ctx) {
   if (o.kitti && o.rpg) throw UsageError("rpe: --kitti and --rpg are two different errors");
   if (o.kitti && (!o.t.plot_path.empty() || !o.t.plot_map_path.empty()))
     throw UsageError("rpe: --plot and --plot-map draw pair errors, not --kitti's segments");
-  if (o.rpg && (!o.t.plot_path.empty() || !o.t.plot_map_path.empty()))
-    throw UsageError("rpe: --plot and --plot-map draw pair errors, not --rpg's sub-trajectories");
+  if (o.rpg && !o.t.plot_map_path.empty())
+    throw UsageError("rpe: --plot-map draws pair errors, not --rpg's sub-trajectories");
   if (o.rpg && !o.t.project_to_plane.empty())
     throw UsageError("rpe: --rpg measures yaw and tilt in 3-D, not with --project-to-plane");
   if (!o.rpg)
@@ -528,6 +579,14 @@ Runner setup_rpe(CLI::App& app) {
           ->capture_default_str()
           ->type_name("HOW")
           ->check(CLI::IsMember({"own", "rpg"})));
+  o->rpg_options.push_back(
+      app.add_option("--plot-metric", o->plot_metric,
+                     "--rpg --plot's metric, a box per length: trans, trans_perc, yaw, rot, "
+                     "gravity or rot_deg_per_m")
+          ->capture_default_str()
+          ->type_name("NAME")
+          ->check(
+              CLI::IsMember({"trans", "trans_perc", "yaw", "rot", "gravity", "rot_deg_per_m"})));
   return finish_setup(app, std::string(kRpeHelp) + "\n\n" + kRepresentationHelp, o, run);
 }
 

@@ -78,4 +78,30 @@ SummaryStatistics summarize(std::span<const double> values) {
   return s;
 }
 
+double percentile(std::span<const double> sorted, double p) {
+  const double h = static_cast<double>(sorted.size() - 1) * (p / 100.0);
+  const double below = std::floor(h);
+  const std::size_t lo = static_cast<std::size_t>(below);
+  if (lo + 1 >= sorted.size()) return sorted.back();
+  const double t = h - below, a = sorted[lo], b = sorted[lo + 1];
+  const double diff = b - a;
+  return t >= 0.5 ? b - diff * (1.0 - t) : a + diff * t;
+}
+
+BoxStatistics box_statistics(std::span<const double> values) {
+  std::vector<double> sorted(values.begin(), values.end());
+  std::sort(sorted.begin(), sorted.end());
+  BoxStatistics b;
+  b.q1 = percentile(sorted, 25.0);
+  b.median = percentile(sorted, 50.0);
+  b.q3 = percentile(sorted, 75.0);
+  const double iqr = b.q3 - b.q1;
+  const double low = b.q1 - 1.5 * iqr, high = b.q3 + 1.5 * iqr;
+  b.whisker_low = *std::lower_bound(sorted.begin(), sorted.end(), low);  // q1 >= low: one exists
+  b.whisker_high = *(std::upper_bound(sorted.begin(), sorted.end(), high) - 1);
+  b.whisker_low = std::min(b.whisker_low, b.q1);
+  b.whisker_high = std::max(b.whisker_high, b.q3);
+  return b;
+}
+
 }  // namespace rotkit

@@ -48,4 +48,23 @@ class RunningStatistics {
 /// the mean (the one-pass sqrt(sse / n - mean^2) cancels). O(n) time and a copy of the values.
 SummaryStatistics summarize(std::span<const double> values);
 
+/// numpy's percentile of sorted values (its default, "linear"): at h = (n - 1) p / 100 between
+/// the values at floor(h) and floor(h) + 1, interpolated as numpy's _lerp does (a + (b - a) t,
+/// or b - (b - a) (1 - t) for t >= 0.5), so that the bits are numpy's.
+/// Precondition: `sorted` non-empty and non-decreasing, p in [0, 100].
+double percentile(std::span<const double> sorted, double p);
+
+/// The five numbers of a box plot as matplotlib's boxplot draws them (cbook.boxplot_stats with
+/// its whis = 1.5; rpg_trajectory_evaluation's figures): the quartiles and the median by
+/// percentile, and the whiskers at the lowest value >= q1 - 1.5 IQR and the highest <= q3 + 1.5
+/// IQR (q1 or q3 themselves when no value is on that side). Precondition: values non-empty.
+struct BoxStatistics {
+  double whisker_low = 0.0;
+  double q1 = 0.0;
+  double median = 0.0;
+  double q3 = 0.0;
+  double whisker_high = 0.0;
+};
+BoxStatistics box_statistics(std::span<const double> values);
+
 }  // namespace rotkit

@@ -619,7 +619,9 @@ TEST_CASE("rpe --rpg: its options, lengths without sub-trajectories, usage error
                                              {"--rpg", "--kitti"},
                                              {"--rpg", "--delta", "2"},
                                              {"--rpg", "--relation", "angle"},
-                                             {"--rpg", "--plot", "x.svg"},
+                                             {"--rpg", "--plot-map", "x.svg"},
+                                             {"--plot-metric", "yaw"},
+                                             {"--rpg", "--plot-metric", "speed"},
                                              {"--rpg", "--project-to-plane", "xy"},
                                              {"--rpg", "--rpg-pairing", "evo"}}) {
     std::vector<std::string> args = {"rpe"};

@@ -207,6 +207,28 @@ TEST_CASE("ape and rpe --plot, --plot-map: errors over time with statistics, the
   CHECK(run_rotkit({"rpe", "--kitti", "--plot", plot, "ref.txt", "est.txt"}, files).status == 2);
 }
 
+TEST_CASE("rpe --rpg --plot: a box per sub-trajectory length of the metric chosen", "[plot]") {
+  TempDir dir;
+  std::string ref, est;
+  for (int k = 0; k < 50; ++k) {
+    ref += fmt::format("{} {} {} 0 0 0 0 1\n", k, 0.1 * k, 0.002 * k * k);
+    est += fmt::format("{} {} {} 0 0 0 0 1\n", k, 0.11 * k, 0.002 * k * k + 0.01 * (k % 3));
+  }
+  const Files files{{"ref.txt", ref}, {"est.txt", est}};
+  const std::string plot = dir.file("boxes.svg");
+  const auto r = run_rotkit({"rpe", "--rpg", "--summary", "--lengths", "1,2,3", "--plot-metric",
+                             "trans_perc", "--plot", plot, "ref.txt", "est.txt"},
+                            files);
+  REQUIRE(r.status == 0);
+  const std::string svg = read_file(plot);
+  // Each box: its rectangle, the median, two whiskers and their two caps.
+  CHECK(count_of(svg, "class=\"series\"") == 6 * 3);
+  CHECK(has_text(svg, "trans_perc [%]"));
+  CHECK(has_text(svg, "sub-trajectory length [m]"));
+  CHECK(has_text(svg, "relative error (rpg) of est.txt against ref.txt"));
+  CHECK(run_rotkit({"rpe", "--rpg", "--plot", "-", "ref.txt", "est.txt"}, files).status == 2);
+}
+
 TEST_CASE("diff and integrate --plot: what they write, over time", "[plot]") {
   TempDir dir;
   const Files files{{"ref.txt", tum(0.0, 30)}, {"est.txt", tum(0.02, 30)}};

@@ -1,5 +1,6 @@
 // Summary statistics of error magnitudes. Reference values from numpy (mean, sqrt(mean(x**2)),
 // median, std with ddof 0, min, max, sum(x**2)), computed outside rotkit.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <vector>
@@ -101,4 +102,42 @@ TEST_CASE("running statistics: min and max start at the first value", "[statisti
   CHECK(r.min() == -3.0);
   CHECK(r.mean() == -2.5);
   CHECK(r.sse() == 13.0);
+}
+
+using rotkit::box_statistics;
+using rotkit::BoxStatistics;
+using rotkit::percentile;
+
+TEST_CASE("percentile and box_statistics: numpy's percentile, matplotlib's whiskers",
+          "[statistics]") {
+  // Expected values from numpy 1.24's np.percentile (default linear method), bit for bit.
+  const std::vector<double> normal = {
+      2.0409191213851825,   -2.5556650313141818, 0.41809884672577885, -0.5677696061279298,
+      -0.45264929211044586, -0.2155971630897659, -2.019986129147251,  -0.23193237764418947,
+      -0.8652130762749417,  3.3229995166448827,  0.22578661322792176};
+  std::vector<double> sorted = normal;
+  std::sort(sorted.begin(), sorted.end());
+  CHECK(percentile(sorted, 25) == -0.7164913412014358);  // between two values, t = 0.5
+  CHECK(percentile(sorted, 50) == -0.23193237764418947);
+  CHECK(percentile(sorted, 75) == 0.3219427299768503);
+  CHECK(percentile(sorted, 10) == -2.019986129147251);  // on a value
+  CHECK(percentile(sorted, 90) == 2.0409191213851825);
+  CHECK(percentile(sorted, 0) == sorted.front());
+  CHECK(percentile(sorted, 100) == sorted.back());
+  const std::vector<double> four = {1, 2, 3, 4};
+  CHECK(percentile(four, 25) == 1.75);
+  CHECK(percentile(four, 50) == 2.5);
+  CHECK(percentile(std::vector<double>{7}, 30) == 7);
+  // Whiskers at the furthest values within 1.5 IQR of the box; 0.7, 5 and -3 lie beyond.
+  const std::vector<double> spread = {0.1, 0.7, 0.2, 0.3, 0.25, 5.0, -3.0, 0.33, 0.31};
+  const BoxStatistics b = box_statistics(spread);
+  CHECK(b.q1 == 0.2);
+  CHECK(b.median == 0.3);
+  CHECK(b.q3 == 0.33);
+  CHECK(b.whisker_low == 0.1);
+  CHECK(b.whisker_high == 0.33);  // no value above q3 within 1.5 IQR: the whisker is q3
+  const BoxStatistics one = box_statistics(std::vector<double>{4.5});
+  CHECK(one.whisker_low == 4.5);
+  CHECK(one.whisker_high == 4.5);
+  CHECK(one.median == 4.5);
 }

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Draws every kind of plot rotkit makes (plot's time series, several files, --traj; ape and
-# rpe --plot and --plot-map; diff, integrate and fuse --plot) from samples/, and checks each SVG:
+# rpe --plot and --plot-map, rpe --rpg's box plot; diff, integrate and fuse --plot) from
+# samples/, and checks each SVG:
 #   - valid XML (xmllint --noout);
 #   - rendered to PNG by rsvg-convert, its plot area (the <rect class="plot-area">) holds at least
 #     MIN pixels of every series' stroke colour (elements of class "series"), and of at least two
@@ -32,6 +33,7 @@ declare -A commands=(
   [traj]="rotkit plot --traj trajectory_tum.txt estimate_tum.txt -o traj.svg"
   [ape]="rotkit ape --align se3 --plot ape.svg --plot-map ape_map.svg trajectory_tum.txt estimate_tum.txt"
   [rpe]="rotkit rpe --relation angle --degrees --plot rpe.svg --plot-map rpe_map.svg trajectory_tum.txt estimate_tum.txt"
+  [rpg]="rotkit rpe --rpg --summary --align se3 --plot-metric yaw --plot rpg.svg trajectory_tum.txt estimate_tum.txt"
   [diff]="rotkit diff --from quat:xyzw --columns 5-8 --columns-b 5-8 --degrees --plot diff.svg trajectory_tum.txt estimate_tum.txt"
   [integrate]="rotkit integrate --time-unit ns --plot integrate.svg -i gyro_log.csv"
   [fuse]="rotkit fuse --plot fuse.svg -i imu_log.csv"
