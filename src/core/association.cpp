@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <queue>
 
 namespace rotkit {
 
@@ -115,36 +117,98 @@ std::vector<AssociatedPair> associate_nearest(std::span<const double> ref_s,
   return pairs;
 }
 
+namespace {
+
+/// The EST rows within max_dt of one REF time, one at a time in increasing order of
+/// (|difference|, row): the rows before the REF time (est + offset < ref) walked backwards and
+/// those at or after it forwards, the rounded |ref - (est + offset)| growing away from it on
+/// either side; rows before it of one difference are given in increasing order (a run of them is
+/// found first), and of a tie between the two sides the earlier row, which is before it.
+class NearbyRows {
+ public:
+  NearbyRows(std::span<const double> est_s, double offset_s, double max_dt_s, double ref_s,
+             std::size_t split)
+      : est_s_(est_s),
+        offset_s_(offset_s),
+        max_dt_s_(max_dt_s),
+        ref_s_(ref_s),
+        left_(split),
+        right_(split) {}
+
+  /// The next row and its difference; false when no row within max_dt is left.
+  bool next(std::size_t& row, double& difference_s) {
+    if (run_pos_ == run_end_ && left_ > 0 && distance(left_ - 1) < max_dt_s_) {
+      const double d = distance(left_ - 1);
+      run_end_ = left_;
+      run_pos_ = left_ - 1;
+      while (run_pos_ > 0 && distance(run_pos_ - 1) == d)
+        --run_pos_;
+      left_ = run_pos_;
+    }
+    const bool has_left = run_pos_ < run_end_;
+    const bool has_right = right_ < est_s_.size() && distance(right_) < max_dt_s_;
+    if (!has_left && !has_right) return false;
+    if (has_left && (!has_right || distance(run_pos_) <= distance(right_))) {
+      row = run_pos_++;
+    } else {
+      row = right_++;
+    }
+    difference_s = distance(row);
+    return true;
+  }
+
+ private:
+  double distance(std::size_t j) const { return std::abs(ref_s_ - (est_s_[j] + offset_s_)); }
+
+  std::span<const double> est_s_;
+  double offset_s_, max_dt_s_, ref_s_;
+  std::size_t left_;                       ///< rows before it not yet in a run: [0, left_)
+  std::size_t run_pos_ = 0, run_end_ = 0;  ///< the current run before it: [run_pos_, run_end_)
+  std::size_t right_;                      ///< the next row at or after it
+};
+
+}  // namespace
+
 std::vector<AssociatedPair> associate_unique(std::span<const double> ref_s,
                                              std::span<const double> est_s, double max_dt_s,
                                              double offset_s) {
-  struct Candidate {
+  // associate.py sorts every pair within max_dt and takes them in order while both rows are
+  // free. The same order, lazily: each free REF row offers its nearest untried EST row (a heap
+  // of at most one entry per REF row), so memory stays O(N + M) however many pairs are near.
+  struct Offer {
     double difference_s;
     std::size_t ref, est;
-  };
-  std::vector<Candidate> candidates;
-  // The window of EST rows within max_dt of REF row i, bounded by the same rounded difference
-  // that is tested (ref - (est + offset) only grows with ref and shrinks with est).
-  std::size_t first = 0;  // the first EST row not too early for REF row i
-  for (std::size_t i = 0; i < ref_s.size(); ++i) {
-    while (first < est_s.size() && ref_s[i] - (est_s[first] + offset_s) >= max_dt_s)
-      ++first;
-    for (std::size_t j = first; j < est_s.size(); ++j) {
-      const double d = ref_s[i] - (est_s[j] + offset_s);
-      if (-d >= max_dt_s) break;
-      candidates.push_back({std::abs(d), i, j});
+    bool operator>(const Offer& o) const {
+      if (difference_s != o.difference_s) return difference_s > o.difference_s;
+      return ref != o.ref ? ref > o.ref : est > o.est;
     }
+  };
+  std::vector<NearbyRows> nearby;
+  nearby.reserve(ref_s.size());
+  std::size_t split = 0;  // the first EST row at or after REF time i (offset added)
+  for (std::size_t i = 0; i < ref_s.size(); ++i) {
+    while (split < est_s.size() && est_s[split] + offset_s < ref_s[i])
+      ++split;
+    nearby.emplace_back(est_s, offset_s, max_dt_s, ref_s[i], split);
   }
-  std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
-    if (a.difference_s != b.difference_s) return a.difference_s < b.difference_s;
-    return a.ref != b.ref ? a.ref < b.ref : a.est < b.est;
-  });
-  std::vector<bool> ref_used(ref_s.size(), false), est_used(est_s.size(), false);
+  std::priority_queue<Offer, std::vector<Offer>, std::greater<Offer>> offers;
+  const auto offer = [&](std::size_t i) {
+    Offer o{0.0, i, 0};
+    if (nearby[i].next(o.est, o.difference_s)) offers.push(o);
+  };
+  for (std::size_t i = 0; i < ref_s.size(); ++i)
+    offer(i);
+  std::vector<bool> est_used(est_s.size(), false);
   std::vector<AssociatedPair> pairs;
-  for (const Candidate& c : candidates) {
-    if (ref_used[c.ref] || est_used[c.est]) continue;
-    ref_used[c.ref] = est_used[c.est] = true;
-    pairs.push_back({c.ref, c.est});
+  while (!offers.empty()) {
+    const Offer o = offers.top();
+    offers.pop();
+    if (est_used[o.est]) {
+      offer(o.ref);  // taken by a nearer pair: the REF row's next nearest
+      continue;
+    }
+    est_used[o.est] = true;
+    pairs.push_back({o.ref, o.est});
   }
   std::sort(pairs.begin(), pairs.end(),
             [](const AssociatedPair& a, const AssociatedPair& b) { return a.ref < b.ref; });

@@ -34,9 +34,11 @@ std::vector<AssociatedPair> associate_nearest(std::span<const double> ref_s,
 /// pose of REF and of EST in at most one pair; a tie of equal differences to the earlier REF row,
 /// then the earlier EST row (associate.py's sort with REF as its first list, as evaluate_ate.py
 /// calls it). Returned in increasing order of REF's index; EST's indices increase too but where
-/// two close pairs cross (rare: rows of both closer together than max_dt). The candidates come
-/// from a merge of the sorted sequences, O((N + M) k log(k)) for k candidates a row, where
-/// associate.py tests all N M pairs. Precondition: both sequences non-decreasing, max_dt_s >= 0.
+/// two close pairs cross (rare: rows of both closer together than max_dt). associate.py sorts all
+/// the pairs within max_dt (it tests all N M); here each free REF row offers its nearest untried
+/// EST row to a heap, so memory is O(N + M) however dense the rows, and time O((N + R) log N)
+/// for R offers refused (an EST row already taken). Precondition: both sequences non-decreasing,
+/// max_dt_s >= 0.
 std::vector<AssociatedPair> associate_unique(std::span<const double> ref_s,
                                              std::span<const double> est_s, double max_dt_s,
                                              double offset_s = 0.0);

@@ -128,16 +128,18 @@ TEST_CASE("association: the merge finds evo's argmin pairs, ties to the earlier 
 TEST_CASE("association: associate_unique is associate.py's greedy choice over all pairs",
           "[association]") {
   testing::Random rng(21);
-  for (int trial = 0; trial < 40; ++trial) {
-    // Times on a 1 ms grid: equal differences (ties), repeated times and crossing pairs.
+  for (int trial = 0; trial < 80; ++trial) {
+    // Times on a 1 ms grid, and on a grid of 0.25 (exact: equal differences on both sides of a
+    // REF time, and of repeated times); crossing pairs.
+    const double grid = trial < 40 ? 0.001 : 0.25;
     std::vector<double> ref_s, est_s;
     double t = 0.0;
     for (int k = 0; k < 60; ++k)
-      ref_s.push_back(t += 0.001 * static_cast<double>(rng.integer(0, 11)));
+      ref_s.push_back(t += grid * static_cast<double>(rng.integer(0, 11)));
     t = 0.0;
     for (int k = 0; k < 50; ++k)
-      est_s.push_back(t += 0.001 * static_cast<double>(rng.integer(0, 14)));
-    const double max_dt = 0.001 * static_cast<double>(rng.integer(1, 8));
+      est_s.push_back(t += grid * static_cast<double>(rng.integer(0, 14)));
+    const double max_dt = grid * static_cast<double>(rng.integer(1, 8));
     const double offset = trial % 3 == 0 ? 0.002 : 0.0;
     // associate.py: every pair within max_dt sorted by (difference, REF row, EST row), taken
     // when both rows are free; then in REF's order.
