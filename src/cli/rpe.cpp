@@ -113,7 +113,8 @@ Examples:
   rotkit rpe --time-unit ns --time-unit-b s --from pose --from-b pose:xyzw --delta 10 --delta-unit deg --pairs-from-ref trajectory.csv estimate_tum.txt
   rotkit rpe --kitti --summary --by-index --from transform:3x4 --from-b transform:3x4 00.txt 00_est.txt
       count trans_pct rot_deg_per_100m
-      3 1.0100000000000005 0  (a straight 129 m drive seen 1 % too long))";
+      3 1.0100000000000005 0  (a straight 129 m drive seen 1 % too long)
+  rotkit rpe --rpg --summary --align posyaw --assoc tum --max-dt 0.02 --plot rpg.svg trajectory_tum.txt estimate_tum.txt)";
 
 /// --delta as a count of frames (a positive integer).
 std::size_t delta_frames(const std::string& text) {
