@@ -38,12 +38,16 @@ struct RpeOptions {
   bool pairs_from_ref = false;
   bool kitti = false;
   bool rpg = false;
+  bool tum = false;
+  /// Options that --tum has no use for (it associates by itself and does not align).
+  std::vector<const CLI::Option*> tum_refused;
   std::string lengths = "10%,20%,30%,40%,50%";
   std::string rpg_pairing = "own";
   std::string plot_metric = "trans";
   /// The options of --rpg alone, to refuse them without it.
   std::vector<const CLI::Option*> rpg_options;
-  /// Options that --kitti and --rpg replace, to refuse them beside them.
+  /// Options that --kitti and --rpg replace, to refuse them beside them (--delta and
+  /// --delta-unit first: --tum uses them).
   std::vector<const CLI::Option*> pair_options;
 };
 
@@ -78,6 +82,19 @@ translation error |t(E)| / L in % and the rotation error acos((tr R(E) - 1) / 2)
 per 100 m. One row per segment length (length_m count trans_pct rot_deg_per_100m), or with
 --summary the average over all segments (count trans_pct rot_deg_per_100m). KITTI's poses files
 hold no time: --by-index --from transform:3x4 --from-b transform:3x4.
+
+--tum: the TUM RGB-D benchmark's evaluate_rpe.py --fixed_delta instead, with its own rules:
+every EST row i is paired with the row j nearest --delta later in --delta-unit (default s, as
+the script; frames, m and deg/rad along EST's path or summed rotation), found by the script's
+binary search, the pair left out when j is EST's last row; each pose matched to REF's row of
+the nearest time (the same search; --offset added) unless it is more than twice REF's median
+time step away; error E = (EST_j^-1 EST_i)^-1 (REF_j^-1 REF_i), its translation |t(E)| and angle
+acos((tr R(E) - 1) / 2) in degrees. One row per pair (EST's time of i, trans, rot_deg), or with
+--summary "error count rmse mean median std min max sse" for both. No alignment or other
+association (--align, --assoc, --max-dt, ... are refused). The script's own differences: it
+samples 10000 random pairs when there are more (--max_pairs; rotkit keeps all: use its
+--max_pairs 0 to compare), drops rows of a repeated time but the last and rows with NaNs or a
+zero quaternion (rotkit keeps them or stops), and prints its rotational median in radians.
 
 --rpg: rpg_trajectory_evaluation's relative error instead (Zhang & Scaramuzza 2018, its
 compute_relative_error): for each sub-trajectory length L of --lengths (default 10%,20%,30%,40%,
@@ -114,7 +131,11 @@ Examples:
   rotkit rpe --kitti --summary --by-index --from transform:3x4 --from-b transform:3x4 00.txt 00_est.txt
       count trans_pct rot_deg_per_100m
       3 1.0100000000000005 0  (a straight 129 m drive seen 1 % too long)
-  rotkit rpe --rpg --summary --align posyaw --assoc tum --max-dt 0.02 --plot rpg.svg trajectory_tum.txt estimate_tum.txt)";
+  rotkit rpe --rpg --summary --align posyaw --assoc tum --max-dt 0.02 --plot rpg.svg trajectory_tum.txt estimate_tum.txt
+  rotkit rpe --tum --summary --delta 1 --delta-unit s trajectory_tum.txt estimate_tum.txt
+      error count rmse mean median std min max sse
+      trans 380 0.024730175331554055 0.02266588832019454 0.021826345198678626 0.009891363838514558 0.0025221422174342687 0.052872142469107465 0.2324009973331738
+      rot_deg 380 0.464405990770447 0.4278311153660404 0.4071141842302397 0.18064733872418448 0.029860719615899062 1.0466875162283666 81.95571122012258)";
 
 /// --delta as a count of frames (a positive integer).
 std::size_t delta_frames(const std::string& text) {
@@ -432,6 +453,100 @@ int run_rpg(const RpeOptions& o, Context& ctx, const Trajectory& ref, const Traj
   return 0;
 }
 
+/// A trajectory's times as the TUM scripts read them: each time text as a double (Python's
+/// float of it), in seconds.
+std::vector<double> tum_seconds(const Trajectory& t, double offset_s) {
+  std::vector<double> out(t.size());
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    double x = 0.0;
+    io::parse_double(t.time_text(k), x);  // a time already read as one
+    out[k] = x / t.units_per_second + offset_s;
+  }
+  return out;
+}
+
+/// --tum: the TUM RGB-D benchmark's evaluate_rpe.py --fixed_delta. Pairs on EST (every row i with
+/// the row nearest --delta later, tum_fixed_delta_pairs), each pose matched to REF's row of the
+/// nearest time (the script's search) unless farther than twice REF's median time step, the
+/// error pose (EST_j^-1 EST_i)^-1 (REF_j^-1 REF_i), its translation and its acos-of-trace angle.
+int run_tum(const RpeOptions& o, Context& ctx, const Trajectory& ref, const Trajectory& est) {
+  const std::vector<double> ref_s = tum_seconds(ref, 0.0);
+  const std::vector<double> est_s = tum_seconds(est, o.t.offset_s);
+  // The script's default unit is s (rpe's is frames).
+  const std::string unit = o.pair_options[1]->count() > 0 ? o.delta_unit : "s";
+  const double delta =
+      unit == "frames" ? static_cast<double>(delta_frames(o.delta)) : delta_number(o.delta);
+  std::vector<double> index(est.size(), 0.0);
+  for (std::size_t k = 0; k < est.size(); ++k) {
+    if (unit == "s") {
+      index[k] = est_s[k] - o.t.offset_s;
+    } else if (unit == "frames") {
+      index[k] = static_cast<double>(k);
+    } else if (k > 0) {
+      const Pose step = between(est.poses[k], est.poses[k - 1]);  // the script's ominus
+      index[k] =
+          index[k - 1] + (unit == "m" ? step.translation.norm()
+                                      : trace_angle_rad(step.rotation) *
+                                            (unit == "deg" ? 180.0 / std::numbers::pi : 1.0));
+    }
+  }
+  std::vector<double> steps_s;
+  for (std::size_t k = 1; k < ref_s.size(); ++k)
+    steps_s.push_back(ref_s[k] - ref_s[k - 1]);
+  const double max_dt_s = 2.0 * (steps_s.empty() ? 0.0 : summarize(steps_s).median);
+  std::vector<std::size_t> first_rows;
+  std::vector<double> trans_m, rot_deg;
+  for (const PosePair& p : tum_fixed_delta_pairs(index, delta)) {
+    const std::size_t g0 = tum_closest_index(ref_s, est_s[p.i]);
+    const std::size_t g1 = tum_closest_index(ref_s, est_s[p.j]);
+    if (std::abs(ref_s[g0] - est_s[p.i]) > max_dt_s || std::abs(ref_s[g1] - est_s[p.j]) > max_dt_s)
+      continue;
+    const Pose e =
+        between(between(est.poses[p.j], est.poses[p.i]), between(ref.poses[g1], ref.poses[g0]));
+    first_rows.push_back(p.i);
+    trans_m.push_back(e.translation.norm());
+    rot_deg.push_back(trace_angle_rad(e.rotation) * 180.0 / std::numbers::pi);
+  }
+  if (trans_m.size() < 2)
+    throw io::ParseError(
+        est.name(), 0, "",
+        fmt::format("--tum: {} pair{} of --delta {} {} with both poses within {} s of a time of {} "
+                    "(twice its median step): the script needs 2",
+                    trans_m.size(), trans_m.size() == 1 ? "" : "s", o.delta, unit, max_dt_s,
+                    ref.name()));
+  RowSink sink(o.t.common, Representation{}, ctx);
+  sink.set_time_output(resolve_time_output(o.t.time_unit_out, est.units_per_second));
+  sink.open(*est.source);
+  if (o.t.summary) {
+    sink.write_names({"error", "count", "rmse", "mean", "median", "std", "min", "max", "sse"});
+    for (const auto& [name, values] :
+         {std::pair{"trans", &trans_m}, std::pair{"rot_deg", &rot_deg}}) {
+      const SummaryStatistics st = summarize(*values);
+      sink.begin_row();
+      sink.text_field(name, est.source->is_json());
+      sink.text_field(std::to_string(st.count), false);
+      for (double x : {st.rms, st.mean, st.median, st.std, st.min, st.max, st.sse})
+        sink.number_field(x);
+      sink.end_row();
+    }
+  } else {
+    const std::vector<std::string>& in = est.source->field_names();
+    sink.write_headers(
+        *est.source,
+        {in.empty() ? "" : sink.time_name(est.source->field_title(0)), "trans", "rot_deg"},
+        HeaderLines::names_only);
+    for (std::size_t k = 0; k < trans_m.size(); ++k) {
+      sink.begin_row();
+      sink.time_field(est.time_text(first_rows[k]), est.source->is_json());
+      sink.number_field(trans_m[k]);
+      sink.number_field(rot_deg[k]);
+      sink.end_row();
+    }
+  }
+  sink.finish();
+  return 0;
+}
+
 // The error of each pair (i, j) of matched rows: of the error pose (REF_i^-1 REF_j)^-1
 // (EST_i^-1 EST_j), or of the distances travelled (dist, dist_ratio, as evo: world positions).
 // `kept` gets the index of each pair with an error, in order: dist_ratio has none where REF does
@@ -472,7 +587,15 @@ int run(const RpeOptions& o, Context& ctx) {
     throw UsageError("rpe: only one of REF and EST can be - (stdin)");
   check_plot_path(o.t.plot_path, "--plot");
   check_plot_path(o.t.plot_map_path, "--plot-map");
-  if (o.kitti && o.rpg) throw UsageError("rpe: --kitti and --rpg are two different errors");
+  if (o.kitti + o.rpg + o.tum > 1)
+    throw UsageError("rpe: --kitti, --rpg and --tum are different errors: one of them");
+  if (o.tum)
+    for (const CLI::Option* opt : o.tum_refused)
+      if (opt->count() > 0)
+        throw UsageError(fmt::format(
+            "rpe: --tum associates and pairs as the TUM script, without alignment; {} is for "
+            "the other errors",
+            opt->get_name()));
   if (o.kitti && (!o.t.plot_path.empty() || !o.t.plot_map_path.empty()))
     throw UsageError("rpe: --plot and --plot-map draw pair errors, not --kitti's segments");
   if (o.rpg && !o.t.plot_map_path.empty())
@@ -495,7 +618,9 @@ int run(const RpeOptions& o, Context& ctx) {
                         o.kitti ? "--kitti" : "--rpg", opt->get_name()));
   Trajectory ref, est;
   ref.keep_time_texts = !o.t.summary;  // REF's times are copied to the rows
+  if (o.tum) ref.keep_time_texts = est.keep_time_texts = true;  // its times as the script reads
   read_trajectories(o.t, ctx, ref, est);
+  if (o.tum) return run_tum(o, ctx, ref, est);
   const Association a = associate_and_align(o.t, ctx, ref, est);
   if (o.kitti) return run_kitti(o, ctx, ref, est, a);
   if (o.rpg) return run_rpg(o, ctx, ref, est, a);
@@ -563,6 +688,13 @@ Runner setup_rpe(CLI::App& app) {
   app.add_flag("--kitti", o->kitti,
                "The KITTI odometry benchmark's drift: segments of 100-800 m of REF's path, "
                "translation in %, rotation in deg/100 m (replaces --delta, --relation)");
+  app.add_flag("--tum", o->tum,
+               "The TUM RGB-D benchmark's evaluate_rpe.py --fixed_delta: its own pairs of EST "
+               "(--delta, --delta-unit; default 1 s), association and errors (trans, rot_deg)");
+  for (const char* name :
+       {"--align", "--assoc", "--max-dt", "--by-index", "--n-to-align", "--project-to-plane",
+        "--plot", "--plot-map", "--all-pairs", "--pairs-from-ref", "--relation"})
+    o->tum_refused.push_back(app.get_option(name));
   app.add_flag("--rpg", o->rpg,
                "rpg_trajectory_evaluation's relative error: sub-trajectories of --lengths of "
                "REF's path, its trans, trans_perc, yaw, rot, gravity, rot_deg_per_m (replaces "

@@ -131,4 +131,32 @@ std::vector<PosePair> pairs_by_time(std::span<const Timestamp> times, const Time
   return pairs;
 }
 
+std::size_t tum_closest_index(std::span<const double> values, double t) {
+  std::size_t begin = 0, end = values.size(), best = 0;
+  double difference = std::abs(values[0] - t);
+  while (begin < end) {
+    const std::size_t middle = (begin + end) / 2;
+    if (std::abs(values[middle] - t) < difference) {
+      difference = std::abs(values[middle] - t);
+      best = middle;
+    }
+    if (t == values[middle]) return middle;
+    if (values[middle] > t)
+      end = middle;
+    else
+      begin = middle + 1;
+  }
+  return best;
+}
+
+std::vector<PosePair> tum_fixed_delta_pairs(std::span<const double> index, double delta) {
+  std::vector<PosePair> pairs;
+  if (index.empty()) return pairs;
+  for (std::size_t i = 0; i < index.size(); ++i) {
+    const std::size_t j = tum_closest_index(index, index[i] + delta);
+    if (j != index.size() - 1) pairs.push_back({i, j});
+  }
+  return pairs;
+}
+
 }  // namespace rotkit

@@ -3,7 +3,8 @@
 /// evo chooses them (evo/core/filters.py: filter_pairs_by_index, filter_pairs_by_path,
 /// filter_pairs_by_angle; metrics.id_pairs_from_delta with its relative tolerance 0.1 for
 /// all-pairs), and by a time delta as the TUM RGB-D benchmark's evaluate_rpe.py does, which
-/// evo lacks. Indices are into the given sequence, i < j.
+/// evo lacks. Indices are into the given sequence, i < j (but for the TUM script's own pairs,
+/// tum_fixed_delta_pairs).
 #include <cstddef>
 #include <span>
 #include <vector>
@@ -51,5 +52,19 @@ bool at_least_later(const Timestamp& t_i, const Timestamp& t_j, const Timestamp&
 /// least `delta` later. Precondition: times non-decreasing, delta > 0.
 std::vector<PosePair> pairs_by_time(std::span<const Timestamp> times, const Timestamp& delta,
                                     bool all_pairs);
+
+/// The TUM RGB-D benchmark's find_closest_index (evaluate_rpe.py): a binary search of the sorted
+/// `values` for t that keeps the nearest element it visits (the earliest visited of equal
+/// distances, element 0 to begin with) and stops at an exact match. Usually the nearest element,
+/// not always; reproduced as it is, for the script's pairs. Precondition: values non-empty and
+/// non-decreasing.
+std::size_t tum_closest_index(std::span<const double> values, double t);
+
+/// evaluate_rpe.py --fixed_delta's pairs on `index` (EST's times in seconds, its path lengths,
+/// summed rotation angles or row numbers): for every row i, j = tum_closest_index(index,
+/// index[i] + delta), kept unless j is the last row, as the script does (j may be i itself when
+/// delta is under half a step, and before i where repeated values keep the search at row 0's
+/// distance). Precondition: index non-decreasing.
+std::vector<PosePair> tum_fixed_delta_pairs(std::span<const double> index, double delta);
 
 }  // namespace rotkit

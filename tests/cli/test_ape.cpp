@@ -554,6 +554,72 @@ TEST_CASE("ape --assoc tum: associate.py's pairs, closest first, each row once",
   CHECK(text_rows_of(nearest.out).size() != rows.size());
 }
 
+TEST_CASE("rpe --tum: the TUM benchmark's evaluate_rpe.py --fixed_delta", "[rpe][tum][reference]") {
+  // gen_tum_rpe_reference.py: numpy from the script's definition, checked there against the
+  // script's own evaluate_trajectory.
+  const nlohmann::json& doc = rotkit::testing::reference("tum_rpe_reference.json");
+  for (const nlohmann::json& c : doc["cases"]) {
+    const bool rpg = c["files"] == "rpg";
+    const Files& files = rpg ? rpg_inputs() : reference_inputs();
+    const std::string unit = c["unit"] == "f" ? "frames" : c["unit"].get<std::string>();
+    const std::vector<std::string> args = {"rpe",
+                                           "--tum",
+                                           "--summary",
+                                           "--delta",
+                                           unit == "frames"
+                                               ? std::to_string(c["delta"].get<int>())
+                                               : fmt::format("{}", c["delta"].get<double>()),
+                                           "--delta-unit",
+                                           unit,
+                                           "--offset",
+                                           fmt::format("{}", c["offset"].get<double>()),
+                                           rpg ? "gt.txt" : "ref.txt",
+                                           rpg ? "est.txt" : "est.txt"};
+    INFO(fmt::format("{}", fmt::join(args, " ")));
+    const std::vector<std::vector<std::string>> rows = table_rows(run_rotkit(args, files));
+    REQUIRE(rows.size() == 2);
+    for (std::size_t r = 0; r < 2; ++r) {
+      const std::string name = r == 0 ? "trans" : "rot_deg";
+      CHECK(rows[r][0] == name);
+      const nlohmann::json& e = c[name];
+      CHECK(rows[r][1] == std::to_string(e["count"].get<int>()));
+      // The angle: acos near 1 (1e-9 of it), and acos's noise (1e-6 degrees) for a pair of
+      // equal motions.
+      const double tol = r == 0 ? 1e-9 : 1e-8, floor = r == 0 ? 1e-14 : 1e-5;
+      int f = 2;
+      for (const char* key : {"rmse", "mean", "median", "std", "min", "max"}) {
+        INFO(name << " " << key);
+        const double expected = e[key].get<double>();
+        CHECK(std::abs(number(rows[r][f++]) - expected) <= tol * std::abs(expected) + floor);
+      }
+    }
+  }
+  // The script's default unit is s (rpe's frames); rows: EST's time of the pair's first pose.
+  const Run rows = run_rotkit({"rpe", "--tum", "ref.txt", "est.txt"}, reference_inputs());
+  const Run one_second = run_rotkit(
+      {"rpe", "--tum", "--delta", "1", "--delta-unit", "s", "--summary", "ref.txt", "est.txt"},
+      reference_inputs());
+  REQUIRE(rows.status == 0);
+  CHECK(text_rows_of(rows.out).size() == std::stoul(table_rows(one_second)[0][1]));
+  CHECK(text_rows_of(rows.out)[0][0] == "1305031100.003101");
+  for (const std::vector<std::string>& bad :
+       std::vector<std::vector<std::string>>{{"--align", "se3"},
+                                             {"--assoc", "tum"},
+                                             {"--max-dt", "0.02"},
+                                             {"--all-pairs"},
+                                             {"--pairs-from-ref"},
+                                             {"--relation", "angle"},
+                                             {"--plot", "x.svg"},
+                                             {"--rpg"},
+                                             {"--kitti"}}) {
+    std::vector<std::string> args = {"rpe", "--tum"};
+    args.insert(args.end(), bad.begin(), bad.end());
+    args.insert(args.end(), {"ref.txt", "est.txt"});
+    INFO(fmt::format("{}", fmt::join(args, " ")));
+    CHECK(run_rotkit(args, reference_inputs()).status == 2);
+  }
+}
+
 TEST_CASE("rpe --rpg: its options, lengths without sub-trajectories, usage errors", "[rpe][rpg]") {
   std::string ref, est;
   for (int k = 0; k < 50; ++k) {

@@ -42,7 +42,7 @@ import sys
 
 import numpy as np
 
-from refcommon import dcm, qmul, write_or_verify
+from refcommon import dcm, error_statistics, qmul, write_or_verify
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 DIR = os.path.join(HERE, "rpg")
@@ -239,13 +239,6 @@ def relative_errors(p_es, q_es, p_gt, q_gt, length, scale, pairing):
     return rows
 
 
-def statistics(v):
-    v = np.array(v)
-    return {"count": int(len(v)), "rmse": float(np.sqrt(np.dot(v, v) / len(v))),
-            "mean": float(np.mean(v)), "median": float(np.median(v)), "std": float(np.std(v)),
-            "min": float(np.min(v)), "max": float(np.max(v))}
-
-
 def lengths_of(spec, path_length):
     out = []
     for item in spec.split(","):
@@ -278,7 +271,7 @@ def absolute_case(case, matched):
     for k in range(len(p_es)):
         trans.append(float(np.linalg.norm(p_gt[k] - (s * r @ p_es[k] + t))))
         rot.append(rotation_angle_deg(r @ rot_of_xyzw(q_es[k]) @ rot_of_xyzw(q_gt[k]).T))
-    return {**case, "trans": statistics(trans), "rot": statistics(rot)}
+    return {**case, "trans": error_statistics(trans), "rot": error_statistics(rot)}
 
 
 def alignment(case, p_es, p_gt):
@@ -296,7 +289,7 @@ def compute_case(case, matched, t_gt_raw, p_gt_raw):
         rows = relative_errors(p_es, q_es, p_gt, q_gt, length, scale, case["pairing"])
         if rows is None:
             continue
-        out.append({"length_m": length, **{m: statistics(rows[m]) for m in METRICS}})
+        out.append({"length_m": length, **{m: error_statistics(rows[m]) for m in METRICS}})
     return {**case, "path_m": path_length, "scale": scale, "per_length": out}
 
 

@@ -1,6 +1,6 @@
 """What the reference generators of this folder share: Hamilton products of numpy quaternions,
-their rotation matrices, and writing a generated file or, with --verify-only, checking that the
-committed one holds the same bytes."""
+their rotation matrices, error statistics, and writing a generated file or, with --verify-only,
+checking that the committed one holds the same bytes."""
 import sys
 
 import numpy as np
@@ -22,6 +22,15 @@ def dcm(q):
     return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
                      [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
                      [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
+
+
+def error_statistics(values):
+    """count rmse mean median std min max of error values (numpy's, std with ddof 0), as the
+    trajectory evaluation scripts print them."""
+    v = np.array(values)
+    return {"count": int(len(v)), "rmse": float(np.sqrt(np.dot(v, v) / len(v))),
+            "mean": float(np.mean(v)), "median": float(np.median(v)), "std": float(np.std(v)),
+            "min": float(np.min(v)), "max": float(np.max(v))}
 
 
 def write_or_verify(path, name, text):
