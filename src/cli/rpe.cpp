@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 
 #include "cli/commands.hpp"
+#include "cli/fields.hpp"
 #include "cli/plot_output.hpp"
 #include "cli/timestamp.hpp"
 #include "cli/trajectory_eval.hpp"
@@ -421,7 +422,7 @@ int run_rpg(const RpeOptions& o, Context& ctx, const Trajectory& ref, const Traj
         const SummaryStatistics st = summarize(columns[m]);
         sink.begin_row();
         sink.number_field(r.length_m);
-        sink.text_field(kRpgMetrics[m], ref.source->is_json());
+        sink.text_field(kRpgMetrics[m], false);  // a plain name, quoted in JSON output
         sink.text_field(std::to_string(st.count), false);
         for (double x : {st.rms, st.mean, st.median, st.std, st.min, st.max, st.sse})
           sink.number_field(x);
@@ -454,12 +455,13 @@ int run_rpg(const RpeOptions& o, Context& ctx, const Trajectory& ref, const Traj
 }
 
 /// A trajectory's times as the TUM scripts read them: each time text as a double (Python's
-/// float of it), in seconds.
+/// float of it), in seconds; a time that is no plain number (a JSON string) from its exact value.
 std::vector<double> tum_seconds(const Trajectory& t, double offset_s) {
   std::vector<double> out(t.size());
   for (std::size_t k = 0; k < t.size(); ++k) {
     double x = 0.0;
-    io::parse_double(t.time_text(k), x);  // a time already read as one
+    if (!io::parse_double(unquote(t.time_text(k)), x))
+      x = static_cast<double>(t.stamps[k].whole) + t.stamps[k].frac;
     out[k] = x / t.units_per_second + offset_s;
   }
   return out;
@@ -523,7 +525,7 @@ int run_tum(const RpeOptions& o, Context& ctx, const Trajectory& ref, const Traj
          {std::pair{"trans", &trans_m}, std::pair{"rot_deg", &rot_deg}}) {
       const SummaryStatistics st = summarize(*values);
       sink.begin_row();
-      sink.text_field(name, est.source->is_json());
+      sink.text_field(name, false);  // a plain name, quoted in JSON output
       sink.text_field(std::to_string(st.count), false);
       for (double x : {st.rms, st.mean, st.median, st.std, st.min, st.max, st.sse})
         sink.number_field(x);

@@ -620,6 +620,36 @@ TEST_CASE("rpe --tum: the TUM benchmark's evaluate_rpe.py --fixed_delta", "[rpe]
   }
 }
 
+TEST_CASE("rpe --rpg and --tum --summary: JSON rows for JSON input, the metric a string",
+          "[rpe][rpg][tum]") {
+  std::string tum, jsonl;
+  for (int k = 0; k < 50; ++k) {
+    tum += fmt::format("{} {} {} 0 0 0 0 1\n", k, 0.1 * k, 0.002 * k * k);
+    jsonl += fmt::format(
+        R"({{"t": "{}", "tx": {}, "ty": {}, "tz": 0, "qx": 0, "qy": 0, "qz": 0, "qw": 1}})"
+        "\n",
+        k, 0.11 * k, 0.002 * k * k);
+  }
+  const Files files = {{"ref.txt", tum}, {"est.jsonl", jsonl}};
+  // The names come from the JSON file: --tum writes in EST's format, --rpg in REF's.
+  for (const std::vector<std::string>& args : std::vector<std::vector<std::string>>{
+           {"rpe", "--tum", "--summary", "ref.txt", "est.jsonl"},
+           {"rpe", "--rpg", "--summary", "--lengths", "1", "est.jsonl", "ref.txt"}}) {
+    INFO(fmt::format("{}", fmt::join(args, " ")));
+    const Run r = run_rotkit(args, files);
+    REQUIRE(r.status == 0);
+    std::istringstream lines(r.out);
+    int rows = 0;
+    for (std::string line; std::getline(lines, line); ++rows) {
+      INFO(line);
+      const nlohmann::json row = nlohmann::json::parse(line);  // throws on invalid JSON
+      CHECK(row["error"].is_string());
+      CHECK(row["count"].is_number());
+    }
+    CHECK(rows == (args[1] == "--tum" ? 2 : 6));
+  }
+}
+
 TEST_CASE("rpe --rpg: its options, lengths without sub-trajectories, usage errors", "[rpe][rpg]") {
   std::string ref, est;
   for (int k = 0; k < 50; ++k) {
