@@ -473,7 +473,8 @@ std::vector<double> tum_seconds(const Trajectory& t, double offset_s) {
 /// error pose (EST_j^-1 EST_i)^-1 (REF_j^-1 REF_i), its translation and its acos-of-trace angle.
 int run_tum(const RpeOptions& o, Context& ctx, const Trajectory& ref, const Trajectory& est) {
   const std::vector<double> ref_s = tum_seconds(ref, 0.0);
-  const std::vector<double> est_s = tum_seconds(est, o.t.offset_s);
+  const std::vector<double> est_read_s = tum_seconds(est, 0.0);      // the pairs' index with unit s
+  const std::vector<double> est_s = tum_seconds(est, o.t.offset_s);  // matched to REF's times
   // The script's default unit is s (rpe's is frames).
   const std::string unit = o.pair_options[1]->count() > 0 ? o.delta_unit : "s";
   const double delta =
@@ -481,7 +482,7 @@ int run_tum(const RpeOptions& o, Context& ctx, const Trajectory& ref, const Traj
   std::vector<double> index(est.size(), 0.0);
   for (std::size_t k = 0; k < est.size(); ++k) {
     if (unit == "s") {
-      index[k] = est_s[k] - o.t.offset_s;
+      index[k] = est_read_s[k];
     } else if (unit == "frames") {
       index[k] = static_cast<double>(k);
     } else if (k > 0) {
