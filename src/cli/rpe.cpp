@@ -40,6 +40,7 @@ struct RpeOptions {
   bool kitti = false;
   bool rpg = false;
   bool tum = false;
+  const CLI::Option* delta_unit_option = nullptr;  ///< given: --tum's unit; else the script's s
   /// Options that --tum has no use for (it associates by itself and does not align).
   std::vector<const CLI::Option*> tum_refused;
   std::string lengths = "10%,20%,30%,40%,50%";
@@ -47,8 +48,7 @@ struct RpeOptions {
   std::string plot_metric = "trans";
   /// The options of --rpg alone, to refuse them without it.
   std::vector<const CLI::Option*> rpg_options;
-  /// Options that --kitti and --rpg replace, to refuse them beside them (--delta and
-  /// --delta-unit first: --tum uses them).
+  /// Options that --kitti and --rpg replace, to refuse them beside them.
   std::vector<const CLI::Option*> pair_options;
 };
 
@@ -409,8 +409,7 @@ int run_rpg(const RpeOptions& o, Context& ctx, const Trajectory& ref, const Traj
   sink.set_time_output(resolve_time_output(o.t.time_unit_out, ref.units_per_second));
   sink.open(*ref.source);
   if (o.t.summary) {
-    sink.write_names(
-        {"length_m", "error", "count", "rmse", "mean", "median", "std", "min", "max", "sse"});
+    sink.write_names(statistics_names({"length_m", "error"}));
     for (const RpgLength& r : results) {
       std::array<std::vector<double>, 6> columns;
       for (const SubtrajectoryError& e : r.errors) {
@@ -423,9 +422,7 @@ int run_rpg(const RpeOptions& o, Context& ctx, const Trajectory& ref, const Traj
         sink.begin_row();
         sink.number_field(r.length_m);
         sink.text_field(kRpgMetrics[m], false);  // a plain name, quoted in JSON output
-        sink.text_field(std::to_string(st.count), false);
-        for (double x : {st.rms, st.mean, st.median, st.std, st.min, st.max, st.sse})
-          sink.number_field(x);
+        write_statistics(sink, st);
         sink.end_row();
       }
     }
@@ -476,7 +473,7 @@ int run_tum(const RpeOptions& o, Context& ctx, const Trajectory& ref, const Traj
   const std::vector<double> est_read_s = tum_seconds(est, 0.0);      // the pairs' index with unit s
   const std::vector<double> est_s = tum_seconds(est, o.t.offset_s);  // matched to REF's times
   // The script's default unit is s (rpe's is frames).
-  const std::string unit = o.pair_options[1]->count() > 0 ? o.delta_unit : "s";
+  const std::string unit = o.delta_unit_option->count() > 0 ? o.delta_unit : "s";
   const double delta =
       unit == "frames" ? static_cast<double>(delta_frames(o.delta)) : delta_number(o.delta);
   std::vector<double> index(est.size(), 0.0);
@@ -521,15 +518,13 @@ int run_tum(const RpeOptions& o, Context& ctx, const Trajectory& ref, const Traj
   sink.set_time_output(resolve_time_output(o.t.time_unit_out, est.units_per_second));
   sink.open(*est.source);
   if (o.t.summary) {
-    sink.write_names({"error", "count", "rmse", "mean", "median", "std", "min", "max", "sse"});
+    sink.write_names(statistics_names({"error"}));
     for (const auto& [name, values] :
          {std::pair{"trans", &trans_m}, std::pair{"rot_deg", &rot_deg}}) {
       const SummaryStatistics st = summarize(*values);
       sink.begin_row();
       sink.text_field(name, false);  // a plain name, quoted in JSON output
-      sink.text_field(std::to_string(st.count), false);
-      for (double x : {st.rms, st.mean, st.median, st.std, st.min, st.max, st.sse})
-        sink.number_field(x);
+      write_statistics(sink, st);
       sink.end_row();
     }
   } else {
@@ -674,12 +669,13 @@ Runner setup_rpe(CLI::App& app) {
       app.add_option("--delta", o->delta, "The distance of a pair's poses, in --delta-unit")
           ->capture_default_str()
           ->type_name("D"));
-  o->pair_options.push_back(
+  o->delta_unit_option =
       app.add_option("--delta-unit", o->delta_unit,
                      "Unit of --delta: frames, m (path length), deg, rad (rotation), s (time)")
           ->capture_default_str()
           ->type_name("UNIT")
-          ->check(CLI::IsMember({"frames", "m", "deg", "rad", "s"})));
+          ->check(CLI::IsMember({"frames", "m", "deg", "rad", "s"}));
+  o->pair_options.push_back(o->delta_unit_option);
   o->pair_options.push_back(
       app.add_flag("--all-pairs", o->all_pairs,
                    "Every pose starts a pair (default: consecutive pairs, each starting where the "
@@ -721,8 +717,8 @@ Runner setup_rpe(CLI::App& app) {
                      "gravity or rot_deg_per_m")
           ->capture_default_str()
           ->type_name("NAME")
-          ->check(
-              CLI::IsMember({"trans", "trans_perc", "yaw", "rot", "gravity", "rot_deg_per_m"})));
+          ->check(CLI::IsMember(
+              std::vector<std::string>(std::begin(kRpgMetrics), std::end(kRpgMetrics)))));
   return finish_setup(app, std::string(kRpeHelp) + "\n\n" + kRepresentationHelp, o, run);
 }
 

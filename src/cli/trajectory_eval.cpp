@@ -665,13 +665,11 @@ namespace {
 Similarity compute_alignment(const TrajectoryOptions& o, const Trajectory& ref,
                              const Trajectory& est, const std::vector<AssociatedPair>& pairs) {
   if (o.align == "none") return Similarity{};
-  if (o.align == "origin")
+  // On the first pose alone (rpg's align_num_frames 1) se3 is the origin alignment (rpg's
+  // alignSE3Single), posyaw the yaw between the first orientations (alignPositionYawSingle).
+  if (o.align == "origin" || (o.n_to_align == 1 && o.align == "se3"))
     return origin_alignment(ref.poses[pairs.front().ref], est.poses[pairs.front().est]);
   const std::size_t n = o.n_to_align == 0 ? pairs.size() : std::min(o.n_to_align, pairs.size());
-  // On the first pose alone (rpg's align_num_frames 1): se3 is the origin alignment (rpg's
-  // alignSE3Single), posyaw the yaw between the first orientations (alignPositionYawSingle).
-  if (o.n_to_align == 1 && o.align == "se3")
-    return origin_alignment(ref.poses[pairs.front().ref], est.poses[pairs.front().est]);
   if (o.n_to_align == 1 && o.align == "posyaw") {
     const std::optional<Similarity> s =
         posyaw_origin_alignment(ref.poses[pairs.front().ref], est.poses[pairs.front().est]);
@@ -842,14 +840,23 @@ void write_errors(const TrajectoryOptions& o, Context& ctx, const Trajectory& re
   RowSink sink(o.common, Representation{}, ctx);
   sink.set_time_output(resolve_time_output(o.time_unit_out, ref.units_per_second));
   sink.open(*ref.source);
-  const SummaryStatistics s = summarize(errors);
-  sink.write_names({"count", "rmse", "mean", "median", "std", "min", "max", "sse"});
+  sink.write_names(statistics_names());
   sink.begin_row();
+  write_statistics(sink, summarize(errors));
+  sink.end_row();
+  sink.finish();
+}
+
+std::vector<std::string> statistics_names(std::vector<std::string> leading) {
+  for (const char* name : {"count", "rmse", "mean", "median", "std", "min", "max", "sse"})
+    leading.emplace_back(name);
+  return leading;
+}
+
+void write_statistics(RowSink& sink, const SummaryStatistics& s) {
   sink.text_field(std::to_string(s.count), false);
   for (double x : {s.rms, s.mean, s.median, s.std, s.min, s.max, s.sse})
     sink.number_field(x);
-  sink.end_row();
-  sink.finish();
 }
 
 }  // namespace rotkit::cli

@@ -22,6 +22,7 @@
 #include "core/association.hpp"
 #include "core/plane_projection.hpp"
 #include "core/pose_error.hpp"
+#include "core/statistics.hpp"
 #include "core/timestamp.hpp"
 #include "core/types.hpp"
 
@@ -257,6 +258,12 @@ class ErrorRows {
 
 /// Gives the REF row whose time is written with error k.
 using TimeRow = std::function<std::size_t(std::size_t k)>;
+
+/// The names of a --summary's statistics, in the order write_statistics writes them: count rmse
+/// mean median std min max sse, after the names in `leading` (a --summary row's own fields).
+std::vector<std::string> statistics_names(std::vector<std::string> leading = {});
+/// The fields of `s` in statistics_names' order, into the row begun on `sink`.
+void write_statistics(RowSink& sink, const SummaryStatistics& s);
 
 /// Writes the errors: one row per error (REF's time text of row time_row(k), then the error,
 /// named `error_name`), or with --summary the header `count rmse mean median std min max sse`
