@@ -15,7 +15,7 @@ namespace {
 /// rounded one but for about 2 in 10^4 arguments, 1 ulp off), with a few multiply-adds instead
 /// of glibc's general-purpose routine. While the sum of squares is a normal number far from
 /// overflow, as it is for the components of a unit quaternion; std::hypot otherwise.
-double compensated_hypot(double x, double y) {
+[[gnu::always_inline]] inline double compensated_hypot(double x, double y) {
   const double x2 = x * x, y2 = y * y;
   const double s = x2 + y2;
   if (!(s > 1e-290 && s < 1e290)) return std::hypot(x, y);

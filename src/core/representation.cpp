@@ -149,12 +149,6 @@ bool has_matrix(RepKind k) {
   return k == RepKind::matrix || k == RepKind::transform;
 }
 
-// Quaternion numbers in the representation's order and convention -> Hamilton quaternion.
-Quat read_quat(const Representation& rep, const double* v) {
-  Quat q = rep.scalar_last ? Quat(v[3], v[0], v[1], v[2]) : Quat(v[0], v[1], v[2], v[3]);
-  return rep.jpl ? q.conjugate() : q;
-}
-
 void write_quat(const Representation& rep, const Quat& q_hamilton, double* out) {
   // The sign is fixed on the quaternion as written (the JPL one is the conjugate): w > 0, or at
   // w = 0 the first non-zero of x, y, z positive, in the output's own components.
@@ -178,24 +172,43 @@ double normalize_scaled(V&& v) {
   return m * n;  // may be inf: only reported
 }
 
+/// v[i], read on its own. decode's numbers were just stored one at a time (by the number parser);
+/// reading two of them as one 16-byte load, as Eigen's packets and the compiler's vectorizer do,
+/// waits for both stores to retire (a store-to-load forwarding stall), which costs more than the
+/// conversion itself. A volatile read is never merged with its neighbour's.
+double scalar_at(const double* v, int i) {
+  return static_cast<const volatile double*>(v)[i];
+}
+
 /// q / |q| as scipy's Rotation.from_quat computes it (numpy's norm of x y z w: the squares summed
 /// in that order, one sqrt, each component divided by it): the same bits as scipy, and a
 /// quaternion whose squares sum to exactly 1 passes unchanged. Where the squares would overflow
 /// or the norm be lost to underflow (|q| beyond about 2^±450), scaled by the largest component
 /// first (normalize_scaled).
-DecodeResult check_quat(Quat& q, const Tolerance& tol) {
-  auto& c = q.coeffs();  // x y z w
-  const double n2 = ((c[0] * c[0] + c[1] * c[1]) + c[2] * c[2]) + c[3] * c[3];
+DecodeResult check_quat(double w, double x, double y, double z, Quat& q, const Tolerance& tol) {
+  const double n2 = ((x * x + y * y) + z * z) + w * w;
   double n;
   if (n2 >= 0x1p-900 && n2 <= 0x1p900) {
     n = std::sqrt(n2);
-    c /= n;
+    q = Quat(w / n, x / n, y / n, z / n);
   } else {
-    n = normalize_scaled(c);
+    q = Quat(w, x, y, z);
+    n = normalize_scaled(q.coeffs());
   }
   if (n == 0.0) return {DecodeStatus::zero_quaternion, 0.0};
   if (std::abs(n - 1.0) > tol.quat_norm) return {DecodeStatus::quat_normalized, n};
   return {};
+}
+
+/// The quaternion numbers v[0..3] in the representation's order and convention as a unit
+/// Hamilton quaternion (check_quat), each number read on its own (scalar_at).
+DecodeResult read_unit_quat(const Representation& rep, const double* v, Quat& q,
+                            const Tolerance& tol) {
+  const int first = rep.scalar_last ? 0 : 1;  // of x y z
+  const double w = scalar_at(v, rep.scalar_last ? 3 : 0);
+  const double x = scalar_at(v, first), y = scalar_at(v, first + 1), z = scalar_at(v, first + 2);
+  if (rep.jpl) return check_quat(w, -x, -y, -z, q, tol);  // the Hamilton conjugate
+  return check_quat(w, x, y, z, q, tol);
 }
 
 DecodeResult check_matrix(Mat3& R, const Tolerance& tol) {
@@ -213,7 +226,7 @@ Mat3 read_matrix3(const double* v, bool column_major, int row_stride) {
   Mat3 R;
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c)
-      R(r, c) = column_major ? v[c * row_stride + r] : v[r * row_stride + c];
+      R(r, c) = scalar_at(v, column_major ? c * row_stride + r : r * row_stride + c);
   return R;
 }
 
@@ -443,30 +456,31 @@ std::string describe(const DecodeResult& r, const Representation& rep, bool corr
   return "?";
 }
 
-DecodeResult decode(const Representation& rep, std::span<const double> v, Pose& out,
+DecodeResult decode(const Representation& rep, std::span<const double> values, Pose& out,
                     const Tolerance& tol) {
+  const double* const v = values.data();
+  const auto at = [v](int i) { return scalar_at(v, i); };
+  const size_t size = values.size();
   int expected = number_count(rep);
   if (rep.kind == RepKind::transform && rep.transform_rows == TransformRows::automatic)
-    expected = v.size() == 12 ? 12 : 16;
-  if (static_cast<int>(v.size()) != expected)
-    return {DecodeStatus::wrong_count, static_cast<double>(v.size())};
-  for (double x : v)
+    expected = size == 12 ? 12 : 16;
+  if (static_cast<int>(size) != expected)
+    return {DecodeStatus::wrong_count, static_cast<double>(size)};
+  for (double x : values)
     if (!std::isfinite(x)) return {DecodeStatus::not_finite, 0.0};
   const double angle_scale = rep.degrees ? kDeg : 1.0;
   DecodeResult res;
   out.translation.setZero();
   switch (rep.kind) {
     case RepKind::quat:
-      out.rotation = read_quat(rep, v.data());
-      res = check_quat(out.rotation, tol);
+      res = read_unit_quat(rep, v, out.rotation, tol);
       break;
     case RepKind::pose:
-      out.translation = Vec3(v[0], v[1], v[2]);
-      out.rotation = read_quat(rep, v.data() + 3);
-      res = check_quat(out.rotation, tol);
+      out.translation = Vec3(at(0), at(1), at(2));
+      res = read_unit_quat(rep, v + 3, out.rotation, tol);
       break;
     case RepKind::matrix: {
-      Mat3 R = read_matrix3(v.data(), rep.column_major, 3);
+      Mat3 R = read_matrix3(v, rep.column_major, 3);
       res = check_matrix(R, tol);
       if (!is_error(res.status)) out.rotation = quat_from_matrix(R);
       break;
@@ -477,12 +491,12 @@ DecodeResult decode(const Representation& rep, std::span<const double> v, Pose& 
       Mat3 R;
       for (int r = 0; r < 3; ++r)
         for (int c = 0; c < 3; ++c)
-          R(r, c) = rep.column_major ? v[c * rows + r] : v[r * 4 + c];
+          R(r, c) = rep.column_major ? at(c * rows + r) : at(r * 4 + c);
       for (int r = 0; r < 3; ++r)
-        out.translation[r] = rep.column_major ? v[3 * rows + r] : v[r * 4 + 3];
+        out.translation[r] = rep.column_major ? at(3 * rows + r) : at(r * 4 + 3);
       if (rows == 4) {
-        const double b[4] = {rep.column_major ? v[3] : v[12], rep.column_major ? v[7] : v[13],
-                             rep.column_major ? v[11] : v[14], v[15]};
+        const double b[4] = {rep.column_major ? at(3) : at(12), rep.column_major ? at(7) : at(13),
+                             rep.column_major ? at(11) : at(14), at(15)};
         const double want[4] = {0, 0, 0, 1};
         for (int i = 0; i < 4; ++i)
           if (std::abs(b[i] - want[i]) > tol.bottom_row) return {DecodeStatus::bad_bottom_row, 0.0};
@@ -492,15 +506,15 @@ DecodeResult decode(const Representation& rep, std::span<const double> v, Pose& 
       break;
     }
     case RepKind::rotvec: {
-      const Vec3 r = Vec3(v[0], v[1], v[2]) * angle_scale;
+      const Vec3 r = Vec3(at(0), at(1), at(2)) * angle_scale;
       if (!std::isfinite(r.stableNorm()))
         return {DecodeStatus::not_finite, 0.0};  // angle overflows
       out.rotation = quat_from_rotvec(r);
       break;
     }
     case RepKind::axis_angle: {
-      Vec3 axis(v[0], v[1], v[2]);
-      const double angle = v[3] * angle_scale;
+      Vec3 axis(at(0), at(1), at(2));
+      const double angle = at(3) * angle_scale;
       const double n = normalize_scaled(axis);
       if (n == 0.0) {
         if (angle != 0.0) return {DecodeStatus::zero_axis, 0.0};
@@ -514,12 +528,12 @@ DecodeResult decode(const Representation& rep, std::span<const double> v, Pose& 
     case RepKind::euler: {
       // A sequence of fewer axes: the missing angles are 0 (v has only the ones given).
       const int n = rep.euler.count;
-      const Vec3 angles(v[0], n > 1 ? v[1] : 0.0, n > 2 ? v[2] : 0.0);
+      const Vec3 angles(at(0), n > 1 ? at(1) : 0.0, n > 2 ? at(2) : 0.0);
       out.rotation = quat_from_euler(rep.euler, angles * angle_scale);
       break;
     }
     case RepKind::mrp:
-      out.rotation = quat_from_mrp(Vec3(v[0], v[1], v[2]));
+      out.rotation = quat_from_mrp(Vec3(at(0), at(1), at(2)));
       break;
   }
   if (is_error(res.status)) return res;
@@ -595,7 +609,9 @@ DecodeResult check_turns(const Representation& rep, std::span<const double> v) {
 }
 
 EncodeResult encode(const Representation& rep, const Pose& pose_in, double* out) {
-  const Pose pose = rep.passive ? inverse(pose_in) : pose_in;
+  Pose passive_pose;
+  if (rep.passive) passive_pose = inverse(pose_in);
+  const Pose& pose = rep.passive ? passive_pose : pose_in;
   const double angle_scale = rep.degrees ? 1.0 / kDeg : 1.0;
   EncodeResult res;
   res.count = number_count(rep);
