@@ -920,10 +920,9 @@ void RowSource::read_numbers(const Row& row, const std::vector<size_t>& cols, do
   const bool in_range = row.fields.size() >= fields_read_;
   for (size_t k = 0; k < n; ++k) {
     if (in_range) {
-      // Not quoted: unquote would leave it as it is.
-      const std::string_view text = fields[col[k]];
+      // A quoted number fails here (parse_double reads no '"') and is read by number().
       double x;
-      if ((text.empty() || text.front() != '"') && io::parse_double(text, x) && std::isfinite(x)) {
+      if (io::parse_double(fields[col[k]], x) && std::isfinite(x)) {
         out[k] = x;
         continue;
       }

@@ -185,7 +185,8 @@ double scalar_at(const double* v, int i) {
 /// quaternion whose squares sum to exactly 1 passes unchanged. Where the squares would overflow
 /// or the norm be lost to underflow (|q| beyond about 2^±450), scaled by the largest component
 /// first (normalize_scaled).
-DecodeResult check_quat(double w, double x, double y, double z, Quat& q, const Tolerance& tol) {
+[[gnu::always_inline]] inline DecodeResult check_quat(double w, double x, double y, double z,
+                                                      Quat& q, const Tolerance& tol) {
   const double n2 = ((x * x + y * y) + z * z) + w * w;
   double n;
   if (n2 >= 0x1p-900 && n2 <= 0x1p900) {
@@ -202,8 +203,9 @@ DecodeResult check_quat(double w, double x, double y, double z, Quat& q, const T
 
 /// The quaternion numbers v[0..3] in the representation's order and convention as a unit
 /// Hamilton quaternion (check_quat), each number read on its own (scalar_at).
-DecodeResult read_unit_quat(const Representation& rep, const double* v, Quat& q,
-                            const Tolerance& tol) {
+[[gnu::always_inline]] inline DecodeResult read_unit_quat(const Representation& rep,
+                                                          const double* v, Quat& q,
+                                                          const Tolerance& tol) {
   const int first = rep.scalar_last ? 0 : 1;  // of x y z
   const double w = scalar_at(v, rep.scalar_last ? 3 : 0);
   const double x = scalar_at(v, first), y = scalar_at(v, first + 1), z = scalar_at(v, first + 2);
