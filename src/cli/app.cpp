@@ -169,9 +169,12 @@ int run(std::span<const std::string> args, Environment& env) {
     diag.finish();
     return status;
   } catch (const CLI::ParseError& e) {
-    const std::string explained = explain_usage_error(app, e, argc, argv.data());
-    diag.error(explained.empty() ? e.what() : explained);
-    diag.line("Run 'rotkit --help' for usage.");
+    // Said of the subcommand it was parsing, with that subcommand's help.
+    const std::vector<CLI::App*> subs = app.get_subcommands();
+    const std::string sub = subs.empty() || subs.front() == help ? "" : subs.front()->get_name();
+    diag.error(explain_usage_error(app, e, argc, argv.data(), sub));
+    diag.line(sub.empty() ? "Run 'rotkit --help' for usage."
+                          : fmt::format("Run 'rotkit {} --help' for usage.", sub));
     return 2;
   } catch (const UsageError& e) {
     diag.error(e.what());

@@ -163,16 +163,21 @@ static std::string unknown_name(const CLI::App& app, int argc, const char* const
 }
 
 std::string explain_usage_error(const CLI::App& app, const CLI::ParseError& error, int argc,
-                                const char* const* argv) {
-  if (dynamic_cast<const CLI::ExtrasError*>(&error) == nullptr) return {};
-  if (std::string found = unknown_name(app, argc, argv); !found.empty()) return found;
+                                const char* const* argv, const std::string& sub) {
+  const std::string prefix = sub.empty() ? "" : sub + ": ";
+  // An unknown option is said first: a value given to it also counts as a positional too many
+  // ("rpe REF EST --metric x": "files: At Most 2 required but received 3").
+  const bool is_extras = dynamic_cast<const CLI::ExtrasError*>(&error) != nullptr;
+  if (is_extras || dynamic_cast<const CLI::ArgumentMismatch*>(&error) != nullptr)
+    if (std::string found = unknown_name(app, argc, argv); !found.empty()) return found;
   // CLI11 2.3 joins the unexpected arguments last first; say them in the order given.
-  const std::vector<std::string> extras = app.remaining(true);
-  if (extras.empty()) return {};
+  const std::vector<std::string> extras =
+      is_extras ? app.remaining(true) : std::vector<std::string>{};
+  if (extras.empty()) return prefix + error.what();
   std::string list;
   for (const auto& e : extras)
     list += (list.empty() ? "" : " ") + e;
-  return fmt::format("The following argument{} not expected: {}",
+  return fmt::format("{}The following argument{} not expected: {}", prefix,
                      extras.size() == 1 ? " was" : "s were", list);
 }
 

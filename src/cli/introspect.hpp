@@ -33,10 +33,13 @@ std::string command_listing(const CLI::App& app);
 /// " (did you mean X?)" for the candidate closest to `text` within a few edits, else "".
 std::string did_you_mean(std::string_view text, const std::vector<std::string>& candidates);
 
-/// For a CLI11 parse error caused by an unknown subcommand or option, a clearer message naming it
-/// with a suggestion ("unknown subcommand 'conver' (did you mean convert?)"); else "".
+/// The message of a CLI11 parse error: an unknown subcommand or option named with a suggestion
+/// ("unknown subcommand 'conver' (did you mean convert?)", "rpe: unknown option '--metric'"),
+/// said before the count of positionals its value upsets; unexpected arguments in the order
+/// given; CLI11's own message otherwise, after the name of the subcommand `sub` it was parsing
+/// (empty: none).
 std::string explain_usage_error(const CLI::App& app, const CLI::ParseError& error, int argc,
-                                const char* const* argv);
+                                const char* const* argv, const std::string& sub);
 
 /// The visible subcommand names, in table order.
 std::vector<std::string> subcommand_names(const CLI::App& app);

@@ -50,8 +50,8 @@ TEST_CASE("app: usage errors are status 2 with one error line", "[app]") {
   // A command line CLI11 rejects: its message and the hint.
   const Run parse = run_rotkit({"convert", "--precision", "x"});
   CHECK(parse.status == 2);
-  CHECK(parse.err.starts_with("rotkit: error: "));
-  CHECK(parse.err.ends_with("\nRun 'rotkit --help' for usage.\n"));
+  CHECK(parse.err.starts_with("rotkit: error: convert: --precision: "));
+  CHECK(parse.err.ends_with("\nRun 'rotkit convert --help' for usage.\n"));
   // One the subcommand rejects (UsageError): no hint.
   const Run usage = run_rotkit({"convert", "--to", "quatt", "1,0,0,0"});
   CHECK(usage.status == 2);

@@ -240,5 +240,5 @@ TEST_CASE("diff: --by-time with A in ns and B in s, --time-unit and --time-unit-
   // The units are for --by-time.
   const auto misplaced = diff({"--time-unit", "ns", "a", "b"}, files);
   CHECK(misplaced.status == 2);
-  CHECK(misplaced.err.ends_with("\nRun 'rotkit --help' for usage.\n"));  // CLI11's parse error
+  CHECK(misplaced.err.ends_with("\nRun 'rotkit diff --help' for usage.\n"));  // CLI11's error
 }

@@ -1,3 +1,4 @@
+#include <fmt/format.h>
 #include <catch2/catch.hpp>
 
 #include "cli/introspect.hpp"
@@ -66,15 +67,23 @@ TEST_CASE("introspect: suggestions for mistyped names", "[introspect]") {
   CHECK(cli::did_you_mean("xyzzy", names).empty());
 
   // Through the real command line: exit status 2, the explained message, then CLI11's hint.
-  const auto explain = [](const std::vector<std::string>& args) {
+  // The hint names the subcommand being parsed, if any.
+  const auto explain = [](const std::vector<std::string>& args, std::string_view help = "") {
     const Run r = run_rotkit(args);
     CHECK(r.status == 2);
     CHECK(r.out.empty());
-    CHECK(r.err.ends_with("\nRun 'rotkit --help' for usage.\n"));
+    CHECK(r.err.ends_with(fmt::format("\nRun 'rotkit {}--help' for usage.\n", help)));
     return error_message(r);
   };
   CHECK(explain({"conver", "1,0,0,0"}) == "unknown subcommand 'conver' (did you mean convert?)");
-  CHECK(explain({"convert", "--form", "quat"}) ==
+  CHECK(explain({"convert", "--form", "quat"}, "convert ") ==
         "convert: unknown option '--form' (did you mean --from?)");
-  CHECK(explain({"--to", "quat", "convert"}).starts_with("option '--to' belongs to a subcommand"));
+  CHECK(explain({"--to", "quat", "convert"}, "convert ")
+            .starts_with("option '--to' belongs to a subcommand"));
+  // An unknown option given a value is named, not the positional too many its value makes.
+  CHECK(explain({"rpe", "a", "b", "--metric", "x"}, "rpe ") == "rpe: unknown option '--metric'");
+  // CLI11's own messages after the subcommand's name.
+  CHECK(explain({"rpe", "a", "b", "c"}, "rpe ") == "rpe: files: At Most 2 required but received 3");
+  CHECK(explain({"random", "5", "3"}, "random ") ==
+        "random: The following argument was not expected: 3");
 }

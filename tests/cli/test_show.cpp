@@ -134,7 +134,8 @@ TEST_CASE("show: bad input is a usage error naming ROT", "[show]") {
              Catch::Contains("did you mean"));
   const auto csv = run_rotkit({"show", "-F", "csv", "quat=1,0,0,0"});
   CHECK(csv.status == 2);
-  CHECK(csv.err.ends_with("\nRun 'rotkit --help' for usage.\n"));  // CLI11's check of -F
+  CHECK(csv.err.starts_with("rotkit: error: show: --format: "));  // CLI11's check of -F
+  CHECK(csv.err.ends_with("\nRun 'rotkit show --help' for usage.\n"));
 }
 
 TEST_CASE("show: a quaternion that is not unit is normalized with a warning", "[show]") {
