@@ -174,8 +174,9 @@ double normalize_scaled(V&& v) {
 
 /// v[i], read on its own. decode's numbers were just stored one at a time (by the number parser);
 /// reading two of them as one 16-byte load, as Eigen's packets and the compiler's vectorizer do,
-/// waits for both stores to retire (a store-to-load forwarding stall), which costs more than the
-/// conversion itself. A volatile read is never merged with its neighbour's.
+/// waits for both stores to retire (a store-to-load forwarding stall: about 2% of a quat->euler
+/// row, measured with perf's cpu-clock samples; callgrind counts no cycles). A volatile read is
+/// never merged with its neighbour's.
 double scalar_at(const double* v, int i) {
   return static_cast<const volatile double*>(v)[i];
 }
