@@ -41,11 +41,25 @@ int axis_index(char c) {
   }
 }
 
-Quat elementary(int axis, double angle) {
+/// A quaternion's w x y z as four scalars, kept in registers: Eigen's product reads each operand
+/// as two 16-byte packets, which stall on the scalar stores that have just built the operand.
+struct QuatParts {
+  double w, x, y, z;
+};
+
+/// The rotation by `angle` (radians) about coordinate axis `axis` (0 = x, 1 = y, 2 = z).
+[[gnu::always_inline]] inline QuatParts elementary(int axis, double angle) {
   const double s = std::sin(0.5 * angle), c = std::cos(0.5 * angle);
-  Quat q(c, 0, 0, 0);
-  q.vec()[axis] = s;
-  return q;
+  return {c, axis == 0 ? s : 0.0, axis == 1 ? s : 0.0, axis == 2 ? s : 0.0};
+}
+
+/// The Hamilton product a b, each component summed as Eigen's SSE and NEON quaternion product
+/// sums it (two products, then their pairs), so the result is that product's to the bit.
+[[gnu::always_inline]] inline QuatParts hamilton_product(const QuatParts& a, const QuatParts& b) {
+  return {(a.w * b.w - a.y * b.y) - (a.z * b.z + a.x * b.x),
+          (a.w * b.x + a.y * b.z) - (a.z * b.y - a.x * b.w),
+          (a.w * b.y + a.y * b.w) + (a.z * b.x - a.x * b.z),
+          (a.w * b.z - a.y * b.x) + (a.z * b.w + a.x * b.y)};
 }
 
 double wrap_pi(double a) {
@@ -110,12 +124,14 @@ const std::array<EulerSequence, 24>& all_euler_sequences() {
 }
 
 Quat quat_from_euler(const EulerSequence& seq, const Vec3& angles_rad) {
-  const Quat q1 = elementary(seq.axes[0], angles_rad[0]);
-  const Quat q2 = elementary(seq.axes[1], angles_rad[1]);
-  const Quat q3 = elementary(seq.axes[2], angles_rad[2]);
+  const QuatParts q1 = elementary(seq.axes[0], angles_rad[0]);
+  const QuatParts q2 = elementary(seq.axes[1], angles_rad[1]);
+  const QuatParts q3 = elementary(seq.axes[2], angles_rad[2]);
   // Intrinsic: rotate about the moving axes, first axis first: R = R1 R2 R3.
   // Extrinsic: rotate about the fixed axes, first axis first: R = R3 R2 R1.
-  return seq.intrinsic ? q1 * q2 * q3 : q3 * q2 * q1;
+  const QuatParts q = seq.intrinsic ? hamilton_product(hamilton_product(q1, q2), q3)
+                                    : hamilton_product(hamilton_product(q3, q2), q1);
+  return Quat(q.w, q.x, q.y, q.z);
 }
 
 EulerAngles euler_from_quat(const EulerSequence& seq, const Quat& q_in) {

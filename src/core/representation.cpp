@@ -611,10 +611,10 @@ DecodeResult check_turns(const Representation& rep, std::span<const double> v) {
   }
 }
 
-EncodeResult encode(const Representation& rep, const Pose& pose_in, double* out) {
-  Pose passive_pose;
-  if (rep.passive) passive_pose = inverse(pose_in);
-  const Pose& pose = rep.passive ? passive_pose : pose_in;
+namespace {
+
+/// encode's numbers of `pose` as it is (the caller inverts a passive one first).
+EncodeResult encode_numbers(const Representation& rep, const Pose& pose, double* out) {
   const double angle_scale = rep.degrees ? 1.0 / kDeg : 1.0;
   EncodeResult res;
   res.count = number_count(rep);
@@ -671,7 +671,15 @@ EncodeResult encode(const Representation& rep, const Pose& pose_in, double* out)
       break;
     }
   }
-  if (rep.passive && rep.has_translation())
+  return res;
+}
+
+}  // namespace
+
+EncodeResult encode(const Representation& rep, const Pose& pose, double* out) {
+  if (!rep.passive) return encode_numbers(rep, pose, out);
+  EncodeResult res = encode_numbers(rep, inverse(pose), out);
+  if (rep.has_translation())
     for (int i = 0; i < res.count; ++i)
       res.finite = res.finite && std::isfinite(out[i]);
   return res;

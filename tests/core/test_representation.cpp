@@ -503,6 +503,36 @@ TEST_CASE("Euler sequences of one or two axes: read only, scipy's from_euler('z'
   CHECK_THAT(parsed.error, Catch::Contains("one to three of x, y, z"));
 }
 
+TEST_CASE("quat_from_euler is Eigen's product of the three elementary quaternions, to the bit",
+          "[representation]") {
+  // quat_from_euler multiplies scalars in registers; its sums are ordered as Eigen's quaternion
+  // product orders them, so its results (and every Euler input's output) are that product's.
+  const auto elementary = [](int axis, double angle) {
+    Quat q(std::cos(0.5 * angle), 0, 0, 0);
+    q.vec()[axis] = std::sin(0.5 * angle);
+    return q;
+  };
+  rotkit::testing::Random rng(24);
+  std::vector<Vec3> angles = {Vec3(0, 0, 0), Vec3(-0.0, 0.0, -0.0), Vec3(kPi, -kPi, kPi / 2),
+                              Vec3(1e-9, -1e-9, 0), Vec3(0.3, kPi / 2, -0.4)};
+  for (int i = 0; i < 200; ++i)
+    angles.push_back(rng.in_cube(7.0));
+  for (const EulerSequence& seq : all_euler_sequences()) {
+    for (const Vec3& a : angles) {
+      INFO(seq.name() << " " << a.transpose());
+      const Quat q1 = elementary(seq.axes[0], a[0]), q2 = elementary(seq.axes[1], a[1]),
+                 q3 = elementary(seq.axes[2], a[2]);
+      const Quat want = seq.intrinsic ? q1 * q2 * q3 : q3 * q2 * q1;
+      const Quat got = quat_from_euler(seq, a);
+      for (int k = 0; k < 4; ++k) {
+        // Bits, not values: the sign of a zero is printed ("-0").
+        CHECK(std::signbit(got.coeffs()[k]) == std::signbit(want.coeffs()[k]));
+        CHECK(got.coeffs()[k] == want.coeffs()[k]);
+      }
+    }
+  }
+}
+
 TEST_CASE("nearest_spelling: the nearest candidate within max(floor, |text|/3) edits",
           "[representation]") {
   const std::vector<std::string> names = {"convert", "compose", "inverse"};
