@@ -194,9 +194,7 @@ int run(const AlignOptions& o, Context& ctx) {
   if (o.weights) throw UsageError("align: --weights is about the pairs of --vectors");
   if (o.input_option && o.input_option->count() > 0)
     throw UsageError("align: -i/--input is the input of --vectors; give REF and EST as files");
-  if (o.t.files.size() != 2) throw UsageError("align: expected two inputs, REF and EST");
-  if (o.t.files[0] == "-" && o.t.files[1] == "-")
-    throw UsageError("align: only one of REF and EST can be - (stdin)");
+  check_two_inputs(o.t.files, "align", "REF and EST");
   if (o.scale && o.yaw_only)
     throw UsageError("align: --scale and --yaw-only exclude each other (posyaw has no scale)");
   TrajectoryOptions t = o.t;

@@ -71,9 +71,7 @@ Examples:
 
 int run(const TrajectoryOptions& o, Context& ctx) {
   ctx.diag.set_quiet(o.common.quiet);
-  if (o.files.size() != 2) throw UsageError("ape: expected two inputs, REF and EST");
-  if (o.files[0] == "-" && o.files[1] == "-")
-    throw UsageError("ape: only one of REF and EST can be - (stdin)");
+  check_two_inputs(o.files, "ape", "REF and EST");
   check_plot_path(o.plot_path, "--plot");
   check_plot_path(o.plot_map_path, "--plot-map");
   const RelationChoice relation = parse_relation(o);

@@ -37,6 +37,15 @@ Outputs are canonical: every quaternion (JPL too) w >= 0, rotation angle in [0, 
 angles with the first and third in [-pi, pi] and the middle in [-pi/2, pi/2] (Tait-Bryan) or
 [0, pi] (proper Euler); at gimbal lock the third angle is set to 0 (one warning per stream).)";
 
+void check_two_inputs(const std::vector<std::string>& files, const std::string& command,
+                      const std::string& names) {
+  if (files.size() != 2)
+    throw UsageError(fmt::format("{}: expected two inputs, {}; got {}", command, names,
+                                 files.empty() ? "none" : std::to_string(files.size())));
+  if (files[0] == "-" && files[1] == "-")
+    throw UsageError(fmt::format("{}: only one of {} can be - (stdin)", command, names));
+}
+
 void reject_input_with_arguments(const CommonOptions& o, const std::string& command,
                                  const std::string& what) {
   if (o.input != "-")

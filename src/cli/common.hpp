@@ -6,6 +6,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "cli/diagnostics.hpp"
 #include "core/representation.hpp"
@@ -45,6 +46,12 @@ struct CommonOptions {
 /// input although `what` (rotations or values on the command line) replaces the input.
 void reject_input_with_arguments(const CommonOptions& o, const std::string& command,
                                  const std::string& what);
+
+/// Throws UsageError unless `files` holds two inputs, at most one of them - (stdin): "<command>:
+/// expected two inputs, REF and EST; got 3", "...: only one of REF and EST can be - (stdin)".
+/// `names` is how the command's help names them ("REF and EST").
+void check_two_inputs(const std::vector<std::string>& files, const std::string& command,
+                      const std::string& names);
 
 /// Parses a representation given to `option`, applying --degrees unless the text says :deg or
 /// :rad. Throws UsageError with a "did you mean" suggestion.

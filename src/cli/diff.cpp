@@ -444,9 +444,7 @@ class Diff {
 
 int run(const DiffOptions& o, Context& ctx) {
   ctx.diag.set_quiet(o.common.quiet);
-  if (o.files.size() != 2) throw UsageError("diff: expected two inputs, A and B");
-  if (o.files[0] == "-" && o.files[1] == "-")
-    throw UsageError("diff: only one of A and B can be - (stdin)");
+  check_two_inputs(o.files, "diff", "A and B");
   check_plot_path(o.plot_path, "--plot");
   const Representation from_a = resolve_representation(o.common.from, o.common.degrees, "--from");
   const Representation from_b = resolve_representation(o.from_b.empty() ? o.common.from : o.from_b,

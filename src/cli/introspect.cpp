@@ -162,6 +162,33 @@ static std::string unknown_name(const CLI::App& app, int argc, const char* const
   return {};
 }
 
+namespace {
+
+// CLI11's words for a wrong count of a subcommand's two inputs ("files is required", "files: At
+// Most 2 required but received 3") in the subcommand's: "ape: expected two inputs, REF and EST;
+// got 3", the inputs named as its help names them ("REF and EST: two files, ..."). Empty for
+// any other error.
+std::string explain_inputs_error(const CLI::App& app, const CLI::ParseError& error,
+                                 const std::string& sub) {
+  const CLI::App* s = sub.empty() ? nullptr : app.get_subcommand(sub);
+  const CLI::Option* files = s ? s->get_option_no_throw("files") : nullptr;
+  if (!files) return {};
+  const std::string_view what = error.what();
+  std::string_view got;
+  if (what == "files is required")
+    got = "none";
+  else if (what.starts_with("files: At ") && what.find(" required but received ") != what.npos)
+    got = what.substr(what.rfind(' ') + 1);
+  else
+    return {};
+  const std::string& about = files->get_description();
+  const size_t colon = about.find(':');
+  if (colon == std::string::npos || about.find(" and ") > colon) return {};
+  return fmt::format("{}: expected two inputs, {}; got {}", sub, about.substr(0, colon), got);
+}
+
+}  // namespace
+
 std::string explain_usage_error(const CLI::App& app, const CLI::ParseError& error, int argc,
                                 const char* const* argv, const std::string& sub) {
   const std::string prefix = sub.empty() ? "" : sub + ": ";
@@ -170,6 +197,7 @@ std::string explain_usage_error(const CLI::App& app, const CLI::ParseError& erro
   const bool is_extras = dynamic_cast<const CLI::ExtrasError*>(&error) != nullptr;
   if (is_extras || dynamic_cast<const CLI::ArgumentMismatch*>(&error) != nullptr)
     if (std::string found = unknown_name(app, argc, argv); !found.empty()) return found;
+  if (std::string inputs = explain_inputs_error(app, error, sub); !inputs.empty()) return inputs;
   // CLI11 2.3 joins the unexpected arguments last first; say them in the order given.
   const std::vector<std::string> extras =
       is_extras ? app.remaining(true) : std::vector<std::string>{};

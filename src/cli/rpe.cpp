@@ -580,9 +580,7 @@ std::vector<double> pair_errors(const RelationChoice& relation, const Trajectory
 
 int run(const RpeOptions& o, Context& ctx) {
   ctx.diag.set_quiet(o.t.common.quiet);
-  if (o.t.files.size() != 2) throw UsageError("rpe: expected two inputs, REF and EST");
-  if (o.t.files[0] == "-" && o.t.files[1] == "-")
-    throw UsageError("rpe: only one of REF and EST can be - (stdin)");
+  check_two_inputs(o.t.files, "rpe", "REF and EST");
   check_plot_path(o.t.plot_path, "--plot");
   check_plot_path(o.t.plot_map_path, "--plot-map");
   if (o.kitti + o.rpg + o.tum > 1)

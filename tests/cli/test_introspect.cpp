@@ -82,8 +82,19 @@ TEST_CASE("introspect: suggestions for mistyped names", "[introspect]") {
             .starts_with("option '--to' belongs to a subcommand"));
   // An unknown option given a value is named, not the positional too many its value makes.
   CHECK(explain({"rpe", "a", "b", "--metric", "x"}, "rpe ") == "rpe: unknown option '--metric'");
+  // A wrong count of two inputs in the subcommand's words, not CLI11's "files: At Most 2".
+  CHECK(explain({"rpe", "a", "b", "c"}, "rpe ") == "rpe: expected two inputs, REF and EST; got 3");
+  CHECK(explain({"ape"}, "ape ") == "ape: expected two inputs, REF and EST; got none");
+  CHECK(explain({"diff", "a"}, "diff ") == "diff: expected two inputs, A and B; got 1");
+  CHECK(explain({"align", "a", "b", "c"}, "align ") ==
+        "align: expected two inputs, REF and EST; got 3");
+  // align's inputs are optional to CLI11 (--vectors reads one): its own check says the same.
+  const Run none = run_rotkit({"align"});
+  CHECK(none.status == 2);
+  CHECK(error_message(none) == "align: expected two inputs, REF and EST; got none");
+  CHECK(error_message(run_rotkit({"ape", "-", "-"})) ==
+        "ape: only one of REF and EST can be - (stdin)");
   // CLI11's own messages after the subcommand's name.
-  CHECK(explain({"rpe", "a", "b", "c"}, "rpe ") == "rpe: files: At Most 2 required but received 3");
   CHECK(explain({"random", "5", "3"}, "random ") ==
         "random: The following argument was not expected: 3");
 }
