@@ -79,7 +79,7 @@ void start_rows(const RowSource& source, RowSink& sink, const RowRun& run) {
   for (size_t i = 0; i < layout.fields.size() && i < layout.names.size(); ++i)
     if (layout.fields[i].kind == OutputField::Kind::input && layout.fields[i].index == time_col)
       layout.names[i] = sink.time_name(layout.names[i]);
-  sink.write_headers(source, layout.names, HeaderLines::all);
+  sink.write_headers(source, layout.names, HeaderLines::all, &layout);
   sink.set_in_place(std::move(layout), time_col);
 }
 

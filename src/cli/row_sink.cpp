@@ -72,6 +72,43 @@ std::vector<bool> kept_fields(const RowSource& source, const std::vector<size_t>
   return keep;
 }
 
+// InPlaceLayout::titles: each header line above the names that splits into the rows' fields,
+// its cells in the order of `fields`; the rotation's cells (`rotation_cols`) in their order,
+// as many as --to writes (`rotation_count`): a group's one title stays at its place in the group.
+// Not laid out (written as read): several titles over a rotation whose count changes, or one
+// past the fields --to writes.
+std::vector<std::pair<size_t, std::vector<std::string>>> laid_out_titles(
+    const RowSource& source, const std::vector<OutputField>& fields,
+    const std::vector<size_t>& rotation_cols, size_t rotation_count) {
+  std::vector<size_t> rot = rotation_cols;
+  std::sort(rot.begin(), rot.end());
+  const std::vector<size_t>& numbers = source.layout().number_cols;
+  std::vector<std::pair<size_t, std::vector<std::string>>> titles;
+  for (const RowSource::HeldLine& h : source.held_lines()) {
+    if (!h.header || h.line >= source.names_line()) continue;
+    const std::vector<std::string> cells = source.header_cells(h.text);
+    if (cells.empty()) continue;
+    std::vector<std::string> over_rotation;
+    size_t titled = 0;
+    for (size_t c : rot) {
+      titled += !cells[c].empty();
+      if (!cells[c].empty() && over_rotation.size() >= rotation_count) titled = 2;
+      over_rotation.push_back(cells[c]);
+    }
+    if (titled > 1 && rot.size() != rotation_count) continue;  // as read
+    over_rotation.resize(rotation_count);
+    std::vector<std::string> line;
+    for (const OutputField& f : fields) {
+      if (f.kind == OutputField::Kind::rotation)
+        line.insert(line.end(), over_rotation.begin(), over_rotation.end());
+      else
+        line.push_back(cells[f.kind == OutputField::Kind::number ? numbers[f.index] : f.index]);
+    }
+    if (line != cells) titles.emplace_back(h.line, std::move(line));
+  }
+  return titles;
+}
+
 }  // namespace
 
 InPlaceLayout in_place_layout(const RowSource& source, const Representation& to,
@@ -103,6 +140,7 @@ InPlaceLayout in_place_layout(const RowSource& source, const Representation& to,
   }
   // Output names: the header's (or JSON keys), with the rotation's replaced.
   if (!layout.names_fit) return out;
+  out.titles = laid_out_titles(source, out.fields, rot, field_names(to).size());
   const std::vector<std::string>& names = source.field_names();
   const auto name_of = [&names](size_t col) { return col < names.size() ? names[col] : ""; };
   for (const OutputField& f : out.fields) {
@@ -155,16 +193,25 @@ void RowSink::open_arguments(std::string name) {
 }
 
 void RowSink::write_headers(const RowSource& source, const std::vector<std::string>& names,
-                            HeaderLines which) {
+                            HeaderLines which, const InPlaceLayout* in_place) {
   open(source);
   const bool fit = source.has_layout() && source.layout().names_fit && !names.empty();
   if (fit && writer_->is_json()) writer_->set_names(names);
   // JSON objects name their fields by keys: text output gets them as its header line.
   if (fit && source.is_json() && !o_.no_header) writer_->names_line("", names);
+  const auto laid_out = [in_place](size_t line) -> const std::vector<std::string>* {
+    if (in_place)
+      for (const auto& [title_line, cells] : in_place->titles)
+        if (title_line == line) return &cells;
+    return nullptr;
+  };
   for (const RowSource::HeldLine& h : source.held_lines()) {
     if (h.header && o_.no_header) continue;
+    const std::vector<std::string>* title = h.header ? laid_out(h.line) : nullptr;
     if (h.header && h.line == source.names_line() && fit && !source.is_json())
       writer_->names_line(source.names_prefix(), names);
+    else if (title && fit)
+      writer_->names_line("", *title);
     else if (h.header && (which == HeaderLines::all || (which == HeaderLines::names_and_comments &&
                                                         h.line == source.names_line())))
       writer_->header_line(h.text);

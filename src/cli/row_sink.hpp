@@ -20,6 +20,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "cli/common.hpp"
@@ -65,6 +66,12 @@ struct InPlaceLayout {
   /// The output's names: the input's, with the rotation's replaced by --to's (empty when the
   /// input's names do not fit its rows).
   std::vector<std::string> names;
+  /// Header lines above the names line that split into the rows' fields (RowSource::
+  /// header_cells), laid out as the output's fields, by line number: a grouped header's "Time
+  /// (s);Vicon Orientation;;;;IMU Gyroscope;;" stays over its fields when --keep drops some or
+  /// --to writes another count. Only lines whose layout changes; a line that cannot be laid out
+  /// (several titles over a rotation whose field count changes) is not here: written as read.
+  std::vector<std::pair<size_t, std::vector<std::string>>> titles;
 };
 
 /// The output fields of rows written in place of `source`'s (after its layout is known): every
@@ -107,8 +114,9 @@ class RowSink {
   /// Writes `source`'s held header lines (`which`), its names line replaced by `names` when the
   /// names fit its rows (RowLayout::names_fit; without a layout: never): for JSON output `names`
   /// become the keys. Opens the output first when needed.
+  /// With `in_place` (rows written in place), its titles replace the header lines they lay out.
   void write_headers(const RowSource& source, const std::vector<std::string>& names,
-                     HeaderLines which);
+                     HeaderLines which, const InPlaceLayout* in_place = nullptr);
   /// A header line of `names` (JSON: the keys) whatever the input had: diff --summary.
   void write_names(const std::vector<std::string>& names);
   /// A comment or header line, as read.

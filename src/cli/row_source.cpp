@@ -981,6 +981,20 @@ const std::string& RowSource::names_prefix() const {
   return reader_->names_prefix();
 }
 
+std::vector<std::string> RowSource::header_cells(std::string_view text) const {
+  if (!has_layout_ || reader_->is_json() || reader_->format() == io::InputFormat::whitespace)
+    return {};
+  std::vector<std::string_view> raw;
+  reader_->split(text, raw);
+  const size_t count = layout_.field_count;
+  if (raw.size() < count) return {};
+  for (size_t i = count; i < raw.size(); ++i)
+    if (!trim_blanks(raw[i]).empty()) return {};
+  std::vector<std::string> cells = reader_->header_fields(text, nullptr);
+  cells.resize(count);
+  return cells;
+}
+
 io::OutputOptions RowSource::output_options() const {
   if (from_arguments_) return output_format_option(o_);  // values from the command line: CSV
   return output_options_like(o_, *reader_);

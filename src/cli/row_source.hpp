@@ -267,6 +267,12 @@ class RowSource {
   /// row, and its prefix ("#", "# " or ""), kept when the line is rewritten.
   size_t names_line() const;
   const std::string& names_prefix() const;
+  /// The fields of a held header line above the names line, read as the names are (unquoted,
+  /// trimmed), when the line splits into the rows' fields (trailing empty ones aside, as
+  /// ";W;X;Y;Z;" over rows of 4): a grouped header's titles over their fields. Empty otherwise:
+  /// a title of another shape, and any line of whitespace-separated input (whose names split
+  /// by spaces, not into its fields) or JSON. After the first data row.
+  std::vector<std::string> header_cells(std::string_view text) const;
 
   /// The options the source was made with (--skip-invalid, --threads, ...), and its context.
   const CommonOptions& options() const { return o_; }

@@ -93,6 +93,9 @@ class RecordReader {
 
   /// Splits a text line with this reader's delimiter (exposed for tests and the header rewrite).
   void split(std::string_view line, std::vector<std::string_view>& fields) const;
+  /// The names of the fields of header line `text` (quotes, surrounding spaces and a leading '#'
+  /// removed, trailing empty names dropped); `prefix` (when given) is set to what precedes them.
+  std::vector<std::string> header_fields(std::string_view text, std::string* prefix) const;
 
  private:
   bool read_line(std::string_view& line);
@@ -109,9 +112,6 @@ class RecordReader {
   /// Whitespace names detected over a first data row with fewer fields: one name for one column
   /// ("yaw (deg)"), or units split off their names merged back ("timestamp [ns]").
   void fit_whitespace_names(std::string_view names_line, std::string_view first_data);
-  /// The names of the fields of header line `text` (quotes, surrounding spaces and a leading '#'
-  /// removed, trailing empty names dropped); `prefix` (when given) is set to what precedes them.
-  std::vector<std::string> header_fields(std::string_view text, std::string* prefix) const;
   bool pop_held(Record& record);
   bool next_json(Record& record);
   void parse_json_row(std::string_view text, size_t line, Record& record);
