@@ -40,8 +40,11 @@ double hypot_dd(double x, double y) {
   return r + (std::fma(-r, r, s) + std::fma(x, x, -x2) + std::fma(y, y, -y2)) / (2.0 * r);
 }
 
-// The libm work of one quaternion -> three angles; values[0..3] in, values[0..2] out.
-void euler_math(double* values) {
+// The libm work of one quaternion -> three angles; values[0..3] in, values[0..2] out. Not
+// inlined into the row loop, where GCC takes the branch that calls it for a cold one and compiles
+// it for size (each sqrt a call into libm instead of the instruction): a floor slower than the
+// work it stands for. rotkit's conversion is a call per row too.
+[[gnu::noinline]] void euler_math(double* values) {
   const double n = std::sqrt(values[0] * values[0] + values[1] * values[1] + values[2] * values[2] +
                              values[3] * values[3]);
   const double w = values[0] / n, x = values[1] / n, y = values[2] / n, z = values[3] / n;
@@ -56,6 +59,7 @@ void euler_math(double* values) {
 }
 
 // The libm work of three angles in degrees -> a rotation matrix; values[0..2] in, [0..8] out.
+// Inlined: its libm calls are calls either way, and its nine results stay in registers.
 void sincos_math(double* values) {
   constexpr double kRadPerDeg = 3.14159265358979323846 / 180.0;
   const double a = values[0] * kRadPerDeg, b = values[1] * kRadPerDeg, c = values[2] * kRadPerDeg;
