@@ -70,7 +70,8 @@ struct InPlaceLayout {
   /// header_cells), laid out as the output's fields, by line number: a grouped header's "Time
   /// (s);Vicon Orientation;;;;IMU Gyroscope;;" stays over its fields when --keep drops some or
   /// --to writes another count. Only lines whose layout changes; a line that cannot be laid out
-  /// (several titles over a rotation whose field count changes) is not here: written as read.
+  /// (several titles over a rotation whose field count changes, or a title past the fields --to
+  /// writes) is not here: written as read.
   std::vector<std::pair<size_t, std::vector<std::string>>> titles;
 };
 

@@ -53,8 +53,10 @@ struct QuatParts {
   return {c, axis == 0 ? s : 0.0, axis == 1 ? s : 0.0, axis == 2 ? s : 0.0};
 }
 
-/// The Hamilton product a b, each component summed as Eigen's SSE and NEON quaternion product
-/// sums it (two products, then their pairs), so the result is that product's to the bit.
+/// The Hamilton product a b, each component summed as Eigen's SIMD quaternion product (x86-64,
+/// arm64) sums it (two products, then their pairs), so the result is that product's to the bit.
+/// With an elementary operand each sum has at most two terms that are not zero: any order gives
+/// the same values, and only a zero's sign depends on it.
 [[gnu::always_inline]] inline QuatParts hamilton_product(const QuatParts& a, const QuatParts& b) {
   return {(a.w * b.w - a.y * b.y) - (a.z * b.z + a.x * b.x),
           (a.w * b.x + a.y * b.z) - (a.z * b.y - a.x * b.w),
