@@ -53,7 +53,7 @@ std::string help_text(const CLI::App& app, const std::map<const CLI::App*, Runne
                       const std::string& topic) {
   if (topic.empty()) return app.help();
   for (const auto& [sub, runner] : runners)
-    if (sub->get_name() == topic) return sub->help();
+    if (sub->get_name() == topic) return sub->help(app.get_name());  // "Usage: rotkit CMD ..."
   throw UsageError(fmt::format("help: unknown subcommand '{}'{}", topic,
                                did_you_mean(topic, subcommand_names(app))));
 }
@@ -123,6 +123,7 @@ int run(std::span<const std::string> args, Environment& env) {
       "integrate rotations in any representation.",
       "rotkit"};
   app.set_version_flag("-V,--version", fmt::format("rotkit {}", ROTKIT_VERSION));
+  app.formatter(usage_formatter());  // before the subcommands, which take their parent's
   app.require_subcommand(0, 1);
   // Only the subcommand named first has its options built (the others are listed by name and
   // summary), so that a one-row run does not pay for every subcommand's options. Anything else

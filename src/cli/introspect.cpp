@@ -181,13 +181,41 @@ std::string explain_inputs_error(const CLI::App& app, const CLI::ParseError& err
     got = what.substr(what.rfind(' ') + 1);
   else
     return {};
-  const std::string& about = files->get_description();
-  const size_t colon = about.find(':');
-  if (colon == std::string::npos || about.find(" and ") > colon) return {};
-  return fmt::format("{}: expected two inputs, {}; got {}", sub, about.substr(0, colon), got);
+  const auto names = two_input_names(files->get_description());
+  if (!names) return {};
+  return fmt::format("{}: expected two inputs, {} and {}; got {}", sub, names->first, names->second,
+                     got);
 }
 
+class UsageFormatter : public CLI::Formatter {
+ public:
+  std::string make_option_usage(const CLI::Option* opt) const override {
+    const auto names = two_input_names(opt->get_description());
+    if (!names) return CLI::Formatter::make_option_usage(opt);
+    const std::string both = names->first + " " + names->second;
+    return opt->get_required() ? both : "[" + both + "]";
+  }
+};
+
 }  // namespace
+
+std::optional<std::pair<std::string, std::string>> two_input_names(std::string_view description) {
+  const std::string_view head = description.substr(0, description.find(':'));
+  const size_t at = head.find(" and ");
+  if (head.size() == description.size() || at == std::string_view::npos) return std::nullopt;
+  const std::string_view a = head.substr(0, at), b = head.substr(at + 5);
+  const auto is_name = [](std::string_view w) {
+    return !w.empty() && std::all_of(w.begin(), w.end(), [](char c) {
+      return std::isupper(static_cast<unsigned char>(c)) != 0;
+    });
+  };
+  if (!is_name(a) || !is_name(b)) return std::nullopt;
+  return std::pair{std::string(a), std::string(b)};
+}
+
+std::shared_ptr<CLI::Formatter> usage_formatter() {
+  return std::make_shared<UsageFormatter>();
+}
 
 std::string explain_usage_error(const CLI::App& app, const CLI::ParseError& error, int argc,
                                 const char* const* argv, const std::string& sub) {

@@ -2,8 +2,11 @@
 /// What the app knows about itself, read from the CLI11 tree that the command table builds: the
 /// hidden `rotkit __commands` listing (the one source of the shell completions and of the man
 /// page check), and "did you mean" suggestions for mistyped subcommands and options.
+#include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -40,6 +43,15 @@ std::string did_you_mean(std::string_view text, const std::vector<std::string>& 
 /// (empty: none).
 std::string explain_usage_error(const CLI::App& app, const CLI::ParseError& error, int argc,
                                 const char* const* argv, const std::string& sub);
+
+/// The names of a subcommand's two inputs, as the description of their positional gives them:
+/// "REF and EST: two files, ..." is {"REF", "EST"}; nullopt for any other description.
+std::optional<std::pair<std::string, std::string>> two_input_names(std::string_view description);
+
+/// CLI11's help formatter, but a positional of two inputs (two_input_names) is written in the
+/// usage line by their names, as the man page writes it: "rotkit ape [OPTIONS] REF EST" (CLI11:
+/// "files(2x)"), align's optional pair "[REF EST]" (CLI11: "[files(1x)]").
+std::shared_ptr<CLI::Formatter> usage_formatter();
 
 /// The visible subcommand names, in table order.
 std::vector<std::string> subcommand_names(const CLI::App& app);

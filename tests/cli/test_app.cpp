@@ -32,6 +32,16 @@ TEST_CASE("app: help and the version go to stdout with status 0", "[app]") {
   CHECK(option.status == 0);
   CHECK(option.err.empty());
   CHECK(option.out.find("-f,--from REP") != std::string::npos);
+  // `help CMD` is `CMD --help`, its usage line named "rotkit CMD" (it said "Usage: convert").
+  CHECK(sub.out == option.out);
+  CHECK(option.out.find("\nUsage: rotkit convert [OPTIONS] [values...]\n") != std::string::npos);
+  // Two inputs are named in the usage line as the man page names them, not "files(2x)".
+  CHECK(run_rotkit({"ape", "--help"}).out.find("\nUsage: rotkit ape [OPTIONS] REF EST\n") !=
+        std::string::npos);
+  CHECK(run_rotkit({"help", "diff"}).out.find("\nUsage: rotkit diff [OPTIONS] A B\n") !=
+        std::string::npos);
+  CHECK(run_rotkit({"align", "--help"}).out.find("\nUsage: rotkit align [OPTIONS] [REF EST]\n") !=
+        std::string::npos);
   const Run version = run_rotkit({"--version"});
   CHECK(version.status == 0);
   // The version the top-level CMakeLists.txt declares (project(rotkit VERSION x.y.z ...)).

@@ -59,6 +59,20 @@ TEST_CASE("introspect: the listing walks every subcommand and option", "[introsp
   CHECK(listing.find("values\trep\tquat quat:xyzw") != std::string::npos);
 }
 
+TEST_CASE("introspect: two inputs named by their positional's description", "[introspect]") {
+  const auto ref_est = cli::two_input_names("REF and EST: two files, or one file and - (stdin)");
+  REQUIRE(ref_est);
+  CHECK(ref_est->first == "REF");
+  CHECK(ref_est->second == "EST");
+  CHECK(cli::two_input_names("A and B: two files")->second == "B");
+  for (const char* other : {"Inputs, each its own lines (- is stdin; none: -i, default stdin)",
+                            "REF and EST", "ref and est: files", "REF and: x", "How many rotations",
+                            "The rotation: REP=NUMBERS (e.g. euler:ZYX:deg=90,0,0)"}) {
+    INFO(other);
+    CHECK_FALSE(cli::two_input_names(other));
+  }
+}
+
 TEST_CASE("introspect: suggestions for mistyped names", "[introspect]") {
   const std::vector<std::string> names = {"convert", "compose", "show", "random"};
   CHECK(cli::did_you_mean("conver", names) == " (did you mean convert?)");
