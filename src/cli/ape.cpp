@@ -82,7 +82,8 @@ int run(const TrajectoryOptions& o, Context& ctx) {
         "rpe's (ape's dist is the distance of the positions)");
   const PairError error_of = [&](const Pose& world_T_ref, const Pose& world_T_est) {
     if (relation.measure == RelationChoice::Measure::distance)
-      return distance_error(world_T_est.translation - world_T_ref.translation, Vec3::Zero());
+      return distance_error(world_T_est.translation - world_T_ref.translation, Vec3::Zero()) *
+             relation.scale;
     return pose_error(between(world_T_ref, world_T_est), relation.relation) * relation.scale;
   };
   if (streamable(o) && stream_errors(o, ctx, error_of, "ape_" + relation.name)) return 0;

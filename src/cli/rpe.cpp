@@ -568,7 +568,7 @@ std::vector<double> pair_errors(const RelationChoice& relation, const Trajectory
     const Vec3 ref_delta = ref_of(p.j).translation - ref_of(p.i).translation;
     const Vec3 est_delta = est_of(p.j).translation - est_of(p.i).translation;
     if (relation.measure == RelationChoice::Measure::distance) {
-      errors.push_back(distance_error(ref_delta, est_delta));
+      errors.push_back(distance_error(ref_delta, est_delta) * relation.scale);
       kept.push_back(k);
     } else if (const std::optional<double> r = distance_error_ratio(ref_delta, est_delta)) {
       errors.push_back(*r);
@@ -682,6 +682,7 @@ Runner setup_rpe(CLI::App& app) {
       "--pairs-from-ref", o->pairs_from_ref,
       "Choose the pairs on REF's poses instead of EST's (evo's --pairs_from_reference)"));
   o->pair_options.push_back(app.get_option("--relation"));
+  o->pair_options.push_back(app.get_option("--change-unit"));
   app.add_flag("--kitti", o->kitti,
                "The KITTI odometry benchmark's drift: segments of 100-800 m of REF's path, "
                "translation in %, rotation in deg/100 m (replaces --delta, --relation)");
@@ -690,7 +691,7 @@ Runner setup_rpe(CLI::App& app) {
                "(--delta, --delta-unit; default 1 s), association and errors (trans, rot_deg)");
   for (const char* name :
        {"--align", "--assoc", "--max-dt", "--by-index", "--n-to-align", "--project-to-plane",
-        "--plot", "--plot-map", "--all-pairs", "--pairs-from-ref", "--relation"})
+        "--plot", "--plot-map", "--all-pairs", "--pairs-from-ref", "--relation", "--change-unit"})
     o->tum_refused.push_back(app.get_option(name));
   app.add_flag("--rpg", o->rpg,
                "rpg_trajectory_evaluation's relative error: sub-trajectories of --lengths of "

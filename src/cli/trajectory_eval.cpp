@@ -130,6 +130,12 @@ void add_trajectory_options(CLI::App& app, TrajectoryOptions& o, bool evaluation
     app.add_flag("-d,--degrees", o.common.degrees,
                  "The angle relation in degrees (and the angles of --from/--from-b unless they "
                  "say :rad)");
+    app.add_option("--change-unit", o.change_unit,
+                   "The errors in UNIT, as evo's --change_unit: mm, cm, m or km for trans and "
+                   "dist (default m), deg or rad for angle (default rad, deg with --degrees); "
+                   "the error field's name ends with it (ape_trans_cm)")
+        ->type_name("UNIT")
+        ->check(CLI::IsMember({"mm", "cm", "m", "km", "deg", "rad"}));
     app.add_flag("--summary", o.summary,
                  "Print only count rmse mean median std min max sse of the errors");
     app.add_flag("-v,--verbose", o.verbose,
@@ -160,6 +166,41 @@ void add_trajectory_options(CLI::App& app, TrajectoryOptions& o, bool evaluation
       ->required();
 }
 
+namespace {
+
+// --change-unit on the relation chosen: its scale and the name's unit. Lengths (trans, dist)
+// in metres by default, named without a unit (ape_trans) unless another is chosen
+// (ape_trans_cm); angles named with theirs (ape_angle_deg). Throws UsageError for a relation
+// without a unit or a unit of the other kind.
+void change_unit(const TrajectoryOptions& o, RelationChoice& c) {
+  static constexpr std::pair<const char*, double> kLengths[] = {
+      {"mm", 1e3}, {"cm", 1e2}, {"m", 1.0}, {"km", 1e-3}};
+  const std::string& unit = o.change_unit;
+  const bool length = c.name == "trans" || c.name == "dist";
+  const bool angle =
+      c.relation == PoseRelation::angle && c.measure == RelationChoice::Measure::pose;
+  if (!length && !angle)
+    throw UsageError(
+        fmt::format("--change-unit: --relation {} has no unit to change ({})", o.relation,
+                    o.relation == "dist_ratio" ? "a percentage" : "a norm of a matrix difference"));
+  const bool is_angle_unit = unit == "deg" || unit == "rad";
+  if (length == is_angle_unit)
+    throw UsageError(fmt::format("--change-unit: {} is {} unit; --relation {} is {} (use {})", unit,
+                                 is_angle_unit ? "an angle" : "a length", o.relation,
+                                 length ? "a length" : "an angle",
+                                 length ? "mm, cm, m or km" : "deg or rad"));
+  if (angle) {
+    c.name = "angle_" + unit;
+    c.scale = unit == "deg" ? 180.0 / std::numbers::pi : 1.0;
+    return;
+  }
+  for (const auto& [name, per_metre] : kLengths)
+    if (unit == name) c.scale = per_metre;
+  if (unit != "m") c.name += "_" + unit;
+}
+
+}  // namespace
+
 RelationChoice parse_relation(const TrajectoryOptions& o) {
   RelationChoice c;
   if (o.relation == "trans") {
@@ -184,6 +225,7 @@ RelationChoice parse_relation(const TrajectoryOptions& o) {
         fmt::format("--relation: unknown relation '{}' (trans, rot, full, angle, dist, dist_ratio)",
                     o.relation));
   }
+  if (!o.change_unit.empty()) change_unit(o, c);
   return c;
 }
 
@@ -865,11 +907,15 @@ namespace rotkit::cli {
 
 namespace {
 
-/// The unit of an error named ape_trans, rpe_angle_deg, ...: "" for rot and full.
+/// The unit of an error named ape_trans, ape_dist_cm, rpe_angle_deg, ... (parse_relation's
+/// names): "" for rot and full, % for dist_ratio.
 std::string error_unit(const std::string& error_name) {
-  if (error_name.ends_with("_trans")) return "m";
-  if (error_name.ends_with("_deg")) return "deg";
-  if (error_name.ends_with("_rad")) return "rad";
+  if (error_name.ends_with("_trans") || error_name.ends_with("_dist")) return "m";
+  if (error_name.ends_with("_ratio")) return "%";
+  const std::size_t at = error_name.rfind('_');
+  const std::string suffix = error_name.substr(at + 1);
+  for (const char* unit : {"mm", "cm", "km", "deg", "rad"})
+    if (suffix == unit) return suffix;
   return "";
 }
 

@@ -55,6 +55,9 @@ struct TrajectoryOptions {
   /// none.
   std::string project_to_plane;
   std::string relation = "trans";
+  /// --change-unit (evo's --change_unit): the errors' unit, mm cm m km (trans, dist) or deg rad
+  /// (angle); empty: m, and rad or deg as --degrees says.
+  std::string change_unit;
   bool summary = false;
   bool verbose = false;
   std::vector<std::string> files;

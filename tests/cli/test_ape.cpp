@@ -131,10 +131,10 @@ TEST_CASE("ape, rpe: every reference case, per pair and summarized", "[ape][refe
 
 TEST_CASE(
     "ape, rpe --project-to-plane, --relation dist and dist_ratio, --t-start, --downsample, "
-    "--motion-filter: evo's own figures (gen_evo_reference.py)",
+    "--motion-filter, --change-unit: evo's own figures (gen_evo_reference.py)",
     "[ape][reference]") {
   const nlohmann::json& doc = rotkit::testing::reference("evo_reference.json");
-  REQUIRE(doc["cases"].size() == 23);
+  REQUIRE(doc["cases"].size() == 29);
   // evo's angles come from rotation matrices (so3_log), rotkit's from quaternions: small angles
   // in degrees differ by up to 2.8e-14 (5e-16 rad). dist_ratio divides a difference of two
   // distances, |d_ref| - |d_est|, by |d_ref|: where they nearly cancel (1.4e-5 of 0.05 m) the

@@ -2,7 +2,7 @@
 """Reference figures for `rotkit ape/rpe` computed by evo itself: --project-to-plane (evo's
 --project_to_plane), --relation dist / dist_ratio (point_distance, point_distance_error_ratio),
 --align scale (-s without -a), --t-start / --t-end (--t_start, --t_end), --downsample and
---motion-filter (--downsample, --motion_filter).
+--motion-filter (--downsample, --motion_filter), --change-unit (--change_unit).
 
     /usr/bin/python3 tests/reference/gen_evo_reference.py --evo EVO_SOURCE
     /usr/bin/python3 tests/reference/gen_evo_reference.py --evo EVO_SOURCE --verify-only
@@ -61,6 +61,13 @@ CASES = [
     ["rpe", "--align", "se3", "--motion-filter", "0.02,2", "--delta", "2"],
     ["rpe", "--downsample", "120", "--motion-filter", "0.01,1", "--delta", "0.5",
      "--delta-unit", "m"],
+    # --change-unit (evo's --change_unit: metric.change_unit after process_data).
+    ["ape", "--align", "se3", "--change-unit", "cm"],
+    ["ape", "--relation", "dist", "--change-unit", "mm"],
+    ["ape", "--relation", "angle", "--change-unit", "deg"],
+    ["ape", "--relation", "angle", "--degrees", "--change-unit", "rad"],
+    ["rpe", "--align", "sim3", "--delta", "0.5", "--delta-unit", "m", "--change-unit", "km"],
+    ["rpe", "--relation", "angle", "--degrees", "--delta", "3", "--change-unit", "rad"],
 ]
 
 
@@ -140,6 +147,9 @@ def run_case(args, evo):
             pairs = [(i, j) for i, j in pairs
                      if np.linalg.norm(ref.positions_xyz[i] - ref.positions_xyz[j]) != 0]
         first = [i for i, _ in pairs]
+    change = option(args, "--change-unit")
+    if change:
+        metric.change_unit(metrics.Unit(change))
     assert len(first) == len(metric.error)
     rows = [[text_of[float(ref.timestamps[i])], float(e)] for i, e in zip(first, metric.error)]
     stats = metric.get_all_statistics()
