@@ -189,11 +189,23 @@ std::string explain_inputs_error(const CLI::App& app, const CLI::ParseError& err
 
 class UsageFormatter : public CLI::Formatter {
  public:
+  // The usage line: "REF EST" (or "[REF EST]"), not "files(2x)".
   std::string make_option_usage(const CLI::Option* opt) const override {
     const auto names = two_input_names(opt->get_description());
     if (!names) return CLI::Formatter::make_option_usage(opt);
     const std::string both = names->first + " " + names->second;
     return opt->get_required() ? both : "[" + both + "]";
+  }
+  // The Positionals section: "REF EST REQUIRED", not "files FILE x 2 REQUIRED".
+  std::string make_option_name(const CLI::Option* opt, bool is_positional) const override {
+    const auto names = is_positional ? two_input_names(opt->get_description()) : std::nullopt;
+    if (!names) return CLI::Formatter::make_option_name(opt, is_positional);
+    return names->first + " " + names->second;
+  }
+  std::string make_option_opts(const CLI::Option* opt) const override {
+    if (!opt->get_positional() || !two_input_names(opt->get_description()))
+      return CLI::Formatter::make_option_opts(opt);
+    return opt->get_required() ? " " + get_label("REQUIRED") : "";
   }
 };
 

@@ -42,6 +42,9 @@ TEST_CASE("app: help and the version go to stdout with status 0", "[app]") {
         std::string::npos);
   CHECK(run_rotkit({"align", "--help"}).out.find("\nUsage: rotkit align [OPTIONS] [REF EST]\n") !=
         std::string::npos);
+  // And so in the Positionals section (CLI11: "files FILE x 2 REQUIRED").
+  CHECK(run_rotkit({"rpe", "--help"}).out.find("\n  REF EST REQUIRED  ") != std::string::npos);
+  CHECK(run_rotkit({"rpe", "--help"}).out.find("files FILE") == std::string::npos);
   const Run version = run_rotkit({"--version"});
   CHECK(version.status == 0);
   // The version the top-level CMakeLists.txt declares (project(rotkit VERSION x.y.z ...)).
