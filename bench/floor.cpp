@@ -41,9 +41,9 @@ double hypot_dd(double x, double y) {
 }
 
 // The libm work of one quaternion -> three angles; values[0..3] in, values[0..2] out. Not
-// inlined into the row loop, where GCC takes the branch that calls it for a cold one and compiles
-// it for size (each sqrt a call into libm instead of the instruction): a floor slower than the
-// work it stands for. rotkit's conversion is a call per row too.
+// inlined: inlined into the row loop, behind its branch on --math, GCC 12 -O3 compiled it as
+// code seldom run (each sqrt a call into libm instead of the instruction): a floor slower than
+// the work it stands for. rotkit's conversion is a call per row too.
 [[gnu::noinline]] void euler_math(double* values) {
   const double n = std::sqrt(values[0] * values[0] + values[1] * values[1] + values[2] * values[2] +
                              values[3] * values[3]);
