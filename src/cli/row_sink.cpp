@@ -73,17 +73,15 @@ std::vector<bool> kept_fields(const RowSource& source, const std::vector<size_t>
 }
 
 // InPlaceLayout::titles: each header line above the names that splits into the rows' fields,
-// its cells in the order of `fields`; the rotation's cells (`rotation_cols`) in their order,
-// as many as --to writes (`rotation_count`): a group's one title stays at its place in the group.
-// Not laid out (written as read): several titles over a rotation whose count changes, or one
-// past the fields --to writes.
-std::vector<std::pair<size_t, std::vector<std::string>>> laid_out_titles(
-    const RowSource& source, const std::vector<OutputField>& fields,
-    const std::vector<size_t>& rotation_cols, size_t rotation_count) {
+// its cells in the order of out.fields; the rotation's cells (`rotation_cols`) in their order, as
+// many as are written (`rotation_count`): a group's one title stays at its place in the group.
+// Not laid out (InPlaceLayout::unfitting, written as read): several titles over a rotation whose
+// count changes, or one past the fields written.
+void lay_out_titles(const RowSource& source, const std::vector<size_t>& rotation_cols,
+                    size_t rotation_count, InPlaceLayout& out) {
   std::vector<size_t> rot = rotation_cols;
   std::sort(rot.begin(), rot.end());
   const std::vector<size_t>& numbers = source.layout().number_cols;
-  std::vector<std::pair<size_t, std::vector<std::string>>> titles;
   for (const RowSource::HeldLine& h : source.held_lines()) {
     if (!h.header || h.line >= source.names_line()) continue;
     const std::vector<std::string> cells = source.header_cells(h.text);
@@ -95,18 +93,20 @@ std::vector<std::pair<size_t, std::vector<std::string>>> laid_out_titles(
       if (!cells[c].empty() && over_rotation.size() >= rotation_count) titled = 2;
       over_rotation.push_back(cells[c]);
     }
-    if (titled > 1 && rot.size() != rotation_count) continue;  // as read
+    if (titled > 1 && rot.size() != rotation_count) {
+      out.unfitting.push_back(h.line);  // as read
+      continue;
+    }
     over_rotation.resize(rotation_count);
     std::vector<std::string> line;
-    for (const OutputField& f : fields) {
+    for (const OutputField& f : out.fields) {
       if (f.kind == OutputField::Kind::rotation)
         line.insert(line.end(), over_rotation.begin(), over_rotation.end());
       else
         line.push_back(cells[f.kind == OutputField::Kind::number ? numbers[f.index] : f.index]);
     }
-    if (line != cells) titles.emplace_back(h.line, std::move(line));
+    if (line != cells) out.titles.emplace_back(h.line, std::move(line));
   }
-  return titles;
 }
 
 }  // namespace
@@ -140,7 +140,7 @@ InPlaceLayout in_place_layout(const RowSource& source, const Representation& to,
   }
   // Output names: the header's (or JSON keys), with the rotation's replaced.
   if (!layout.names_fit) return out;
-  out.titles = laid_out_titles(source, out.fields, rot, field_names(to).size());
+  lay_out_titles(source, rot, write_rotation ? field_names(to).size() : rot.size(), out);
   const std::vector<std::string>& names = source.field_names();
   const auto name_of = [&names](size_t col) { return col < names.size() ? names[col] : ""; };
   for (const OutputField& f : out.fields) {
@@ -208,6 +208,15 @@ void RowSink::write_headers(const RowSource& source, const std::vector<std::stri
   for (const RowSource::HeldLine& h : source.held_lines()) {
     if (h.header && o_.no_header) continue;
     const std::vector<std::string>* title = h.header ? laid_out(h.line) : nullptr;
+    if (h.header && in_place && fit &&
+        std::find(in_place->unfitting.begin(), in_place->unfitting.end(), h.line) !=
+            in_place->unfitting.end()) {
+      const std::string what = fmt::format(
+          "this header line is written as read: its titles over the rotation's fields do not "
+          "map onto the {} fields of {}",
+          field_names(to_).size(), to_string(to_));
+      ctx_.diag.warn(fmt::format("{}:{}: {}", source.input_name(), h.line, what), what);
+    }
     if (h.header && h.line == source.names_line() && fit && !source.is_json())
       writer_->names_line(source.names_prefix(), names);
     else if (title && fit)

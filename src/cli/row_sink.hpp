@@ -73,6 +73,8 @@ struct InPlaceLayout {
   /// (several titles over a rotation whose field count changes, or a title past the fields --to
   /// writes) is not here: written as read.
   std::vector<std::pair<size_t, std::vector<std::string>>> titles;
+  /// The lines of those that cannot be laid out: written as read, with a warning.
+  std::vector<size_t> unfitting;
 };
 
 /// The output fields of rows written in place of `source`'s (after its layout is known): every
