@@ -208,7 +208,7 @@ void RowSink::write_headers(const RowSource& source, const std::vector<std::stri
   for (const RowSource::HeldLine& h : source.held_lines()) {
     if (h.header && o_.no_header) continue;
     const std::vector<std::string>* title = h.header ? laid_out(h.line) : nullptr;
-    if (h.header && in_place && fit &&
+    if (h.header && in_place && fit && !writer_->is_json() &&
         std::find(in_place->unfitting.begin(), in_place->unfitting.end(), h.line) !=
             in_place->unfitting.end()) {
       const std::string what = fmt::format(
