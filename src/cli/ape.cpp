@@ -99,7 +99,7 @@ int run(const TrajectoryOptions& o, Context& ctx) {
   write_errors(o, ctx, ref, ref_row, errors, "ape_" + relation.name);
   write_error_plots(
       o, ctx, ref, est, ref_row, [&](std::size_t k) { return a.pairs[k].est; }, errors,
-      "ape_" + relation.name, "APE");
+      "ape_" + relation.name, relation.unit, "APE");
   return 0;
 }
 

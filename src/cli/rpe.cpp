@@ -654,7 +654,7 @@ int run(const RpeOptions& o, Context& ctx) {
   write_errors(o.t, ctx, ref, ref_row, errors, "rpe_" + relation.name);
   write_error_plots(
       o.t, ctx, ref, est, ref_row, [&](std::size_t k) { return a.pairs[pairs[kept[k]].i].est; },
-      errors, "rpe_" + relation.name, "RPE");
+      errors, "rpe_" + relation.name, relation.unit, "RPE");
   return 0;
 }
 

@@ -189,6 +189,7 @@ void change_unit(const TrajectoryOptions& o, RelationChoice& c) {
                                  is_angle_unit ? "an angle" : "a length", o.relation,
                                  length ? "a length" : "an angle",
                                  length ? "mm, cm, m or km" : "deg or rad"));
+  c.unit = unit;
   if (angle) {
     c.name = "angle_" + unit;
     c.scale = unit == "deg" ? 180.0 / std::numbers::pi : 1.0;
@@ -206,6 +207,7 @@ RelationChoice parse_relation(const TrajectoryOptions& o) {
   if (o.relation == "trans") {
     c.relation = PoseRelation::translation;
     c.name = "trans";
+    c.unit = "m";
   } else if (o.relation == "rot") {
     c.relation = PoseRelation::rotation;
     c.name = "rot";
@@ -216,10 +218,12 @@ RelationChoice parse_relation(const TrajectoryOptions& o) {
     c.relation = PoseRelation::angle;
     c.name = o.common.degrees ? "angle_deg" : "angle_rad";
     c.scale = o.common.degrees ? 180.0 / std::numbers::pi : 1.0;
+    c.unit = o.common.degrees ? "deg" : "rad";
   } else if (o.relation == "dist" || o.relation == "dist_ratio") {
     c.measure = o.relation == "dist" ? RelationChoice::Measure::distance
                                      : RelationChoice::Measure::distance_ratio;
     c.name = o.relation;
+    c.unit = o.relation == "dist" ? "m" : "%";
   } else {
     throw UsageError(
         fmt::format("--relation: unknown relation '{}' (trans, rot, full, angle, dist, dist_ratio)",
@@ -907,20 +911,9 @@ namespace rotkit::cli {
 
 namespace {
 
-/// The unit of an error named ape_trans, ape_dist_cm, rpe_angle_deg, ... (parse_relation's
-/// names): "" for rot and full, % for dist_ratio.
-std::string error_unit(const std::string& error_name) {
-  if (error_name.ends_with("_trans") || error_name.ends_with("_dist")) return "m";
-  if (error_name.ends_with("_ratio")) return "%";
-  const std::size_t at = error_name.rfind('_');
-  const std::string suffix = error_name.substr(at + 1);
-  for (const char* unit : {"mm", "cm", "km", "deg", "rad"})
-    if (suffix == unit) return suffix;
-  return "";
-}
-
 io::PlotSpec error_over_time(const Trajectory& ref, const TimeRow& time_row,
-                             const std::vector<double>& errors, const std::string& error_name) {
+                             const std::vector<double>& errors, const std::string& error_name,
+                             const std::string& label) {
   const bool timed = ref.t_s.size() == ref.size();  // not --by-index
   std::vector<double> t(errors.size());
   for (std::size_t k = 0; k < errors.size(); ++k)
@@ -928,10 +921,7 @@ io::PlotSpec error_over_time(const Trajectory& ref, const TimeRow& time_row,
   io::PlotSeries s;
   s.name = error_name;
   s.y = errors;
-  const std::string unit = error_unit(error_name);
-  io::PlotSpec spec =
-      time_series_plot(std::move(t), "", {std::move(s)},
-                       unit.empty() ? error_name : error_name + " [" + unit + "]", "");
+  io::PlotSpec spec = time_series_plot(std::move(t), "", {std::move(s)}, label, "");
   spec.xlabel = timed ? fmt::format("t [s] since {}",
                                     ref.origin_time.empty() ? ref.first_time : ref.origin_time)
                       : "pair";
@@ -943,8 +933,7 @@ io::PlotSpec error_over_time(const Trajectory& ref, const TimeRow& time_row,
 }
 
 io::PlotSpec error_map(const Trajectory& ref, const Trajectory& est, const EstRow& est_row,
-                       const std::vector<double>& errors, const std::string& error_name,
-                       bool aligned) {
+                       const std::vector<double>& errors, const std::string& label, bool aligned) {
   const Plane plane = parse_plane("xy");
   io::PlotSpec spec;
   spec.equal_aspect = true;
@@ -959,8 +948,7 @@ io::PlotSpec error_map(const Trajectory& ref, const Trajectory& est, const EstRo
     c.y.push_back(p[plane.v]);
   }
   c.value = errors;
-  const std::string unit = error_unit(error_name);
-  c.value_label = unit.empty() ? error_name : error_name + " [" + unit + "]";
+  c.value_label = label;
   spec.coloured.push_back(std::move(c));
   spec.xlabel = "x [m]";
   spec.ylabel = "y [m]";
@@ -972,17 +960,18 @@ io::PlotSpec error_map(const Trajectory& ref, const Trajectory& est, const EstRo
 void write_error_plots(const TrajectoryOptions& o, Context& ctx, const Trajectory& ref,
                        const Trajectory& est, const TimeRow& time_row, const EstRow& est_row,
                        const std::vector<double>& errors, const std::string& error_name,
-                       const std::string& what) {
+                       const std::string& unit, const std::string& what) {
+  const std::string label = unit.empty() ? error_name : error_name + " [" + unit + "]";
   const std::string title =
       fmt::format("{} of {} against {}{}", what, short_name(est.name()), short_name(ref.name()),
                   o.align == "none" ? "" : " (" + o.align + " aligned)");
   if (!o.plot_path.empty()) {
-    io::PlotSpec spec = error_over_time(ref, time_row, errors, error_name);
+    io::PlotSpec spec = error_over_time(ref, time_row, errors, error_name, label);
     spec.title = title;
     write_plot(o.plot_path, spec, ctx);
   }
   if (!o.plot_map_path.empty()) {
-    io::PlotSpec spec = error_map(ref, est, est_row, errors, error_name, o.align != "none");
+    io::PlotSpec spec = error_map(ref, est, est_row, errors, label, o.align != "none");
     spec.title = title;
     write_plot(o.plot_map_path, spec, ctx);
   }

@@ -136,6 +136,7 @@ struct RelationChoice {
   PoseRelation relation = PoseRelation::translation;  ///< Measure::pose
   std::string name;
   double scale = 1.0;
+  std::string unit;  ///< of the errors, for plot labels: m, cm, ..., deg, rad, %; "" for rot, full
 };
 RelationChoice parse_relation(const TrajectoryOptions& o);
 
@@ -281,10 +282,11 @@ using EstRow = std::function<std::size_t(std::size_t k)>;
 /// --plot and --plot-map of ape and rpe (either may be empty: not drawn): the errors over REF's
 /// time (time_row) with lines at their mean, median and RMSE (evo's layout); REF's positions
 /// (plane xy) with EST's aligned positions (est_row) coloured by the errors and a colour bar.
-/// `what` names the error in titles ("APE"). Throws io::WriteError.
+/// `what` names the error in titles ("APE"); the value axes say `error_name [unit]`. Throws
+/// io::WriteError.
 void write_error_plots(const TrajectoryOptions& o, Context& ctx, const Trajectory& ref,
                        const Trajectory& est, const TimeRow& time_row, const EstRow& est_row,
                        const std::vector<double>& errors, const std::string& error_name,
-                       const std::string& what);
+                       const std::string& unit, const std::string& what);
 
 }  // namespace rotkit::cli
