@@ -40,10 +40,15 @@ angles with the first and third in [-pi, pi] and the middle in [-pi/2, pi/2] (Ta
 void check_two_inputs(const std::vector<std::string>& files, const std::string& command,
                       const std::string& names) {
   if (files.size() != 2)
-    throw UsageError(fmt::format("{}: expected two inputs, {}; got {}", command, names,
-                                 files.empty() ? "none" : std::to_string(files.size())));
+    throw UsageError(
+        two_inputs_message(command, names, files.empty() ? "none" : std::to_string(files.size())));
   if (files[0] == "-" && files[1] == "-")
     throw UsageError(fmt::format("{}: only one of {} can be - (stdin)", command, names));
+}
+
+std::string two_inputs_message(const std::string& command, const std::string& names,
+                               std::string_view got) {
+  return fmt::format("{}: expected two inputs, {}; got {}", command, names, got);
 }
 
 void reject_input_with_arguments(const CommonOptions& o, const std::string& command,

@@ -6,6 +6,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "cli/diagnostics.hpp"
@@ -52,6 +53,10 @@ void reject_input_with_arguments(const CommonOptions& o, const std::string& comm
 /// `names` is how the command's help names them ("REF and EST").
 void check_two_inputs(const std::vector<std::string>& files, const std::string& command,
                       const std::string& names);
+/// check_two_inputs' message for a wrong count: "<command>: expected two inputs, <names>; got
+/// <got>" (got "none", "1", "3"); also said for CLI11's own count errors (explain_usage_error).
+std::string two_inputs_message(const std::string& command, const std::string& names,
+                               std::string_view got);
 
 /// Parses a representation given to `option`, applying --degrees unless the text says :deg or
 /// :rad. Throws UsageError with a "did you mean" suggestion.

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "cli/commands.hpp"
+#include "cli/common.hpp"
 #include "core/representation.hpp"
 
 namespace rotkit::cli {
@@ -183,8 +184,7 @@ std::string explain_inputs_error(const CLI::App& app, const CLI::ParseError& err
     return {};
   const auto names = two_input_names(files->get_description());
   if (!names) return {};
-  return fmt::format("{}: expected two inputs, {} and {}; got {}", sub, names->first, names->second,
-                     got);
+  return two_inputs_message(sub, names->first + " and " + names->second, got);
 }
 
 class UsageFormatter : public CLI::Formatter {
